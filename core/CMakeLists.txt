@@ -1,0 +1,16 @@
+add_library(dualarm_core STATIC
+  src/api.cpp
+  src/check.cpp
+  src/collision.cpp
+  src/geometry.cpp
+  src/json_util.cpp
+  src/kinematics.cpp
+  src/plan.cpp
+  src/plan_io.cpp
+  src/render_svg.cpp
+  src/scene.cpp
+  src/scene_io.cpp
+)
+target_include_directories(dualarm_core PUBLIC include PRIVATE src)
+target_link_libraries(dualarm_core PUBLIC dualarm_deps PRIVATE dualarm_warnings)
+target_compile_definitions(dualarm_core PRIVATE DUALARM_VERSION="${PROJECT_VERSION}")

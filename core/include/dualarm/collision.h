@@ -1,0 +1,51 @@
+#pragma once
+/// The collision model of `dualarm-scene/1`: one exact query per configuration.
+
+#include "dualarm/kinematics.h"
+#include "dualarm/scene.h"
+
+#include <string>
+
+namespace dualarm {
+
+enum class BodyKind { None, Link, Bar, Obstacle, Wall };
+
+/// One body of the scene: arm `arm`'s link `index`, the bar, obstacle `index`, or the wall.
+struct BodyRef {
+  BodyKind kind = BodyKind::None;
+  int arm = -1;    // for links: 0 or 1
+  int index = -1;  // link index (0-based) or obstacle index
+};
+
+/// Answer of a configuration query: free, or the first colliding pair found.
+struct CollisionResult {
+  bool free = true;
+  BodyRef a{};
+  BodyRef b{};
+};
+
+/// Precomputed per scene (boxes, tip lengths) so that queries allocate nothing.
+struct CollisionModel {
+  const Scene* scene = nullptr;
+  std::array<double, 2> tip_exempt{};  // m, length of each arm's last link exempt from the bar
+  Aabb obstacles_box{};                // box of all obstacles
+};
+
+CollisionModel make_collision_model(const Scene& scene);
+
+/// Is configuration `c` free of every collision the spec lists for the scene's `arms_layer`?
+/// Joint limits are not checked here (see `within_joint_limits`).
+CollisionResult check_collision(const CollisionModel& model, const Config& c);
+/// The same with the arms' joint points already computed.
+CollisionResult check_collision(const CollisionModel& model, const std::array<ArmPoints, 2>& arms,
+                                const Pose& object);
+
+/// True when every limited joint of both arms satisfies lo <= q <= hi. On failure, sets arm and joint.
+bool within_joint_limits(const Scene& scene, const Config& c, int* arm = nullptr, int* joint = nullptr);
+
+/// Links are numbered from 1 for people: "arm 'left' link 2", "bar", "obstacle 'block'" (or "obstacle 3" when unnamed), "wall".
+std::string describe_body(const Scene& scene, const BodyRef& body);
+/// "arm 'left' link 2 and obstacle 'block'".
+std::string describe_collision(const Scene& scene, const CollisionResult& r);
+
+}  // namespace dualarm

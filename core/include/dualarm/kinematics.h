@@ -1,0 +1,71 @@
+#pragma once
+/// Forward and inverse kinematics of planar revolute arms, and grasp configurations.
+
+#include "dualarm/scene.h"
+
+#include <array>
+#include <span>
+#include <vector>
+
+namespace dualarm {
+
+/// Joint points of an arm: p[0] is the base, p[n] the effector. Fixed size, no allocation.
+struct ArmPoints {
+  int n = 0;  // number of links
+  std::array<Vec2, kMaxLinks + 1> p{};
+
+  const Vec2& effector() const { return p[static_cast<size_t>(n)]; }
+  Segment link(int k) const { return {p[static_cast<size_t>(k)], p[static_cast<size_t>(k) + 1]}; }
+};
+
+/// phi_k = q1 + ... + qk; p_k = p_(k-1) + l_k (cos phi_k, sin phi_k).
+void forward_kinematics(const Arm& arm, std::span<const double> q, ArmPoints& out);
+ArmPoints forward_kinematics(const Arm& arm, std::span<const double> q);
+Vec2 effector_point(const Arm& arm, std::span<const double> q);
+
+/// One solution of a 2-link inverse kinematics problem.
+struct Ik2 {
+  double q1 = 0.0;  // rad, absolute angle of link 1, in (-pi, pi]
+  double q2 = 0.0;  // rad, relative elbow angle, in [-pi, pi]
+  int elbow = +1;   // +1: q2 >= 0 ("elbow up" branch, sigma = +1), -1: q2 <= 0
+};
+
+/// Solutions of a 2-link arm (base b, lengths l1, l2) reaching `target`.
+struct Ik2Result {
+  int count = 0;  // 0 unreachable, otherwise 2 (the two elbow branches, equal when singular)
+  std::array<Ik2, 2> solutions{};  // [0] has elbow +1, [1] elbow -1
+  bool near_singular = false;      // the links are within `singular_tol` of aligned (q2 near 0 or pi)
+};
+
+/// Inverse kinematics of a 2-link arm to a point. Targets slightly outside the reachable annulus
+/// (by at most `reach_tol` metres) are projected onto it; farther ones are unreachable.
+Ik2Result ik_2link(const Vec2& base, double l1, double l2, const Vec2& target,
+                   double singular_tol_rad = 1e-9, double reach_tol = 1e-12);
+
+/// Inverse kinematics of a 3-link arm whose effector reaches `target` with its last link at
+/// absolute angle `phi3`: the wrist is target - l3 (cos phi3, sin phi3), then 2-link IK.
+/// Each solution is {q1, q2, q3} for the two elbow branches.
+struct Ik3Result {
+  int count = 0;
+  std::array<std::array<double, 3>, 2> solutions{};
+  std::array<int, 2> elbow{+1, -1};
+  bool near_singular = false;
+};
+Ik3Result ik_3link(const Arm& arm, const Vec2& target, double phi3, double singular_tol_rad = 1e-9);
+
+/// A grasp configuration of both 2-link arms at a bar pose: arm i's effector on grasp point pairing[i].
+struct GraspConfig {
+  std::array<int, 2> pairing{0, 1};
+  std::array<int, 2> elbow{+1, +1};
+  std::array<std::array<double, 2>, 2> q{};  // rad, per arm {q1, q2}
+};
+
+/// All grasp configurations of two 2-link arms at a bar pose for one pairing ({0,1} or {1,0}):
+/// up to 4 (elbow posture of each arm). Arms with other link counts give none.
+std::vector<GraspConfig> grasp_configurations(const Scene& scene, const Pose& pose,
+                                              std::array<int, 2> pairing);
+
+/// The value equal to `a` modulo 2 pi that is nearest to `reference`.
+double nearest_equivalent(double a, double reference);
+
+}  // namespace dualarm
