@@ -1,0 +1,40 @@
+# Unit tests of the core (Catch2 2.13), built natively and, under emcmake, to wasm run by Node.
+set(DUALARM_TEST_SOURCES
+  core/main.cpp
+  core/api_test.cpp
+  core/check_test.cpp
+  core/collision_test.cpp
+  core/geometry_test.cpp
+  core/kinematics_test.cpp
+  core/plan_io_test.cpp
+  core/render_svg_test.cpp
+  core/scene_io_test.cpp
+  core/scenes_test.cpp
+)
+
+add_executable(dualarm_tests ${DUALARM_TEST_SOURCES})
+target_link_libraries(dualarm_tests PRIVATE dualarm_core dualarm_warnings)
+target_compile_definitions(dualarm_tests PRIVATE DUALARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(NOT EMSCRIPTEN)
+  find_package(Catch2 2.13 REQUIRED)
+  target_link_libraries(dualarm_tests PRIVATE Catch2::Catch2)
+
+  # Every bundled scene against the published JSON Schema (valijson, native only).
+  add_executable(dualarm_schema_tests core/main.cpp core/schema_test.cpp)
+  target_include_directories(dualarm_schema_tests SYSTEM PRIVATE /usr/include/valijson)
+  target_link_libraries(dualarm_schema_tests PRIVATE dualarm_core dualarm_warnings Catch2::Catch2)
+  target_compile_definitions(dualarm_schema_tests PRIVATE DUALARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+  add_test(NAME core_unit COMMAND dualarm_tests)
+  add_test(NAME scene_schema COMMAND dualarm_schema_tests)
+  add_test(NAME cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh" $<TARGET_FILE:dualarm>
+                            "${PROJECT_SOURCE_DIR}")
+
+  if(DUALARM_FUZZ)
+    add_executable(scene_reader_fuzz fuzz/scene_reader_fuzz.cpp)
+    target_compile_options(scene_reader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(scene_reader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(scene_reader_fuzz PRIVATE dualarm_core)
+  endif()
+endif()
