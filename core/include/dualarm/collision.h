@@ -5,6 +5,7 @@
 #include "dualarm/scene.h"
 
 #include <string>
+#include <vector>
 
 namespace dualarm {
 
@@ -29,21 +30,29 @@ struct CollisionModel {
   const Scene* scene = nullptr;
   std::array<double, 2> tip_exempt{};  // m, length of each arm's last link exempt from the bar
   Aabb obstacles_box{};                // box of all obstacles
+  std::vector<Aabb> obstacle_boxes;    // one per obstacle, computed from its polygon
 };
 
 CollisionModel make_collision_model(const Scene& scene);
 
 /// Is configuration `c` free of every collision the spec lists for the scene's `arms_layer`?
-/// Joint limits are not checked here (see `within_joint_limits`).
+/// Joint limits are not checked here (see `within_joint_limits`). Pairs are tested in a fixed
+/// order and the first colliding one is reported: bar-wall, bar-obstacles; then, in layer "same",
+/// for arm 1 then arm 2, each link against the wall, the obstacles and the bar; last, every link of
+/// arm 1 against every link of arm 2. A body touching the workspace boundary from inside is free.
+/// The model's scene must outlive it.
 CollisionResult check_collision(const CollisionModel& model, const Config& c);
 /// The same with the arms' joint points already computed.
 CollisionResult check_collision(const CollisionModel& model, const std::array<ArmPoints, 2>& arms,
                                 const Pose& object);
 
-/// True when every limited joint of both arms satisfies lo <= q <= hi. On failure, sets arm and joint.
-bool within_joint_limits(const Scene& scene, const Config& c, int* arm = nullptr, int* joint = nullptr);
+/// True when every limited joint of both arms satisfies lo <= q <= hi. On failure, sets arm and
+/// joint.
+bool within_joint_limits(const Scene& scene, const Config& c, int* arm = nullptr,
+                         int* joint = nullptr);
 
-/// Links are numbered from 1 for people: "arm 'left' link 2", "bar", "obstacle 'block'" (or "obstacle 3" when unnamed), "wall".
+/// Links are numbered from 1 for people: "arm 'left' link 2", "bar", "obstacle 'block'" (or
+/// "obstacle 3" when unnamed), "wall".
 std::string describe_body(const Scene& scene, const BodyRef& body);
 /// "arm 'left' link 2 and obstacle 'block'".
 std::string describe_collision(const Scene& scene, const CollisionResult& r);

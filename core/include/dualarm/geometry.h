@@ -39,9 +39,12 @@ double segment_segment_distance(const Segment& s, const Segment& t);
 bool segments_intersect(const Segment& s, const Segment& t);
 /// Point-in-polygon test for a simple polygon (either orientation); boundary counts as inside.
 bool point_in_polygon(const Vec2& p, std::span<const Vec2> polygon);
-/// Distance from segment s to the closed region of a simple polygon: 0 when s touches or lies inside it.
+/// Distance from segment s to the closed region of a simple polygon: 0 when s touches or lies
+/// inside it.
 double segment_polygon_distance(const Segment& s, std::span<const Vec2> polygon);
-/// True when no two non-adjacent edges of the closed polygon share a point and no adjacent pair overlaps.
+/// True when the closed polygon is simple: at least 3 finite vertices, no vertex repeated by its
+/// successor (no zero-length edge), non-zero signed area, no two adjacent edges folding back over
+/// each other, and no two non-adjacent edges sharing a point. O(n^2) edge pairs, box-culled.
 bool polygon_is_simple(std::span<const Vec2> polygon);
 /// Reduces an angle to (-pi, pi].
 double wrap_angle(double a);

@@ -1,0 +1,126 @@
+#include "dualarm/kinematics.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstddef>
+
+namespace dualarm {
+
+namespace {
+
+// Two elbow solutions closer than this (rad, modulo 2 pi) are one posture.
+constexpr double kSameSolutionRad = 1e-12;
+
+// Modulo 2 pi, so that the folded elbows q2 = pi and q2 = -pi count as one posture.
+bool same_solution(const Ik2& a, const Ik2& b) {
+  return std::abs(wrap_angle(a.q1 - b.q1)) <= kSameSolutionRad &&
+         std::abs(wrap_angle(a.q2 - b.q2)) <= kSameSolutionRad;
+}
+
+}  // namespace
+
+void forward_kinematics(const Arm& arm, std::span<const double> q, ArmPoints& out) {
+  assert(q.size() == arm.links.size());
+  assert(arm.links.size() <= static_cast<std::size_t>(kMaxLinks));
+  out.n = arm.joints();
+  out.p[0] = arm.base;
+  double phi = 0.0;
+  for (std::size_t k = 0; k < arm.links.size(); ++k) {
+    phi += q[k];
+    out.p[k + 1] = out.p[k] + arm.links[k] * Vec2{std::cos(phi), std::sin(phi)};
+  }
+}
+
+ArmPoints forward_kinematics(const Arm& arm, std::span<const double> q) {
+  ArmPoints points;
+  forward_kinematics(arm, q, points);
+  return points;
+}
+
+Vec2 effector_point(const Arm& arm, std::span<const double> q) {
+  return forward_kinematics(arm, q).effector();
+}
+
+Ik2Result ik_2link(const Vec2& base, double l1, double l2, const Vec2& target,
+                   double singular_tol_rad, double reach_tol) {
+  Ik2Result result;
+  const Vec2 v = target - base;
+  const double d = v.norm();
+  const double inner = std::abs(l1 - l2);
+  const double outer = l1 + l2;
+  if (!(d >= inner - reach_tol && d <= outer + reach_tol)) return result;  // NaN is unreachable
+
+  // Project onto the annulus, then the law of cosines gives the elbow angle.
+  const double dc = std::clamp(d, inner, outer);
+  const double c2 = std::clamp((dc * dc - l1 * l1 - l2 * l2) / (2.0 * l1 * l2), -1.0, 1.0);
+  const double q2 = std::acos(c2);  // [0, pi]
+  // With the target on the base the direction is undefined: measure it from the x axis.
+  const double direction = d == 0.0 ? 0.0 : std::atan2(v.y(), v.x());
+
+  for (int i = 0; i < 2; ++i) {
+    const double sigma = i == 0 ? 1.0 : -1.0;
+    const double q2s = sigma * q2;
+    // The shoulder-to-effector vector is (l1 + l2 cos q2, l2 sin q2) in link 1's frame; when it is
+    // zero (l1 == l2, target on the base) any q1 works and we choose 0.
+    const double offset = dc == 0.0 ? 0.0 : std::atan2(l2 * std::sin(q2s), l1 + l2 * std::cos(q2s));
+    Ik2& s = result.solutions[static_cast<std::size_t>(i)];
+    s.q1 = wrap_angle(direction - offset);
+    s.q2 = q2s;
+    s.elbow = i == 0 ? +1 : -1;
+  }
+  result.count = 2;
+  result.near_singular = q2 <= singular_tol_rad || q2 >= kPi - singular_tol_rad;
+  return result;
+}
+
+Ik3Result ik_3link(const Arm& arm, const Vec2& target, double phi3, double singular_tol_rad) {
+  Ik3Result result;
+  if (arm.joints() != 3) return result;
+  const Vec2 wrist = target - arm.links[2] * Vec2{std::cos(phi3), std::sin(phi3)};
+  const Ik2Result two = ik_2link(arm.base, arm.links[0], arm.links[1], wrist, singular_tol_rad);
+  if (two.count == 0) return result;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Ik2& s = two.solutions[i];
+    result.solutions[i] = {s.q1, s.q2, wrap_angle(phi3 - s.q1 - s.q2)};
+    result.elbow[i] = s.elbow;
+  }
+  result.count = two.count;
+  result.near_singular = two.near_singular;
+  return result;
+}
+
+std::vector<GraspConfig> grasp_configurations(const Scene& scene, const Pose& pose,
+                                              std::array<int, 2> pairing) {
+  assert((pairing == std::array<int, 2>{0, 1} || pairing == std::array<int, 2>{1, 0}));
+  std::vector<GraspConfig> out;
+  std::array<Ik2Result, 2> ik;
+  std::array<int, 2> postures{};  // distinct solutions per arm
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Arm& arm = scene.arms[i];
+    if (arm.joints() != 2) return out;
+    const Vec2 target = grasp_point(scene.object, pose, pairing[i]);
+    ik[i] = ik_2link(arm.base, arm.links[0], arm.links[1], target);
+    if (ik[i].count == 0) return out;
+    postures[i] = same_solution(ik[i].solutions[0], ik[i].solutions[1]) ? 1 : 2;
+  }
+  // Arm 1's elbow varies slowest, elbow +1 before -1.
+  for (std::size_t a = 0; a < static_cast<std::size_t>(postures[0]); ++a) {
+    for (std::size_t b = 0; b < static_cast<std::size_t>(postures[1]); ++b) {
+      const Ik2& s0 = ik[0].solutions[a];
+      const Ik2& s1 = ik[1].solutions[b];
+      GraspConfig g;
+      g.pairing = pairing;
+      g.elbow = {s0.elbow, s1.elbow};
+      g.q = {std::array<double, 2>{s0.q1, s0.q2}, std::array<double, 2>{s1.q1, s1.q2}};
+      out.push_back(g);
+    }
+  }
+  return out;
+}
+
+double nearest_equivalent(double a, double reference) {
+  return a + std::round((reference - a) / kTwoPi) * kTwoPi;
+}
+
+}  // namespace dualarm

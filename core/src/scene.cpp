@@ -1,0 +1,31 @@
+#include "dualarm/scene.h"
+
+#include <cassert>
+#include <cmath>
+#include <numeric>
+
+namespace dualarm {
+
+double Arm::reach() const {
+  return std::accumulate(links.begin(), links.end(), 0.0);
+}
+
+double Scene::diagonal() const {
+  return (workspace.hi - workspace.lo).norm();
+}
+
+Segment bar_segment(const Bar& bar, const Pose& pose) {
+  const Vec2 mid{pose.x, pose.y};
+  const Vec2 half = 0.5 * bar.length * Vec2{std::cos(pose.theta), std::sin(pose.theta)};
+  return {mid - half, mid + half};
+}
+
+Vec2 grasp_point(const Bar& bar, const Pose& pose, int j) {
+  assert(j == 0 || j == 1);
+  const Vec2& g = bar.grasp_points[static_cast<std::size_t>(j)];
+  const double c = std::cos(pose.theta);
+  const double s = std::sin(pose.theta);
+  return {pose.x + c * g.x() - s * g.y(), pose.y + s * g.x() + c * g.y()};
+}
+
+}  // namespace dualarm
