@@ -13,8 +13,8 @@ namespace dualarm {
 /// for a violation between two waypoints, `waypoint` is the first of them and `t` in [0, 1] the
 /// fraction of the way to the next.
 struct Violation {
-  std::string rule;    // "start", "goal", "continuity", "bar-moves", "closure", "holding-arm",
-                       // "collision", "joint-limit", "structure", "status"
+  std::string rule;  // "start", "goal", "continuity", "bar-moves", "closure", "holding-arm",
+                     // "collision", "joint-limit", "structure", "status"
   int segment = -1;
   int waypoint = -1;
   double t = 0.0;
@@ -22,9 +22,10 @@ struct Violation {
 };
 
 struct CheckSettings {
-  int max_violations = 10;                 // stop after this many
+  int max_violations = 10;                    // stop after this many (at least 1 is kept)
   double joint_step_rad = 0.5 * kPi / 180.0;  // spec: sample at least every 0.5 degrees
-  double travel_step_fraction = 0.001;     // spec: and every 0.1 % of the workspace diagonal
+  double travel_step_fraction = 0.001;        // spec: and every 0.1 % of the workspace diagonal
+  long max_samples_per_motion = 10'000'000;   // a longer motion is refused as "structure"
 };
 
 struct CheckReport {
@@ -33,6 +34,13 @@ struct CheckReport {
   long samples = 0;                   // configurations tested for collision
 };
 
+/// Certifies `plan` against every rule of `dualarm-plan/1` for `scene` (a scene as the reader
+/// returns it). A plan that is not solved gets one "status" violation; a plan whose structure is
+/// broken (missing segments or waypoints, bad pairing or arm index, wrong vector lengths, values
+/// that are not finite) gets only its "structure" violations, since its motion cannot be read.
+/// Otherwise every waypoint and every sample of the linear motions between them is checked, and a
+/// stretch of consecutive failures of one rule (same bodies, same arm) is reported once, at its
+/// first sample.
 CheckReport check_plan(const Scene& scene, const Plan& plan, const CheckSettings& settings = {});
 
 }  // namespace dualarm

@@ -1,0 +1,524 @@
+#include "dualarm/check.h"
+
+#include "dualarm/collision.h"
+#include "dualarm/geometry.h"
+#include "dualarm/kinematics.h"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <utility>
+
+namespace dualarm {
+namespace {
+
+constexpr double kEndpointTol = 1e-6;          // rad or m: first and last waypoint
+constexpr double kFixedTol = 1e-9;             // rad or m: continuity, fixed bar, fixed arm
+constexpr double kGraspTolFraction = 1e-6;     // of the workspace diagonal, at waypoints
+constexpr double kClosureTolFraction = 0.005;  // of the bar's length, between waypoints
+
+using StretchKey = std::array<int, 6>;
+
+// A stretch of consecutive failures of one rule with the same key (bodies, arm, joint) is
+// reported once, at its first sample.
+struct Stretch {
+  bool open = false;
+  StretchKey key{};
+};
+
+struct CheckRun {
+  const Scene& scene;
+  const Plan& plan;
+  const CheckSettings& settings;
+  std::size_t max_violations = 1;
+  CollisionModel model{};
+  double grasp_tol = 0.0;    // m, effector to grasp point at a waypoint
+  double closure_tol = 0.0;  // m, effector to grasp point between waypoints
+  double travel_step = 0.0;  // m, largest travel of any point between two samples
+  CheckReport report{};
+  // scratch reused by every sample so that the inner loop allocates nothing
+  Config sample{};
+  std::array<ArmPoints, 2> points{};
+  Stretch collision{};
+  Stretch joint_limit{};
+  Stretch holding{};
+  std::array<Stretch, 2> closure{};
+};
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string arm_name(const Scene& scene, int i) {
+  const std::string& name = scene.arms[static_cast<std::size_t>(i)].name;
+  return name.empty() ? "arm " + std::to_string(i + 1) : "arm '" + name + "'";
+}
+
+std::string grasp_name(int g) {
+  return "grasp point G" + std::to_string(g + 1);
+}
+
+std::string segment_name(const Plan& plan, int s) {
+  return "segment " + std::to_string(s) + " (" +
+         to_string(plan.segments[static_cast<std::size_t>(s)].kind) + ")";
+}
+
+// "at waypoint 3" or "between waypoints 3 and 4 (t = 0.25)".
+std::string where(int waypoint, double t) {
+  if (t == 0.0) return "at waypoint " + std::to_string(waypoint);
+  return "between waypoints " + std::to_string(waypoint) + " and " + std::to_string(waypoint + 1) +
+         " (t = " + num(t) + ")";
+}
+
+bool full(const CheckRun& run) {
+  return run.report.violations.size() >= run.max_violations;
+}
+
+void add(CheckRun& run, const char* rule, int segment, int waypoint, double t,
+         std::string message) {
+  run.report.violations.push_back({rule, segment, waypoint, t, std::move(message)});
+}
+
+// True when a failure with `key` begins a new stretch, i.e. must be reported.
+bool begins_stretch(Stretch& stretch, const StretchKey& key) {
+  const bool fresh = !stretch.open || stretch.key != key;
+  stretch.open = true;
+  stretch.key = key;
+  return fresh;
+}
+
+bool is_permutation_01(const std::array<int, 2>& p) {
+  return (p[0] == 0 && p[1] == 1) || (p[0] == 1 && p[1] == 0);
+}
+
+bool same_config(const Config& a, const Config& b) {
+  return a.arms == b.arms && a.object.x == b.object.x && a.object.y == b.object.y &&
+         a.object.theta == b.object.theta;
+}
+
+// One value against its reference; `wrap` compares modulo 2 pi. Empty when within `tol`.
+std::optional<std::string> value_difference(const std::string& what, double got, double want,
+                                            double tol, bool wrap, const std::string& ref_name,
+                                            const char* note = "") {
+  const double d = wrap ? wrap_angle(got - want) : got - want;
+  if (std::abs(d) <= tol) return std::nullopt;
+  return what + " is " + num(got) + " but " + ref_name + " has " + num(want) + " (difference " +
+         num(std::abs(d)) + (wrap ? " modulo 2 pi" : "") + note + ", tolerance " + num(tol) + ")";
+}
+
+std::optional<std::string> pose_difference(const Pose& got, const Pose& want, double tol,
+                                           bool modular, const std::string& ref_name) {
+  if (auto d = value_difference("the bar's x", got.x, want.x, tol, false, ref_name)) return d;
+  if (auto d = value_difference("the bar's y", got.y, want.y, tol, false, ref_name)) return d;
+  return value_difference("the bar's theta", got.theta, want.theta, tol, modular, ref_name);
+}
+
+std::optional<std::string> arm_difference(const Scene& scene, int i, const Config& got,
+                                          const Config& want, double tol, bool modular,
+                                          const std::string& ref_name) {
+  const Arm& arm = scene.arms[static_cast<std::size_t>(i)];
+  const auto& q = got.arms[static_cast<std::size_t>(i)];
+  const auto& r = want.arms[static_cast<std::size_t>(i)];
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    const bool limited = arm.limits[j].limited;
+    const std::string what = arm_name(scene, i) + " joint " + std::to_string(j + 1);
+    const char* note = modular && limited ? ", a joint with limits does not wrap" : "";
+    if (auto d = value_difference(what, q[j], r[j], tol, modular && !limited, ref_name, note)) {
+      return d;
+    }
+  }
+  return std::nullopt;
+}
+
+// The first value of `got` farther than `tol` from `want`, described for a person. `modular`
+// compares theta and the joints without stop modulo 2 pi, as the spec allows at start and goal.
+std::optional<std::string> config_difference(const Scene& scene, const Config& got,
+                                             const Config& want, double tol, bool modular,
+                                             const std::string& ref_name) {
+  for (int i = 0; i < 2; ++i) {
+    if (auto d = arm_difference(scene, i, got, want, tol, modular, ref_name)) return d;
+  }
+  return pose_difference(got.object, want.object, tol, modular, ref_name);
+}
+
+// Number of equal steps of the linear motion a -> b such that no joint turns more than
+// joint_step_rad and no point of any body travels more than travel_step between two samples.
+double motion_steps(const CheckRun& run, const Config& a, const Config& b) {
+  double joint = 0.0;   // rad, largest joint change
+  double travel = 0.0;  // m, bound on the travel of any point
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Arm& arm = run.scene.arms[i];
+    double turn = 0.0;  // rad, bound on the turn of the current link's absolute angle
+    double arm_travel = 0.0;
+    for (std::size_t m = 0; m < arm.links.size(); ++m) {
+      const double dq = std::abs(b.arms[i][m] - a.arms[i][m]);
+      joint = std::max(joint, dq);
+      turn += dq;
+      arm_travel += arm.links[m] * turn;
+    }
+    travel = std::max(travel, arm_travel);
+  }
+  const Bar& bar = run.scene.object;
+  const double bar_reach =
+      std::max({0.5 * bar.length, bar.grasp_points[0].norm(), bar.grasp_points[1].norm()});
+  const double bar_travel = std::hypot(b.object.x - a.object.x, b.object.y - a.object.y) +
+                            std::abs(b.object.theta - a.object.theta) * bar_reach;
+  travel = std::max(travel, bar_travel);
+  // point travel <= sum_m l_m |dphi_m|, |dphi_m| <= sum_{j<=m} |dq_j|; bar: |dxy| + |dth| * reach
+  return std::max(
+      1.0, std::ceil(std::max(joint / run.settings.joint_step_rad, travel / run.travel_step)));
+}
+
+void interpolate(const Config& a, const Config& b, double t, Config& out) {
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t j = 0; j < a.arms[i].size(); ++j) {
+      out.arms[i][j] = std::lerp(a.arms[i][j], b.arms[i][j], t);
+    }
+  }
+  out.object.x = std::lerp(a.object.x, b.object.x, t);
+  out.object.y = std::lerp(a.object.y, b.object.y, t);
+  out.object.theta = std::lerp(a.object.theta, b.object.theta, t);
+}
+
+void compute_points(CheckRun& run, const Config& c) {
+  for (std::size_t i = 0; i < 2; ++i)
+    forward_kinematics(run.scene.arms[i], c.arms[i], run.points[i]);
+}
+
+double grasp_distance(const CheckRun& run, int arm, const Pose& pose, int g) {
+  return (run.points[static_cast<std::size_t>(arm)].effector() -
+          grasp_point(run.scene.object, pose, g))
+      .norm();
+}
+
+bool finite_config(const Config& c) {
+  for (const auto& q : c.arms) {
+    for (double v : q) {
+      if (!std::isfinite(v)) return false;
+    }
+  }
+  return std::isfinite(c.object.x) && std::isfinite(c.object.y) && std::isfinite(c.object.theta);
+}
+
+// The scene is the reader's, but a hand-built one must not make the sampling crash or hang.
+void check_scene_shape(CheckRun& run) {
+  const Scene& scene = run.scene;
+  for (int i = 0; i < 2 && !full(run); ++i) {
+    const Arm& arm = scene.arms[static_cast<std::size_t>(i)];
+    const std::size_t n = arm.links.size();
+    if (n < 1 || n > static_cast<std::size_t>(kMaxLinks)) {
+      add(run, "structure", -1, -1, 0.0,
+          "the scene's " + arm_name(scene, i) + " has " + std::to_string(n) +
+              " links; the checker handles 1 to " + std::to_string(kMaxLinks));
+    } else if (arm.limits.size() != n ||
+               scene.start.arms[static_cast<std::size_t>(i)].size() != n ||
+               scene.goal.arms[static_cast<std::size_t>(i)].size() != n) {
+      add(run, "structure", -1, -1, 0.0,
+          "the scene's " + arm_name(scene, i) +
+              " has joint limits, start or goal values that do not match its " + std::to_string(n) +
+              " links");
+    }
+  }
+  if (!full(run) && !(run.travel_step > 0.0 && std::isfinite(run.travel_step))) {
+    add(run, "structure", -1, -1, 0.0,
+        "the scene's workspace has no extent, so the sampling step (a fraction of its diagonal) "
+        "is " +
+            num(run.travel_step) + " m");
+  }
+}
+
+// Everything the motion checks rely on; a plan failing any of it gets only these violations.
+void check_structure(CheckRun& run) {
+  const Scene& scene = run.scene;
+  const Plan& plan = run.plan;
+  check_scene_shape(run);
+  if (!run.report.violations.empty()) return;
+  if (plan.segments.empty()) {
+    add(run, "structure", -1, -1, 0.0, "the plan is solved but has no segments");
+    return;
+  }
+  for (int s = 0; s < static_cast<int>(plan.segments.size()) && !full(run); ++s) {
+    const PlanSegment& seg = plan.segments[static_cast<std::size_t>(s)];
+    const std::string name = segment_name(plan, s);
+    if (seg.kind != SegmentKind::TwoArmTransit && !is_permutation_01(seg.pairing)) {
+      add(run, "structure", s, -1, 0.0,
+          name + " has pairing [" + std::to_string(seg.pairing[0]) + ", " +
+              std::to_string(seg.pairing[1]) + "], which is not [0, 1] or [1, 0]");
+    }
+    if (seg.kind == SegmentKind::OneArmTransit && seg.arm != 0 && seg.arm != 1 && !full(run)) {
+      add(run, "structure", s, -1, 0.0,
+          name + " moves arm " + std::to_string(seg.arm) + "; the arm index must be 0 or 1");
+    }
+    if (seg.waypoints.size() < 2 && !full(run)) {
+      add(run, "structure", s, -1, 0.0,
+          name + " has " + std::to_string(seg.waypoints.size()) +
+              " waypoint(s); a segment needs at least 2");
+    }
+    bool readable = true;  // every waypoint of the segment has the right shape and finite values
+    for (int w = 0; w < static_cast<int>(seg.waypoints.size()) && !full(run); ++w) {
+      const Config& c = seg.waypoints[static_cast<std::size_t>(w)];
+      for (int i = 0; i < 2 && !full(run); ++i) {
+        const std::size_t have = c.arms[static_cast<std::size_t>(i)].size();
+        const std::size_t want = scene.arms[static_cast<std::size_t>(i)].links.size();
+        if (have != want) {
+          readable = false;
+          add(run, "structure", s, w, 0.0,
+              name + " waypoint " + std::to_string(w) + " gives " + std::to_string(have) +
+                  " joint values for " + arm_name(scene, i) + ", which has " +
+                  std::to_string(want) + " joints");
+        }
+      }
+      if (!finite_config(c) && !full(run)) {
+        readable = false;
+        add(run, "structure", s, w, 0.0,
+            name + " waypoint " + std::to_string(w) + " holds a value that is not finite");
+      }
+    }
+    // a motion too long to sample would hang the checker
+    for (int w = 0; readable && w + 1 < static_cast<int>(seg.waypoints.size()) && !full(run); ++w) {
+      const double steps = motion_steps(run, seg.waypoints[static_cast<std::size_t>(w)],
+                                        seg.waypoints[static_cast<std::size_t>(w) + 1]);
+      if (!(steps <= static_cast<double>(run.settings.max_samples_per_motion))) {
+        add(run, "structure", s, w, 0.0,
+            name + " moves from waypoint " + std::to_string(w) + " to " + std::to_string(w + 1) +
+                " in one straight motion that needs " + num(steps) + " samples (more than " +
+                std::to_string(run.settings.max_samples_per_motion) + ")");
+      }
+    }
+  }
+}
+
+void check_grasp_at_waypoint(CheckRun& run, const char* rule, Stretch& stretch, int s, int w,
+                             int arm, int g, const Pose& pose, const std::string& role) {
+  const double d = grasp_distance(run, arm, pose, g);
+  if (d <= run.grasp_tol) {
+    stretch.open = false;
+    return;
+  }
+  if (!begins_stretch(stretch, {arm, g, 0, 0, 0, 0})) return;
+  add(run, rule, s, w, 0.0,
+      segment_name(run.plan, s) + " waypoint " + std::to_string(w) + ": " + role +
+          arm_name(run.scene, arm) + "'s effector is " + num(d) + " m from " + grasp_name(g) +
+          " (tolerance " + num(run.grasp_tol) + " m, 1e-6 of the workspace diagonal)");
+}
+
+// The rules that hold at waypoint w of segment s (start, continuity, fixed bar, grasps, goal).
+void check_waypoint(CheckRun& run, int s, int w, bool& bar_moved) {
+  const Scene& scene = run.scene;
+  const Plan& plan = run.plan;
+  const PlanSegment& seg = plan.segments[static_cast<std::size_t>(s)];
+  const Config& c = seg.waypoints[static_cast<std::size_t>(w)];
+  const int last_w = static_cast<int>(seg.waypoints.size()) - 1;
+  const int last_s = static_cast<int>(plan.segments.size()) - 1;
+
+  if (s == 0 && w == 0) {
+    if (auto d =
+            config_difference(scene, c, scene.start, kEndpointTol, true, "the scene's start")) {
+      add(run, "start", s, w, 0.0, "the first waypoint is not the scene's start: " + *d);
+      if (full(run)) return;
+    }
+  }
+  if (s > 0 && w == 0) {
+    const Config& prev = plan.segments[static_cast<std::size_t>(s) - 1].waypoints.back();
+    const std::string ref = "segment " + std::to_string(s - 1) + "'s last waypoint";
+    if (auto d = config_difference(scene, c, prev, kFixedTol, false, ref)) {
+      add(run, "continuity", s, w, 0.0,
+          segment_name(plan, s) + " does not begin where the one before ended: " + *d);
+      if (full(run)) return;
+    }
+  }
+  if (seg.kind != SegmentKind::Transfer && w > 0 && !bar_moved) {
+    if (auto d =
+            pose_difference(c.object, seg.waypoints[0].object, kFixedTol, false, "waypoint 0")) {
+      bar_moved = true;
+      add(run, "bar-moves", s, w, 0.0,
+          "the bar moves in " + segment_name(plan, s) + ", and only a transfer may move it: " + *d);
+      if (full(run)) return;
+    }
+  }
+
+  if (seg.kind == SegmentKind::Transfer) {
+    compute_points(run, c);
+    for (int i = 0; i < 2 && !full(run); ++i) {
+      check_grasp_at_waypoint(run, "closure", run.closure[static_cast<std::size_t>(i)], s, w, i,
+                              seg.pairing[static_cast<std::size_t>(i)], c.object, "");
+    }
+  } else if (seg.kind == SegmentKind::OneArmTransit) {
+    compute_points(run, c);
+    const int mover = seg.arm;
+    const int holder = 1 - mover;
+    std::optional<std::string> moved;
+    if (w > 0) {
+      moved = arm_difference(scene, holder, c, seg.waypoints[0], kFixedTol, false, "waypoint 0");
+    }
+    if (moved) {
+      if (begins_stretch(run.holding, {holder, -1, 0, 0, 0, 0})) {
+        add(run, "holding-arm", s, w, 0.0,
+            "in " + segment_name(plan, s) + " the holding arm must stay fixed: " + *moved);
+      }
+    } else {
+      check_grasp_at_waypoint(run, "holding-arm", run.holding, s, w, holder,
+                              seg.pairing[static_cast<std::size_t>(holder)], c.object,
+                              "the holding ");
+    }
+    if ((w == 0 || w == last_w) && !full(run)) {
+      Stretch once{};  // the moving arm's two ends are separate checks
+      check_grasp_at_waypoint(
+          run, "holding-arm", once, s, w, mover, seg.pairing[static_cast<std::size_t>(mover)],
+          c.object,
+          w == 0 ? "the moving arm starts off its grasp: " : "the moving arm ends off its grasp: ");
+    }
+  }
+  if (full(run)) return;
+
+  if (s == last_s && w == last_w) {
+    if (auto d = config_difference(scene, c, scene.goal, kEndpointTol, true, "the scene's goal")) {
+      add(run, "goal", s, w, 0.0, "the last waypoint is not the scene's goal: " + *d);
+    }
+  }
+}
+
+StretchKey collision_key(const CollisionResult& r) {
+  return {static_cast<int>(r.a.kind), r.a.arm, r.a.index,
+          static_cast<int>(r.b.kind), r.b.arm, r.b.index};
+}
+
+// Samples the linear motion from waypoint w to w+1 of segment s at t = k/n: joint limits,
+// collisions and, in a transfer, closure. `test_first` also tests t = 0.
+void check_motion(CheckRun& run, int s, int w, bool test_first) {
+  const Scene& scene = run.scene;
+  const PlanSegment& seg = run.plan.segments[static_cast<std::size_t>(s)];
+  const Config& a = seg.waypoints[static_cast<std::size_t>(w)];
+  const Config& b = seg.waypoints[static_cast<std::size_t>(w) + 1];
+  const long n = static_cast<long>(motion_steps(run, a, b));
+  const std::string name = segment_name(run.plan, s);
+  // after the first report of a rule, move on to the next waypoint pair for that rule
+  bool limit_done = false;
+  bool collision_done = false;
+  std::array<bool, 2> closure_done{seg.kind != SegmentKind::Transfer,
+                                   seg.kind != SegmentKind::Transfer};
+
+  for (long k = test_first ? 0 : 1; k <= n; ++k) {
+    const double t = static_cast<double>(k) / static_cast<double>(n);
+    interpolate(a, b, t, run.sample);
+    // the last sample is waypoint w+1 itself
+    const int at_w = k == n ? w + 1 : w;
+    const double at_t = k == n ? 0.0 : t;
+
+    if (!limit_done) {
+      int arm = -1;
+      int joint = -1;
+      if (within_joint_limits(scene, run.sample, &arm, &joint)) {
+        run.joint_limit.open = false;
+      } else if (begins_stretch(run.joint_limit, {arm, joint, 0, 0, 0, 0})) {
+        const JointLimit& lim =
+            scene.arms[static_cast<std::size_t>(arm)].limits[static_cast<std::size_t>(joint)];
+        add(run, "joint-limit", s, at_w, at_t,
+            name + " " + where(at_w, at_t) + ": " + arm_name(scene, arm) + " joint " +
+                std::to_string(joint + 1) + " is " +
+                num(run.sample
+                        .arms[static_cast<std::size_t>(arm)][static_cast<std::size_t>(joint)]) +
+                " rad, outside its limits [" + num(lim.lo) + ", " + num(lim.hi) + "] rad");
+        limit_done = true;
+        if (full(run)) return;
+      }
+    }
+
+    compute_points(run, run.sample);
+    if (!collision_done) {
+      ++run.report.samples;
+      const CollisionResult r = check_collision(run.model, run.points, run.sample.object);
+      if (r.free) {
+        run.collision.open = false;
+      } else if (begins_stretch(run.collision, collision_key(r))) {
+        add(run, "collision", s, at_w, at_t,
+            name + " " + where(at_w, at_t) + ": " + describe_collision(scene, r) +
+                " collide (sampled every " + num(run.settings.joint_step_rad * 180.0 / kPi) +
+                " degrees of joint motion and " + num(run.travel_step) + " m of travel)");
+        collision_done = true;
+        if (full(run)) return;
+      }
+    }
+
+    // at the waypoints themselves the stricter waypoint rule applies
+    if (k == 0 || k == n) continue;
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (closure_done[i]) continue;
+      const int g = seg.pairing[i];
+      const double d = grasp_distance(run, static_cast<int>(i), run.sample.object, g);
+      // a passing sample does not end a stretch opened at a waypoint by the stricter rule
+      if (d <= run.closure_tol ||
+          !begins_stretch(run.closure[i], {static_cast<int>(i), g, 0, 0, 0, 0}))
+        continue;
+      add(run, "closure", s, at_w, at_t,
+          name + " " + where(at_w, at_t) + ": " + arm_name(scene, static_cast<int>(i)) +
+              "'s effector is " + num(d) + " m from " + grasp_name(g) + " (tolerance " +
+              num(run.closure_tol) + " m, 0.5 % of the bar's length)");
+      closure_done[i] = true;
+      if (full(run)) return;
+    }
+  }
+}
+
+void check_path(CheckRun& run) {
+  const Plan& plan = run.plan;
+  for (int s = 0; s < static_cast<int>(plan.segments.size()); ++s) {
+    const PlanSegment& seg = plan.segments[static_cast<std::size_t>(s)];
+    // stretches do not run across segments
+    run.collision = {};
+    run.joint_limit = {};
+    run.holding = {};
+    run.closure = {};
+    bool bar_moved = false;
+    for (int w = 0; w < static_cast<int>(seg.waypoints.size()); ++w) {
+      check_waypoint(run, s, w, bar_moved);
+      if (full(run)) return;
+      if (w + 1 == static_cast<int>(seg.waypoints.size())) break;
+      // the shared first waypoint was already tested as the previous segment's last
+      const bool test_first =
+          w == 0 &&
+          (s == 0 || !same_config(seg.waypoints[0],
+                                  plan.segments[static_cast<std::size_t>(s) - 1].waypoints.back()));
+      check_motion(run, s, w, test_first);
+      if (full(run)) return;
+    }
+  }
+}
+
+}  // namespace
+
+CheckReport check_plan(const Scene& scene, const Plan& plan, const CheckSettings& settings) {
+  assert(settings.joint_step_rad > 0.0 && settings.travel_step_fraction > 0.0);
+  CheckRun run{scene, plan, settings};
+  run.max_violations = static_cast<std::size_t>(std::max(1, settings.max_violations));
+
+  if (plan.status != PlanStatus::Solved) {
+    add(run, "status", -1, -1, 0.0,
+        std::string("the plan's status is '") + to_string(plan.status) +
+            "', not 'solved': only a solved plan can be certified");
+    return run.report;
+  }
+
+  run.travel_step = settings.travel_step_fraction * scene.diagonal();
+  check_structure(run);
+  if (!run.report.violations.empty()) return run.report;
+
+  run.model = make_collision_model(scene);
+  run.grasp_tol = kGraspTolFraction * scene.diagonal();
+  run.closure_tol = kClosureTolFraction * scene.object.length;
+  for (std::size_t i = 0; i < 2; ++i) {
+    run.sample.arms[i].assign(scene.arms[i].links.size(), 0.0);
+    run.points[i].n = static_cast<int>(scene.arms[i].links.size());
+  }
+  check_path(run);
+  run.report.valid = run.report.violations.empty();
+  return run.report;
+}
+
+}  // namespace dualarm
