@@ -15,10 +15,11 @@ option(DUALARM_TESTS "Build the tests" ON)
 
 if(EMSCRIPTEN)
   # Host header-only packages would add -isystem /usr/include, which breaks the wasm sysroot:
-  # stage a folder holding only nlohmann/ and Eigen/ and point the build at it.
+  # stage a folder holding only nlohmann/, Eigen/ and catch2/ and point the build at it.
   set(DUALARM_STAGED_INCLUDE "${CMAKE_BINARY_DIR}/staged-include")
   file(MAKE_DIRECTORY "${DUALARM_STAGED_INCLUDE}")
-  foreach(pair "nlohmann=/usr/include/nlohmann" "Eigen=/usr/include/eigen3/Eigen")
+  foreach(pair "nlohmann=/usr/include/nlohmann" "Eigen=/usr/include/eigen3/Eigen"
+               "catch2=/usr/include/catch2")
     string(REPLACE "=" ";" parts "${pair}")
     list(GET parts 0 name)
     list(GET parts 1 source)

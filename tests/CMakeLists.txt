@@ -37,4 +37,23 @@ if(NOT EMSCRIPTEN)
     target_link_options(scene_reader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(scene_reader_fuzz PRIVATE dualarm_core)
   endif()
+else()
+  # The same unit tests compiled to wasm and run by Node, reading the repo's files through NODERAWFS.
+  # Catch2 comes from the staged include folder (see the top-level CMakeLists.txt).
+  target_link_options(dualarm_tests PRIVATE -sSINGLE_FILE=1 -sNODERAWFS=1 -sALLOW_MEMORY_GROWTH=1
+                      -sMAXIMUM_MEMORY=1GB -sEXIT_RUNTIME=1)
+  find_program(DUALARM_NODE NAMES node nodejs REQUIRED)
+  # Node 20's global fetch breaks Emscripten 3.1.6's loader.
+  set_target_properties(dualarm_tests PROPERTIES CROSSCOMPILING_EMULATOR
+                                                 "${DUALARM_NODE};--no-experimental-fetch")
+  add_test(NAME core_unit COMMAND dualarm_tests)
+
+  # The module as the page sees it, against the bundled scenes and the plan fixtures; compared
+  # byte for byte with the native CLI when its path is given (-DDUALARM_CLI=.../native/dualarm).
+  set(DUALARM_CLI "" CACHE FILEPATH "Native dualarm CLI the Node tests compare the wasm module with")
+  add_test(NAME wasm_node COMMAND "${DUALARM_NODE}" --no-experimental-fetch --test
+                                  "${CMAKE_CURRENT_SOURCE_DIR}/node/")
+  set_tests_properties(wasm_node PROPERTIES
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+    ENVIRONMENT "DUALARM_WASM=$<TARGET_FILE:dualarm_wasm>;DUALARM_CLI=${DUALARM_CLI}")
 endif()
