@@ -1,0 +1,90 @@
+# Shared by serve.sh and test.sh: packages, builds and step reporting. Sourced, not run.
+
+DUALARM_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+DUALARM_JOBS="${DUALARM_JOBS:-2}"
+DUALARM_WASM_MODULE="$DUALARM_ROOT/build-wasm/wasm/dualarm.mjs"
+DUALARM_PACKAGES=(cmake g++ libeigen3-dev nlohmann-json3-dev catch2 libcli11-dev libvalijson-dev
+                  zlib1g-dev emscripten nodejs clang libclang-rt-14-dev clang-format)
+# Debian's emcc loads acorn from the system's Node modules.
+export NODE_PATH="${NODE_PATH:+$NODE_PATH:}/usr/share/nodejs"
+
+DUALARM_SUMMARY=()
+
+die() {
+  echo "error: $*" >&2
+  exit 1
+}
+
+print_summary() {
+  [ "${#DUALARM_SUMMARY[@]}" -eq 0 ] && return 0
+  echo "---- summary ----"
+  printf '%s\n' "${DUALARM_SUMMARY[@]}"
+}
+
+# run_step NAME COMMAND...: runs the command with errexit on, times it, and on failure prints the
+# summary so far and stops. The subshell keeps errexit working inside shell functions.
+run_step() {
+  local name=$1
+  shift
+  echo "==> $name"
+  local started=$SECONDS rc=0
+  set +e
+  (set -euo pipefail; "$@")
+  rc=$?
+  set -e
+  local took=$((SECONDS - started))
+  if [ "$rc" -ne 0 ]; then
+    DUALARM_SUMMARY+=("FAIL $(printf '%4ds' "$took")  $name")
+    print_summary
+    die "step '$name' failed (exit status $rc)"
+  fi
+  DUALARM_SUMMARY+=("ok   $(printf '%4ds' "$took")  $name")
+}
+
+package_installed() {
+  dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'install ok installed'
+}
+
+# Installs the Debian packages of DUALARM_PACKAGES that are missing; does nothing when none is.
+ensure_packages() {
+  command -v dpkg-query >/dev/null || die "dpkg-query not found: the set-up scripts need Debian or Ubuntu"
+  local missing=() package
+  for package in "${DUALARM_PACKAGES[@]}"; do
+    package_installed "$package" || missing+=("$package")
+  done
+  if [ "${#missing[@]}" -eq 0 ]; then
+    echo "all packages present"
+    return 0
+  fi
+  echo "installing: ${missing[*]}"
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || die "not root and no sudo: install ${missing[*]} by hand"
+    sudo=(sudo)
+  fi
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y "${missing[@]}"
+}
+
+# configure_native DIR [CMAKE ARGS...]: a native build folder under the repo, Release by default.
+configure_native() {
+  local dir=$1
+  shift
+  cmake -S "$DUALARM_ROOT" -B "$DUALARM_ROOT/$dir" -DCMAKE_BUILD_TYPE=Release "$@"
+}
+
+# configure_wasm DIR [CMAKE ARGS...]: the Emscripten build; Node runs its tests (no global fetch,
+# which breaks Emscripten 3.1.6's loader).
+configure_wasm() {
+  local dir=$1
+  shift
+  emcmake cmake -S "$DUALARM_ROOT" -B "$DUALARM_ROOT/$dir" -DCMAKE_BUILD_TYPE=Release \
+    "-DCMAKE_CROSSCOMPILING_EMULATOR=$(command -v node);--no-experimental-fetch" "$@"
+}
+
+# build DIR [--target T...]
+build() {
+  local dir=$1
+  shift
+  cmake --build "$DUALARM_ROOT/$dir" -j"$DUALARM_JOBS" "$@"
+}

@@ -1,0 +1,120 @@
+#!/usr/bin/env bash
+# The README's second command and CI's: installs what is missing, builds native (warnings as
+# errors) and wasm, runs every test suite, checks formatting, runs the sanitizers and the fuzzer,
+# and checks that the page's server starts. Stops at the first failing step.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+
+fuzz_seconds="${DUALARM_FUZZ_SECONDS:-20}"
+artifacts="$DUALARM_ROOT/test-artifacts"
+
+# Every C++ file of ours that .clang-format governs.
+format_check() {
+  local files=() drift=() file
+  mapfile -t files < <(cd "$DUALARM_ROOT" && find core native wasm tests \
+    -type f \( -name '*.cpp' -o -name '*.h' \) | sort)
+  [ "${#files[@]}" -gt 0 ] || die "no C++ files found to check"
+  for file in "${files[@]}"; do
+    if ! (cd "$DUALARM_ROOT" && clang-format --dry-run -Werror "$file" >/dev/null 2>&1); then
+      drift+=("$file")
+    fi
+  done
+  if [ "${#drift[@]}" -gt 0 ]; then
+    echo "clang-format drift in ${#drift[@]} file(s); fix with clang-format -i:" >&2
+    printf '  %s\n' "${drift[@]}" >&2
+    return 1
+  fi
+  echo "${#files[@]} files formatted"
+}
+
+run_ctest() {
+  ctest --test-dir "$DUALARM_ROOT/$1" --output-on-failure -j"$DUALARM_JOBS"
+}
+
+sanitizer_tests() {
+  configure_native build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDUALARM_SANITIZE=ON \
+    -DDUALARM_WERROR=ON
+  build build-asan --target dualarm_tests
+  (cd "$DUALARM_ROOT" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    build-asan/tests/dualarm_tests "[scene_io],[plan_io],[check]")
+}
+
+fuzz_scene_reader() {
+  CXX=clang++ configure_native build-fuzz -DDUALARM_FUZZ=ON -DDUALARM_TESTS=ON
+  build build-fuzz --target scene_reader_fuzz
+  [ -d "$DUALARM_ROOT/tests/fuzz/corpus" ] || die "tests/fuzz/corpus is missing"
+  # A copy, since libFuzzer adds what it finds to the corpus folder.
+  local corpus
+  corpus="$(mktemp -d)"
+  cp -R "$DUALARM_ROOT/tests/fuzz/corpus/." "$corpus/"
+  mkdir -p "$artifacts"
+  local rc=0
+  "$DUALARM_ROOT/build-fuzz/tests/scene_reader_fuzz" -max_total_time="$fuzz_seconds" -timeout=10 \
+    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/fuzz-" "$corpus" || rc=$?
+  rm -rf "$corpus"
+  if [ "$rc" -ne 0 ]; then
+    echo "the fuzzer found a failing input; see $artifacts/fuzz-*" >&2
+    return "$rc"
+  fi
+}
+
+# GET url, print status, content type and size; fail unless 200 and the body contains `expect`.
+fetch_expect() {
+  node --input-type=module -e '
+    const [url, type, expect] = process.argv.slice(1);
+    const response = await fetch(url);
+    const body = await response.text();
+    const got = response.headers.get("content-type") ?? "";
+    console.log(`${response.status} ${got} ${body.length} bytes  ${url}`);
+    if (response.status !== 200) throw new Error(`${url}: HTTP ${response.status}`);
+    if (!got.startsWith(type)) throw new Error(`${url}: content type ${got}, expected ${type}`);
+    if (!body.includes(expect)) throw new Error(`${url}: body lacks ${JSON.stringify(expect)}`);
+  ' "$@"
+}
+
+# serve.sh on a free port (it rebuilds nothing after the steps above), then the three kinds of URL.
+serve_smoke() {
+  local log pid url="" tries
+  log="$(mktemp)"
+  bash "$DUALARM_ROOT/scripts/serve.sh" --port 0 >"$log" 2>&1 </dev/null &
+  pid=$!
+  trap 'kill "$pid" 2>/dev/null || true' EXIT
+  for tries in $(seq 1 240); do
+    url="$(grep -o 'serving http://127\.0\.0\.1:[0-9]*/' "$log" | head -n 1 | cut -d' ' -f2 || true)"
+    [ -n "$url" ] && break
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.5
+  done
+  if [ -z "$url" ]; then
+    cat "$log" >&2
+    die "serve.sh did not print 'serving http://127.0.0.1:PORT/' (after $tries tries)"
+  fi
+  echo "server up at $url"
+  fetch_expect "$url" "text/html" "app.js"
+  fetch_expect "${url}scenes/index.json" "application/json" '"scenes"'
+  fetch_expect "${url}wasm/dualarm.mjs" "text/javascript" "createDualarm"
+  kill "$pid"
+  wait "$pid" 2>/dev/null || true
+  trap - EXIT
+  rm -f "$log"
+}
+
+started=$SECONDS
+cd "$DUALARM_ROOT"
+[ "${CI:-}" = true ] && echo "CI run on $(nproc) cores, -j$DUALARM_JOBS"
+
+run_step "install missing packages" ensure_packages
+run_step "clang-format drift" format_check
+run_step "configure native (build/, warnings as errors)" configure_native build -DDUALARM_WERROR=ON
+run_step "build native" build build
+run_step "configure wasm (build-wasm/)" configure_wasm build-wasm -DDUALARM_WERROR=ON \
+  "-DDUALARM_CLI=$DUALARM_ROOT/build/native/dualarm"
+run_step "build wasm" build build-wasm
+run_step "native tests (unit, schema, CLI)" run_ctest build
+run_step "wasm tests (unit under Node, node --test)" run_ctest build-wasm
+run_step "ASan+UBSan: [scene_io],[plan_io],[check]" sanitizer_tests
+run_step "libFuzzer: scene_reader_fuzz for ${fuzz_seconds}s" fuzz_scene_reader
+run_step "serve.sh smoke test" serve_smoke
+print_summary
+echo "all steps passed in $((SECONDS - started))s"
