@@ -66,6 +66,7 @@ function label(ctx, text, [x, y], color, align = 'center') {
   ctx.textAlign = align;
   ctx.textBaseline = 'middle';
   ctx.lineWidth = 3;
+  ctx.lineJoin = 'round';
   ctx.strokeStyle = 'rgba(255, 255, 255, 0.85)';
   ctx.strokeText(text, x, y);
   ctx.fillStyle = color;
@@ -152,7 +153,7 @@ export function drawScene(canvas, described) {
   ctx.stroke();
   ctx.restore();
 
-  scene.obstacles.forEach((obstacle, i) => {
+  for (const obstacle of scene.obstacles) {
     ctx.save();
     ctx.fillStyle = colors.obstacle;
     ctx.strokeStyle = colors.ink;
@@ -162,9 +163,7 @@ export function drawScene(canvas, described) {
     ctx.fill();
     ctx.stroke();
     ctx.restore();
-    const name = obstacle.name || `obstacle ${i + 1}`;
-    label(ctx, name, view.toCanvas(centroid(obstacle.polygon)), colors.ink);
-  });
+  }
 
   // Goal first, so that the solid start reads on top where they overlap.
   for (const [config, isGoal, tag] of [[goal, true, 'goal'], [start, false, 'start']]) {
@@ -173,6 +172,11 @@ export function drawScene(canvas, described) {
       drawArm(ctx, view, joints, scene.arms[i].radius, colors.arms[i], isGoal);
     });
   }
+  // Names last, so that no arm hides them.
+  scene.obstacles.forEach((obstacle, i) => {
+    const name = obstacle.name || `obstacle ${i + 1}`;
+    label(ctx, name, view.toCanvas(centroid(obstacle.polygon)), colors.ink);
+  });
   scene.arms.forEach((arm, i) => {
     const [x, y] = view.toCanvas(arm.base);
     label(ctx, arm.name, [x, y + 16], colors.arms[i]);

@@ -1,7 +1,7 @@
 // The page's static server (Node only, no dependencies): web/ at /, the bundled scenes at /scenes/
 // with /scenes/index.json listing them, and the built module at /wasm/dualarm.mjs.
 //
-//   node web/serve.mjs [--port N] [--wasm PATH]    (PATH also from DUALARM_WASM)
+//   node web/serve.mjs [--port N] [--wasm PATH] [--scenes DIR]    (PATH also from DUALARM_WASM)
 
 import { readFile, readdir, stat } from 'node:fs/promises';
 import http from 'node:http';
@@ -174,7 +174,11 @@ export function createDualarmServer(options = {}) {
 }
 
 function parseArguments(argv, env) {
-  const options = { port: defaults.port, wasmPath: env.DUALARM_WASM || defaults.wasmPath };
+  const options = {
+    port: defaults.port,
+    wasmPath: env.DUALARM_WASM || defaults.wasmPath,
+    scenesDir: defaults.scenesDir,
+  };
   for (let i = 0; i < argv.length; ++i) {
     const arg = argv[i];
     const value = () => {
@@ -190,10 +194,12 @@ function parseArguments(argv, env) {
       options.port = port;
     } else if (arg === '--wasm') {
       options.wasmPath = path.resolve(value());
+    } else if (arg === '--scenes') {
+      options.scenesDir = path.resolve(value());
     } else if (arg === '--help' || arg === '-h') {
       options.help = true;
     } else {
-      throw new Error(`unknown argument '${arg}' (expected --port N, --wasm PATH)`);
+      throw new Error(`unknown argument '${arg}' (expected --port N, --wasm PATH, --scenes DIR)`);
     }
   }
   return options;
@@ -208,7 +214,7 @@ async function main() {
     process.exit(2);
   }
   if (options.help) {
-    console.log('usage: node web/serve.mjs [--port N] [--wasm PATH/dualarm.mjs]');
+    console.log('usage: node web/serve.mjs [--port N] [--wasm PATH/dualarm.mjs] [--scenes DIR]');
     return;
   }
   try {
@@ -216,7 +222,7 @@ async function main() {
   } catch {
     console.error(`serve.mjs: warning: ${options.wasmPath} does not exist; build the wasm module`);
   }
-  const server = createDualarmServer({ wasmPath: options.wasmPath });
+  const server = createDualarmServer({ wasmPath: options.wasmPath, scenesDir: options.scenesDir });
   server.on('error', (error) => {
     console.error(`serve.mjs: cannot listen on ${defaults.host}:${options.port}: ${error.message}`);
     process.exit(1);

@@ -7,7 +7,7 @@ import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, describe, test } from 'node:test';
 
-import { createDualarmServer, safeSegments } from '../../web/serve.mjs';
+import { createDualarmServer, safeSegments, sceneIndex } from '../../web/serve.mjs';
 import { bundledScenes } from './support.mjs';
 
 // Raw requests: fetch() would normalise '..' away before sending.
@@ -120,6 +120,29 @@ describe('the static server', () => {
     const post = await get(port, '/', 'POST');
     assert.equal(post.status, 405);
     assert.equal(post.headers.allow, 'GET, HEAD');
+  });
+});
+
+describe('the scene listing', () => {
+  test('lists a folder\'s scenes by file, with the name inside or the file\'s stem', async () => {
+    const dir = mkdtempSync(path.join(tmpdir(), 'dualarm-scenes-'));
+    try {
+      writeFileSync(path.join(dir, 'b.json'), '{"name": "named", "description": "d"}');
+      writeFileSync(path.join(dir, 'a.json'), 'not JSON');
+      writeFileSync(path.join(dir, 'notes.txt'), 'ignored');
+      assert.deepEqual(await sceneIndex(dir), {
+        scenes: [
+          { file: 'a.json', name: 'a', description: '' },
+          { file: 'b.json', name: 'named', description: 'd' },
+        ],
+      });
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  });
+
+  test('is empty for a missing folder', async () => {
+    assert.deepEqual(await sceneIndex(path.join(tmpdir(), 'dualarm-no-such-folder')), { scenes: [] });
   });
 });
 
