@@ -1,0 +1,251 @@
+#!/usr/bin/env bash
+# End-to-end checks of the `dualarm` CLI: exit codes and the lines people and scripts rely on.
+# Usage: bash cli_test.sh <dualarm binary> <repo root>
+set -euo pipefail
+
+if [[ $# -ne 2 ]]; then
+  echo "usage: bash cli_test.sh <dualarm binary> <repo root>" >&2
+  exit 2
+fi
+BIN=$1
+ROOT=$2
+[[ -x "$BIN" ]] || { echo "not an executable: $BIN" >&2; exit 2; }
+[[ -d "$ROOT/scenes" ]] || { echo "not the repo root: $ROOT" >&2; exit 2; }
+
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+OUT="$TMP/stdout"
+ERR="$TMP/stderr"
+PASSED=0
+FAILED=0
+CASE=""
+
+pass() { PASSED=$((PASSED + 1)); }
+fail() {
+  FAILED=$((FAILED + 1))
+  echo "FAIL [$CASE] $1" >&2
+  echo "  stdout: $(head -c 600 "$OUT")" >&2
+  echo "  stderr: $(head -c 600 "$ERR")" >&2
+}
+
+# run NAME EXPECTED_EXIT ARGS...: runs the CLI and checks its exit code.
+run() {
+  CASE=$1
+  local expected=$2
+  shift 2
+  local rc=0
+  "$BIN" "$@" >"$OUT" 2>"$ERR" || rc=$?
+  if [[ $rc -eq $expected ]]; then pass; else fail "exit $rc, expected $expected"; fi
+}
+
+# out_has / err_has PATTERN: an extended regex that some line of stdout / stderr must match.
+out_has() { if grep -Eq -- "$1" "$OUT"; then pass; else fail "stdout lacks /$1/"; fi; }
+err_has() { if grep -Eq -- "$1" "$ERR"; then pass; else fail "stderr lacks /$1/"; fi; }
+out_empty() { if [[ ! -s "$OUT" ]]; then pass; else fail "stdout is not empty"; fi; }
+err_empty() { if [[ ! -s "$ERR" ]]; then pass; else fail "stderr is not empty"; fi; }
+out_lines() {
+  local n
+  n=$(wc -l <"$OUT")
+  if [[ $n -eq $1 ]]; then pass; else fail "stdout has $n lines, expected $1"; fi
+}
+
+SIMPLE="$ROOT/tests/data/scenes/render-simple.json"
+
+# Documents made here: a free motion, a bar that moves in a transit, a malformed plan, a bad scene.
+cat >"$TMP/good-plan.json" <<'EOF'
+{"format": "dualarm-plan/1", "scene": "render-simple", "planner": "hand", "status": "solved",
+ "message": "", "seed": 0, "stats": {"time_ms": 0, "regrasps": 0},
+ "segments": [{"kind": "two_arm_transit", "waypoints": [
+   {"arms": [[1.2, 0.3], [1.9, -0.3]], "object": [5, 5, 0]},
+   {"arms": [[1.0, 0.5], [2.1, -0.5]], "object": [5, 5, 0]}]}]}
+EOF
+cat >"$TMP/bar-moves-plan.json" <<'EOF'
+{"format": "dualarm-plan/1", "scene": "render-simple", "planner": "hand", "status": "solved",
+ "message": "", "seed": 0, "stats": {"time_ms": 0, "regrasps": 0},
+ "segments": [{"kind": "two_arm_transit", "waypoints": [
+   {"arms": [[1.2, 0.3], [1.9, -0.3]], "object": [5, 5, 0]},
+   {"arms": [[1.1, 0.4], [2.0, -0.4]], "object": [5, 5.5, 0]},
+   {"arms": [[1.0, 0.5], [2.1, -0.5]], "object": [5, 5, 0]}]}]}
+EOF
+sed 's/"two_arm_transit"/"fly"/' "$TMP/good-plan.json" >"$TMP/malformed-plan.json"
+cat >"$TMP/failed-plan.json" <<'EOF'
+{"format": "dualarm-plan/1", "scene": "render-simple", "planner": "hand", "status": "failed",
+ "message": "no way around <the block>", "seed": 0, "stats": {"time_ms": 1, "regrasps": 0},
+ "segments": []}
+EOF
+sed 's/"links": \[2, 2\], "radius": 0.05 },/"links": [2, -1], "radius": 0.05 },/' "$SIMPLE" \
+  >"$TMP/bad-scene.json"
+grep -q -- '-1' "$TMP/bad-scene.json" || { echo "could not make the bad scene" >&2; exit 2; }
+: >"$TMP/empty.json"
+
+# ---- top level ----
+run "top-level help" 0 --help
+out_has '^Usage: dualarm '
+for verb in validate check render; do out_has "^  $verb "; done
+run "version" 0 --version
+out_has '^dualarm [0-9]+\.[0-9]+\.[0-9]+$'
+run "no verb" 2
+err_has 'subcommand is required'
+run "unknown verb" 2 frobnicate "$SIMPLE"
+err_has "^unknown verb 'frobnicate'"
+out_empty
+run "unknown option" 2 validate --frobnicate "$SIMPLE"
+err_has 'frobnicate'
+
+# ---- validate ----
+run "validate help" 0 validate --help
+out_has '^Usage: dualarm validate \[OPTIONS\] SCENE'
+out_has '--json'
+for scene in "$ROOT"/scenes/*.json; do
+  name=$(basename "$scene" .json)
+  run "validate bundled $name" 0 validate "$scene"
+  out_has "^valid: $name\$"
+done
+run "validate a good scene" 0 validate "$SIMPLE"
+out_has '^valid: render-simple$'
+err_empty
+run "validate a good scene as JSON" 0 validate --json "$SIMPLE"
+out_has '"valid":true'
+out_has '"name":"render-simple"'
+out_lines 1
+run "validate a bad scene" 1 validate "$TMP/bad-scene.json"
+err_has '^arms\[0\]\.links\[1\]: '
+out_empty
+run "validate a bad scene as JSON" 1 validate --json "$TMP/bad-scene.json"
+out_has '"valid":false'
+out_has 'arms\[0\]\.links\[1\]: '
+run "validate a missing file" 2 validate "$TMP/no-such-scene.json"
+err_has "^cannot read '$TMP/no-such-scene.json': No such file or directory$"
+out_empty
+run "validate a directory" 2 validate "$TMP"
+err_has "^cannot read '$TMP': Is a directory$"
+run "validate an empty file" 1 validate "$TMP/empty.json"
+err_has '.'
+# one byte over the cap: read (capped), then refused by the reader's size rule
+head -c $((16 * 1024 * 1024 + 1)) /dev/zero | tr '\0' ' ' >"$TMP/huge.json"
+run "validate a file over 16 MiB" 1 validate "$TMP/huge.json"
+err_has '16 MiB|16777216|too large|over'
+rm -f "$TMP/huge.json"
+run "validate without a scene" 2 validate
+err_has 'SCENE is required'
+
+# ---- check ----
+run "check help" 0 check --help
+out_has '^Usage: dualarm check \[OPTIONS\] SCENE PLAN'
+out_has '--max-violations'
+run "check a valid plan" 0 check "$SIMPLE" "$TMP/good-plan.json"
+out_has '^valid: plan accepted \([0-9]+ samples\)$'
+out_lines 1
+run "check a valid plan as JSON" 0 check --json "$SIMPLE" "$TMP/good-plan.json"
+out_has '^\{.*"valid":true.*\}$'
+out_has '"violations":\[\]'
+run "check a plan whose bar moves in a transit" 1 check "$SIMPLE" "$TMP/bar-moves-plan.json"
+out_has '^invalid: plan rejected \([0-9]+ violations?, [0-9]+ samples'
+out_has '^segment 0, waypoint [0-9]+ \(t=[0-9]\.[0-9]{2}\): bar-moves: .+'
+run "check as JSON, invalid" 1 check --json "$SIMPLE" "$TMP/bar-moves-plan.json"
+out_has '"valid":false'
+out_has '"rule":"bar-moves"'
+run "check with one violation at most" 1 check --max-violations 1 "$SIMPLE" \
+  "$TMP/bar-moves-plan.json"
+out_lines 2
+out_has 'stopped at --max-violations'
+run "check with zero violations allowed" 2 check --max-violations 0 "$SIMPLE" \
+  "$TMP/good-plan.json"
+err_has 'max-violations'
+run "check a plan that is not solved" 1 check "$SIMPLE" "$TMP/failed-plan.json"
+out_has ': status: '
+run "check a malformed plan" 2 check "$SIMPLE" "$TMP/malformed-plan.json"
+err_has '^plan\.segments\[0\]\.kind: '
+out_empty
+run "check against a bad scene" 2 check "$TMP/bad-scene.json" "$TMP/good-plan.json"
+err_has '^scene\.arms\[0\]\.links\[1\]: '
+out_empty
+run "check a missing plan" 2 check "$SIMPLE" "$TMP/no-such-plan.json"
+err_has "^cannot read '$TMP/no-such-plan.json': No such file or directory$"
+run "check without a plan" 2 check "$SIMPLE"
+err_has 'PLAN is required'
+
+# the path checker's fixtures, when they have been generated: each gets its stated verdict
+MANIFEST="$ROOT/tests/data/plans/manifest.json"
+if [[ -f "$MANIFEST" ]] && command -v node >/dev/null; then
+  node -e '
+    const m = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
+    for (const c of m.cases) {
+      console.log([c.name, c.scene, c.plan, c.valid ? 1 : 0, c.rule ?? "-",
+                   c.segment ?? "-", c.waypoint ?? "-"].join("\t"));
+    }' "$MANIFEST" >"$TMP/cases.tsv"
+  while IFS=$'\t' read -r name scene plan valid rule segment waypoint; do
+    if [[ $valid -eq 1 ]]; then
+      run "fixture $name" 0 check "$ROOT/$scene" "$ROOT/$plan"
+      out_has '^valid: plan accepted'
+    else
+      run "fixture $name" 1 check "$ROOT/$scene" "$ROOT/$plan"
+      # the first violation is the one the fixture is named after
+      place="segment $segment"
+      [[ $segment == "-" ]] && place="plan"
+      [[ $waypoint != "-" && $segment != "-" ]] && place="$place, waypoint $waypoint \\(t="
+      if sed -n 2p "$OUT" | grep -Eq "^$place.*: $rule: "; then pass; else
+        fail "first violation is not '$place ...: $rule:'"
+      fi
+    fi
+  done <"$TMP/cases.tsv"
+fi
+
+# ---- render ----
+run "render help" 0 render --help
+out_has '^Usage: dualarm render \[OPTIONS\] SCENE \[PLAN\]'
+for option in --output --columns --between; do out_has "$option"; done
+run "render a scene" 0 render "$SIMPLE" -o "$TMP/scene.svg"
+out_has "^wrote $TMP/scene.svg\$"
+if head -c 5 "$TMP/scene.svg" | grep -q '<?xml' && tail -n 1 "$TMP/scene.svg" | grep -q '</svg>'; then
+  pass
+else
+  fail "scene.svg is not a whole SVG document"
+fi
+if grep -q '&lt;block &amp; co&gt;' "$TMP/scene.svg" && ! grep -q '<block' "$TMP/scene.svg"; then
+  pass
+else
+  fail "the obstacle's name is not escaped"
+fi
+run "render a plan, events only" 0 render "$SIMPLE" "$TMP/good-plan.json" -o "$TMP/plan.svg" \
+  --columns 2 --between 0
+panels=$(grep -c 'class="panel"' "$TMP/plan.svg" || true)
+if [[ $panels -eq 2 ]]; then pass; else fail "$panels panels, expected 2 (start, goal)"; fi
+run "render a plan with panels between" 0 render "$SIMPLE" "$TMP/good-plan.json" \
+  -o "$TMP/plan3.svg" --between 3
+panels=$(grep -c 'class="panel"' "$TMP/plan3.svg" || true)
+if [[ $panels -eq 5 ]]; then pass; else fail "$panels panels, expected 5"; fi
+if grep -q '>(e) goal<' "$TMP/plan3.svg"; then pass; else fail "no '(e) goal' label"; fi
+run "render to standard output" 0 render "$SIMPLE" -o -
+out_has '^<\?xml'
+out_has '</svg>'
+run "render a plan that is not solved" 0 render "$SIMPLE" "$TMP/failed-plan.json" -o -
+out_has 'plan failed: no way around &lt;the block&gt;'
+run "render without an output" 2 render "$SIMPLE"
+err_has 'output is required'
+run "render with zero columns" 2 render "$SIMPLE" -o "$TMP/x.svg" --columns 0
+err_has 'columns'
+run "render a malformed plan" 2 render "$SIMPLE" "$TMP/malformed-plan.json" -o "$TMP/x.svg"
+err_has '^plan\.segments\[0\]\.kind: '
+run "render a bad scene" 2 render "$TMP/bad-scene.json" -o "$TMP/x.svg"
+err_has '^scene\.arms\[0\]\.links\[1\]: '
+if [[ ! -e "$TMP/x.svg" ]]; then pass; else fail "an SVG was written for bad input"; fi
+run "render an empty plan file" 2 render "$SIMPLE" "$TMP/empty.json" -o "$TMP/x.svg"
+err_has "^cannot read '$TMP/empty.json': file is empty$"
+run "render into a missing folder" 2 render "$SIMPLE" -o "$TMP/no/such/dir/x.svg"
+err_has "^cannot write '$TMP/no/such/dir/x.svg': No such file or directory$"
+
+# ---- docs/cli.md stays true to --help ----
+DOC="$ROOT/docs/cli.md"
+for verb in validate check render; do
+  CASE="docs of $verb"
+  "$BIN" "$verb" --help >"$OUT" 2>"$ERR"
+  if grep -q "^## \`dualarm $verb " "$DOC"; then pass; else fail "no section for $verb"; fi
+  for option in $(grep -Eo -- '--[a-z][a-z-]+' "$OUT" | sort -u); do
+    [[ $option == --help ]] && continue
+    if grep -q -- "\`$option" "$DOC"; then pass; else fail "$option is not documented"; fi
+  done
+done
+
+echo "$PASSED passed, $FAILED failed"
+[[ $FAILED -eq 0 ]]
