@@ -6,16 +6,27 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace dualarm {
 
+struct PlanReadResult {
+  std::optional<Plan> plan;          // set when there is no error
+  std::vector<InputIssue> errors;    // every rule broken (hostile-input limits stop at the first)
+  std::vector<InputIssue> warnings;  // ignored extra keys and fields that do not apply
+};
+
 /// Reads a plan document: structure and types only (the path checker judges the motion).
-/// Throws InputError with the JSON path of every problem. Arm vectors must have as many values as
-/// the scene's arms have joints, so the scene is needed.
+/// Arm vectors must have as many values as the scene's arms have joints, so the scene is needed.
+PlanReadResult read_plan(std::string_view text, const Scene& scene);
+
+/// The same, throwing InputError with the JSON path of every problem.
 Plan parse_plan(std::string_view text, const Scene& scene);
 
+/// Writes every field; read_plan(write_plan(p), scene) gives p back.
 nlohmann::json plan_to_json(const Plan& plan);
 std::string write_plan(const Plan& plan, int indent = 2);
 

@@ -35,9 +35,9 @@ class InputError : public std::runtime_error {
 };
 
 struct SceneReadResult {
-  std::optional<Scene> scene;         // set when there is no error
-  std::vector<InputIssue> errors;     // every rule broken (hostile-input limits stop at the first)
-  std::vector<InputIssue> warnings;   // ignored extra keys
+  std::optional<Scene> scene;        // set when there is no error
+  std::vector<InputIssue> errors;    // every rule broken (hostile-input limits stop at the first)
+  std::vector<InputIssue> warnings;  // ignored extra keys
 };
 
 /// Checks size and nesting depth of a JSON text without building a tree.

@@ -1,0 +1,117 @@
+#pragma once
+// Checked readers shared by the scene and plan readers. Every problem is recorded with its JSON
+// path and the walk goes on, so that one pass reports all the problems of a document.
+
+#include "dualarm/geometry.h"
+#include "dualarm/scene.h"
+#include "dualarm/scene_io.h"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dualarm::json_util {
+
+using Json = nlohmann::json;
+using OrderedJson = nlohmann::ordered_json;
+
+// A hostile document could break millions of rules; past this many per list the rest are counted.
+constexpr std::size_t kMaxIssues = 100;
+
+// Errors and warnings of one document.
+struct Issues {
+  std::vector<InputIssue> errors;
+  std::vector<InputIssue> warnings;
+  std::size_t dropped_errors = 0;
+  std::size_t dropped_warnings = 0;
+};
+
+void add_error(Issues& issues, std::string path, std::string message);
+void add_warning(Issues& issues, std::string path, std::string message);
+bool has_errors(const Issues& issues);
+// Appends one summary issue per list for the issues past kMaxIssues.
+void close_issues(Issues& issues);
+
+// Paths: `arms[1].links[2]`; keys that are not plain words are quoted: `obstacles[0]["a b"]`.
+std::string key_path(std::string_view parent, std::string_view key);
+std::string index_path(std::string_view parent, std::size_t index);
+
+// Shortest text that reads back to the same double, with ".0" on whole numbers like JSON writers.
+std::string format_number(double x);
+// "[x, y]" with format_number.
+std::string format_point(const Vec2& p);
+// A short rendering of a value for "(got ...)": long strings and containers are cut.
+std::string format_value(const Json& value);
+// JSON type names for messages: "object", "array", "string", "number", "boolean", "null".
+const char* type_name(const Json& value);
+// Number of Unicode code points of a UTF-8 string (the parser has checked the encoding).
+std::size_t utf8_length(std::string_view s);
+// `s` in double quotes, JSON-escaped, cut after `max_chars` code points.
+std::string quote(std::string_view s, std::size_t max_chars = 40);
+
+// Checks the limits, then parses. On failure records the one issue (limits and syntax stop at once)
+// and returns nothing. Duplicate keys are recorded as errors and the parse goes on.
+std::optional<Json> parse_document(std::string_view text, Issues& issues);
+
+// Records "must be an object, got array" and returns false when `value` is not an object.
+bool expect_object(const Json& value, const std::string& path, Issues& issues);
+// Warns "unknown key, ignored" for every key of `object` outside `known`.
+void warn_unknown_keys(const Json& object, const std::string& path,
+                       std::initializer_list<std::string_view> known, Issues& issues);
+// The member `key` of an object, or nullptr. A required one that is absent is recorded.
+const Json* required_member(const Json& object, std::string_view key, const std::string& path,
+                            Issues& issues);
+const Json* optional_member(const Json& object, std::string_view key);
+
+// A finite number.
+std::optional<double> read_number(const Json& value, const std::string& path, Issues& issues);
+// An integer written without fraction or exponent, in [lo, hi].
+std::optional<std::int64_t> read_integer(const Json& value, const std::string& path, Issues& issues,
+                                         std::int64_t lo, std::int64_t hi);
+// An unsigned 64-bit integer written without fraction or exponent.
+std::optional<std::uint64_t> read_unsigned(const Json& value, const std::string& path,
+                                           Issues& issues);
+// A string of min_chars to max_chars code points.
+std::optional<std::string> read_string(const Json& value, const std::string& path, Issues& issues,
+                                       std::size_t min_chars, std::size_t max_chars);
+
+// One of `choices`, as its index: `must be "same" or "above" (got "below")`.
+std::optional<std::size_t> read_choice(const Json& value, const std::string& path, Issues& issues,
+                                       std::initializer_list<std::string_view> choices);
+
+// "must have exactly 2 entries" or "must have 3 to 1000 vertices".
+std::string count_rule(std::size_t min, std::size_t max, std::string_view noun);
+// The array, when `value` is one; otherwise records the type error.
+const Json::array_t* expect_array(const Json& value, const std::string& path, Issues& issues);
+// The array, when `value` is one with min to max entries (counted before anything is iterated).
+const Json::array_t* read_array(const Json& value, const std::string& path, Issues& issues,
+                                std::size_t min, std::size_t max, std::string_view noun);
+// An array of min to max finite numbers; every bad entry is recorded.
+std::optional<std::vector<double>> read_numbers(const Json& value, const std::string& path,
+                                                Issues& issues, std::size_t min, std::size_t max);
+// A point [x, y] of finite numbers.
+std::optional<Vec2> read_point(const Json& value, const std::string& path, Issues& issues);
+
+// What reading a configuration needs to know of an arm.
+struct ArmJoints {
+  std::optional<std::size_t> joints;  // unknown when the scene's link list was itself bad
+  std::string name;
+};
+// {object: [x, y, theta], arms: [q1, q2]}, each q with as many values as its arm has joints:
+// the start and goal of a scene and the waypoints of a plan.
+void read_config(const Json& value, const std::string& path, const std::array<ArmJoints, 2>& arms,
+                 Issues& issues, Config& out);
+OrderedJson config_to_json(const Config& c);
+
+// Pretty text for people: containers of scalars and short arrays stay on one line. A negative
+// indent gives the most compact text.
+std::string dump_pretty(const OrderedJson& value, int indent);
+
+}  // namespace dualarm::json_util

@@ -1,0 +1,226 @@
+#include "dualarm/plan_io.h"
+
+#include "json_util.h"
+
+#include <limits>
+#include <utility>
+
+namespace dualarm {
+
+using json_util::Issues;
+using json_util::Json;
+using json_util::OrderedJson;
+
+namespace {
+
+constexpr std::string_view kFormat = "dualarm-plan/1";
+constexpr std::size_t kUnlimited = std::numeric_limits<std::size_t>::max();
+constexpr std::size_t kMinWaypoints = 2;
+
+// In the order of the enums, so that an index read by read_choice casts to the enum.
+const std::initializer_list<std::string_view> kStatusNames = {"solved", "failed", "timeout",
+                                                              "cancelled", "invalid_scene"};
+const std::initializer_list<std::string_view> kKindNames = {"two_arm_transit", "one_arm_transit",
+                                                            "transfer"};
+
+std::optional<std::array<int, 2>> read_pairing(const Json& value, const std::string& path,
+                                               Issues& issues) {
+  const Json::array_t* list = json_util::read_array(value, path, issues, 2, 2, "entries");
+  if (list == nullptr) return std::nullopt;
+  const auto g0 = json_util::read_integer((*list)[0], json_util::index_path(path, 0), issues, 0, 1);
+  const auto g1 = json_util::read_integer((*list)[1], json_util::index_path(path, 1), issues, 0, 1);
+  if (!g0 || !g1) return std::nullopt;
+  if (*g0 == *g1) {
+    json_util::add_error(issues, path,
+                         "the two arms must hold different grasp points (got [" +
+                             std::to_string(*g0) + ", " + std::to_string(*g1) + "])");
+    return std::nullopt;
+  }
+  return std::array<int, 2>{static_cast<int>(*g0), static_cast<int>(*g1)};
+}
+
+void read_segment(const Json& value, const std::string& path,
+                  const std::array<json_util::ArmJoints, 2>& arms, Issues& issues,
+                  PlanSegment& out) {
+  if (!json_util::expect_object(value, path, issues)) return;
+  json_util::warn_unknown_keys(value, path, {"kind", "pairing", "arm", "waypoints"}, issues);
+
+  std::optional<SegmentKind> kind;
+  if (const Json* k = json_util::required_member(value, "kind", path, issues)) {
+    if (const auto index = json_util::read_choice(*k, path + ".kind", issues, kKindNames)) {
+      kind = static_cast<SegmentKind>(*index);
+      out.kind = *kind;
+    }
+  }
+  const bool holds = kind == SegmentKind::Transfer || kind == SegmentKind::OneArmTransit;
+  const bool one_arm = kind == SegmentKind::OneArmTransit;
+
+  // A field the kind does not use is reported, never read into the plan.
+  const Json* pairing = json_util::optional_member(value, "pairing");
+  if (kind && !holds) {
+    if (pairing != nullptr) {
+      json_util::add_warning(issues, path + ".pairing",
+                             "not used by a two_arm_transit segment, ignored");
+    }
+  } else if (pairing == nullptr) {
+    if (kind) {
+      json_util::add_error(
+          issues, path + ".pairing",
+          std::string("required key is missing for a ") + to_string(*kind) + " segment");
+    }
+  } else if (const auto p = read_pairing(*pairing, path + ".pairing", issues)) {
+    out.pairing = *p;
+  }
+
+  const Json* arm = json_util::optional_member(value, "arm");
+  if (kind && !one_arm) {
+    if (arm != nullptr) {
+      json_util::add_warning(
+          issues, path + ".arm",
+          std::string("not used by a ") + to_string(*kind) + " segment, ignored");
+    }
+  } else if (arm == nullptr) {
+    if (kind) {
+      json_util::add_error(issues, path + ".arm",
+                           "required key is missing for a one_arm_transit segment");
+    }
+  } else if (const auto a = json_util::read_integer(*arm, path + ".arm", issues, 0, 1)) {
+    out.arm = static_cast<int>(*a);
+  }
+
+  const Json* waypoints = json_util::required_member(value, "waypoints", path, issues);
+  if (waypoints == nullptr) return;
+  const std::string waypoints_path = path + ".waypoints";
+  const Json::array_t* list = json_util::read_array(*waypoints, waypoints_path, issues,
+                                                    kMinWaypoints, kUnlimited, "waypoints");
+  if (list == nullptr) return;
+  out.waypoints.resize(list->size());
+  for (std::size_t w = 0; w < list->size(); ++w) {
+    json_util::read_config((*list)[w], json_util::index_path(waypoints_path, w), arms, issues,
+                           out.waypoints[w]);
+  }
+}
+
+void read_stats(const Json& value, Issues& issues, std::map<std::string, double>& out) {
+  if (!json_util::expect_object(value, "stats", issues)) return;
+  for (auto it = value.begin(); it != value.end(); ++it) {
+    const std::string path = json_util::key_path("stats", it.key());
+    if (const auto x = json_util::read_number(it.value(), path, issues)) out[it.key()] = *x;
+  }
+}
+
+OrderedJson plan_to_ordered_json(const Plan& plan) {
+  OrderedJson stats = OrderedJson::object();
+  for (const auto& [key, value] : plan.stats) stats[key] = value;
+  OrderedJson segments = OrderedJson::array();
+  for (const PlanSegment& s : plan.segments) {
+    OrderedJson segment = {{"kind", to_string(s.kind)}};
+    if (s.kind != SegmentKind::TwoArmTransit) segment["pairing"] = s.pairing;
+    if (s.kind == SegmentKind::OneArmTransit) segment["arm"] = s.arm;
+    OrderedJson waypoints = OrderedJson::array();
+    for (const Config& c : s.waypoints) waypoints.push_back(json_util::config_to_json(c));
+    segment["waypoints"] = std::move(waypoints);
+    segments.push_back(std::move(segment));
+  }
+  return {{"format", kFormat},         {"scene", plan.scene},
+          {"planner", plan.planner},   {"status", to_string(plan.status)},
+          {"message", plan.message},   {"seed", plan.seed},
+          {"stats", std::move(stats)}, {"segments", std::move(segments)}};
+}
+
+}  // namespace
+
+PlanReadResult read_plan(std::string_view text, const Scene& scene) {
+  PlanReadResult result;
+  Issues issues;
+  const auto finish = [&]() {
+    json_util::close_issues(issues);
+    result.errors = std::move(issues.errors);
+    result.warnings = std::move(issues.warnings);
+    return std::move(result);
+  };
+
+  const std::optional<Json> doc = json_util::parse_document(text, issues);
+  if (!doc) return finish();
+  const Json& root = *doc;
+  if (!json_util::expect_object(root, "", issues)) return finish();
+  json_util::warn_unknown_keys(
+      root, "",
+      {"$schema", "format", "scene", "planner", "status", "message", "seed", "stats", "segments"},
+      issues);
+
+  Plan plan;
+  if (const Json* schema = json_util::optional_member(root, "$schema")) {
+    json_util::read_string(*schema, "$schema", issues, 0, kUnlimited);
+  }
+  if (const Json* format = json_util::required_member(root, "format", "", issues)) {
+    json_util::read_choice(*format, "format", issues, {kFormat});
+  }
+  if (const Json* name = json_util::required_member(root, "scene", "", issues)) {
+    plan.scene = json_util::read_string(*name, "scene", issues, 0, kUnlimited).value_or("");
+  }
+  if (const Json* planner = json_util::required_member(root, "planner", "", issues)) {
+    plan.planner = json_util::read_string(*planner, "planner", issues, 0, kUnlimited).value_or("");
+  }
+  std::optional<PlanStatus> status;
+  if (const Json* s = json_util::required_member(root, "status", "", issues)) {
+    if (const auto index = json_util::read_choice(*s, "status", issues, kStatusNames)) {
+      status = static_cast<PlanStatus>(*index);
+      plan.status = *status;
+    }
+  }
+  if (const Json* message = json_util::optional_member(root, "message")) {
+    plan.message = json_util::read_string(*message, "message", issues, 0, kUnlimited).value_or("");
+  }
+  if (const Json* seed = json_util::optional_member(root, "seed")) {
+    plan.seed = json_util::read_unsigned(*seed, "seed", issues).value_or(0);
+  }
+  if (const Json* stats = json_util::optional_member(root, "stats")) {
+    read_stats(*stats, issues, plan.stats);
+  }
+
+  const Json* segments = json_util::optional_member(root, "segments");
+  if (segments == nullptr && status == PlanStatus::Solved) {
+    json_util::add_error(issues, "segments", "required key is missing for a solved plan");
+  }
+  if (segments != nullptr) {
+    if (const Json::array_t* list = json_util::expect_array(*segments, "segments", issues)) {
+      if (status && *status != PlanStatus::Solved && !list->empty()) {
+        json_util::add_error(issues, "segments",
+                             std::string("only a solved plan carries segments (got ") +
+                                 std::to_string(list->size()) + " with status \"" +
+                                 to_string(*status) + "\")");
+      } else {
+        std::array<json_util::ArmJoints, 2> arms;
+        for (std::size_t i = 0; i < 2; ++i) {
+          arms[i].joints = scene.arms[i].links.size();
+          arms[i].name = scene.arms[i].name;
+        }
+        plan.segments.resize(list->size());
+        for (std::size_t k = 0; k < list->size(); ++k) {
+          read_segment((*list)[k], json_util::index_path("segments", k), arms, issues,
+                       plan.segments[k]);
+        }
+      }
+    }
+  }
+
+  if (!json_util::has_errors(issues)) result.plan = std::move(plan);
+  return finish();
+}
+
+Plan parse_plan(std::string_view text, const Scene& scene) {
+  PlanReadResult r = read_plan(text, scene);
+  if (!r.plan) throw InputError(std::move(r.errors));
+  return std::move(*r.plan);
+}
+
+nlohmann::json plan_to_json(const Plan& plan) {
+  return Json(plan_to_ordered_json(plan));
+}
+
+std::string write_plan(const Plan& plan, int indent) {
+  return json_util::dump_pretty(plan_to_ordered_json(plan), indent);
+}
+
+}  // namespace dualarm
