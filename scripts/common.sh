@@ -1,7 +1,9 @@
+# shellcheck shell=bash
 # Shared by serve.sh and test.sh: packages, builds and step reporting. Sourced, not run.
 
 DUALARM_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 DUALARM_JOBS="${DUALARM_JOBS:-2}"
+# shellcheck disable=SC2034 # read by the scripts that source this file
 DUALARM_WASM_MODULE="$DUALARM_ROOT/build-wasm/wasm/dualarm.mjs"
 DUALARM_PACKAGES=(cmake g++ libeigen3-dev nlohmann-json3-dev catch2 libcli11-dev libvalijson-dev
                   zlib1g-dev emscripten nodejs clang libclang-rt-14-dev clang-format)

@@ -2,6 +2,7 @@
 # The README's first command: installs what is missing, builds the CLI and the wasm module, and
 # serves the page on http://127.0.0.1:PORT/ (default 8080; --port 0 picks a free one).
 set -euo pipefail
+# shellcheck source=scripts/common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 port=8080
@@ -23,7 +24,9 @@ while [ $# -gt 0 ]; do
     *) die "unknown argument '$1' (usage: bash scripts/serve.sh [--port N])" ;;
   esac
 done
-[[ "$port" =~ ^[0-9]+$ ]] && [ "$port" -le 65535 ] || die "--port must be 0 to 65535, got '$port'"
+if ! [[ "$port" =~ ^[0-9]+$ ]] || [ "$port" -gt 65535 ]; then
+  die "--port must be 0 to 65535 (0: any free port), got '$port'"
+fi
 
 run_step "install missing packages" ensure_packages
 run_step "configure native (build/)" configure_native build

@@ -3,6 +3,7 @@
 # errors) and wasm, runs every test suite, checks formatting, runs the sanitizers and the fuzzer,
 # and checks that the page's server starts. Stops at the first failing step.
 set -euo pipefail
+# shellcheck source=scripts/common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 fuzz_seconds="${DUALARM_FUZZ_SECONDS:-20}"
@@ -61,6 +62,7 @@ fuzz_scene_reader() {
 
 # GET url, print status, content type and size; fail unless 200 and the body contains `expect`.
 fetch_expect() {
+  # shellcheck disable=SC2016 # JavaScript, not shell
   node --input-type=module -e '
     const [url, type, expect] = process.argv.slice(1);
     const response = await fetch(url);
