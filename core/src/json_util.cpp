@@ -332,16 +332,6 @@ std::string format_number(double x) {
   return Json(x).dump();
 }
 
-std::string format_point(const Vec2& p) {
-  // Appended piece by piece: GCC 12 reports a false -Wrestrict for "[" + std::string&&.
-  std::string out = "[";
-  out += format_number(p.x());
-  out += ", ";
-  out += format_number(p.y());
-  out += ']';
-  return out;
-}
-
 std::string format_value(const Json& value) {
   constexpr std::size_t kMaxShownEntries = 8;
   switch (value.type()) {
@@ -433,7 +423,8 @@ const Json* optional_member(const Json& object, std::string_view key) {
   return it == object.end() ? nullptr : &*it;
 }
 
-std::optional<double> read_number(const Json& value, const std::string& path, Issues& issues) {
+std::optional<double> read_number(const Json& value, const std::string& path, Issues& issues,
+                                  Sign sign, std::string_view what) {
   if (!value.is_number()) {
     add_error(issues, path, std::string("must be a number, got ") + type_name(value));
     return std::nullopt;
@@ -441,6 +432,14 @@ std::optional<double> read_number(const Json& value, const std::string& path, Is
   const double x = value.get<double>();
   if (!std::isfinite(x)) {
     add_error(issues, path, "must be a finite number (got " + format_number(x) + ")");
+    return std::nullopt;
+  }
+  const bool ok = sign == Sign::Any || (sign == Sign::Positive ? x > 0.0 : x >= 0.0);
+  if (!ok) {
+    std::string rule(what);
+    if (!rule.empty()) rule += ' ';
+    rule += sign == Sign::Positive ? "must be > 0" : "must be >= 0";
+    add_error(issues, path, rule + " (got " + format_value(value) + ")");
     return std::nullopt;
   }
   return x;

@@ -45,8 +45,6 @@ std::string index_path(std::string_view parent, std::size_t index);
 
 // Shortest text that reads back to the same double, with ".0" on whole numbers like JSON writers.
 std::string format_number(double x);
-// "[x, y]" with format_number.
-std::string format_point(const Vec2& p);
 // A short rendering of a value for "(got ...)": long strings and containers are cut.
 std::string format_value(const Json& value);
 // JSON type names for messages: "object", "array", "string", "number", "boolean", "null".
@@ -70,8 +68,11 @@ const Json* required_member(const Json& object, std::string_view key, const std:
                             Issues& issues);
 const Json* optional_member(const Json& object, std::string_view key);
 
-// A finite number.
-std::optional<double> read_number(const Json& value, const std::string& path, Issues& issues);
+enum class Sign { Any, Positive, NonNegative };
+// A finite number, > 0 or >= 0 when `sign` says so. A broken sign rule reads
+// "<what> must be > 0 (got -1)", with the value as the document wrote it.
+std::optional<double> read_number(const Json& value, const std::string& path, Issues& issues,
+                                  Sign sign = Sign::Any, std::string_view what = {});
 // An integer written without fraction or exponent, in [lo, hi].
 std::optional<std::int64_t> read_integer(const Json& value, const std::string& path, Issues& issues,
                                          std::int64_t lo, std::int64_t hi);

@@ -44,7 +44,13 @@ struct ArmShape {
   std::size_t joints = 0;
 };
 
-bool read_workspace(const Json& root, Issues& issues, Aabb& out) {
+// The workspace and its text as the document wrote it, for messages about bases.
+struct Workspace {
+  Aabb box{};
+  std::string text;  // "[0, 0] to [10, 8]"
+};
+
+bool read_workspace(const Json& root, Issues& issues, Workspace& out) {
   const Json* ws = json_util::required_member(root, "workspace", "", issues);
   if (ws == nullptr || !json_util::expect_object(*ws, "workspace", issues)) return false;
   json_util::warn_unknown_keys(*ws, "workspace", {"min", "max"}, issues);
@@ -53,13 +59,15 @@ bool read_workspace(const Json& root, Issues& issues, Aabb& out) {
   const auto lo = lo_json ? json_util::read_point(*lo_json, "workspace.min", issues) : std::nullopt;
   const auto hi = hi_json ? json_util::read_point(*hi_json, "workspace.max", issues) : std::nullopt;
   if (!lo || !hi) return false;
+  const std::string lo_text = json_util::format_value(*lo_json);
+  const std::string hi_text = json_util::format_value(*hi_json);
   if (!(lo->x() < hi->x() && lo->y() < hi->y())) {
-    json_util::add_error(issues, "workspace",
-                         "min must be < max on both axes (got min " + json_util::format_point(*lo) +
-                             ", max " + json_util::format_point(*hi) + ")");
+    json_util::add_error(
+        issues, "workspace",
+        "min must be < max on both axes (got min " + lo_text + ", max " + hi_text + ")");
     return false;
   }
-  out = {*lo, *hi};
+  out = {{*lo, *hi}, lo_text + " to " + hi_text};
   return true;
 }
 
@@ -120,11 +128,8 @@ std::vector<double> read_joint_rates(const Json& value, const std::string& path,
   std::vector<double> out;
   for (std::size_t j = 0; j < list->size(); ++j) {
     const std::string entry_path = json_util::index_path(path, j);
-    const auto x = json_util::read_number((*list)[j], entry_path, issues);
-    if (x && *x <= 0.0) {
-      json_util::add_error(issues, entry_path,
-                           "must be > 0 (got " + json_util::format_number(*x) + ")");
-    }
+    const auto x =
+        json_util::read_number((*list)[j], entry_path, issues, json_util::Sign::Positive);
     out.push_back(x.value_or(0.0));
   }
   return out;
@@ -158,8 +163,7 @@ std::vector<JointLimit> read_joint_limits(const Json& value, const std::string& 
     const double hi = (*lo_hi)[1];
     if (!(lo < hi)) {
       json_util::add_error(issues, entry_path,
-                           "lo must be < hi (got [" + json_util::format_number(lo) + ", " +
-                               json_util::format_number(hi) + "])");
+                           "lo must be < hi (got " + json_util::format_value(entry) + ")");
       continue;
     }
     out[j] = {true, lo, hi};
@@ -168,7 +172,8 @@ std::vector<JointLimit> read_joint_limits(const Json& value, const std::string& 
 }
 
 void read_arm(const Json& value, const std::string& path, std::size_t index,
-              const std::optional<Aabb>& workspace, Issues& issues, Arm& out, ArmShape& shape) {
+              const std::optional<Workspace>& workspace, Issues& issues, Arm& out,
+              ArmShape& shape) {
   out.name = index == 0 ? "arm1" : "arm2";
   if (!json_util::expect_object(value, path, issues)) return;
   json_util::warn_unknown_keys(
@@ -186,12 +191,12 @@ void read_arm(const Json& value, const std::string& path, std::size_t index,
     if (const auto b = json_util::read_point(*base, base_path, issues)) {
       out.base = *b;
       // The workspace is a closed rectangle.
-      if (workspace && !(b->x() >= workspace->lo.x() && b->x() <= workspace->hi.x() &&
-                         b->y() >= workspace->lo.y() && b->y() <= workspace->hi.y())) {
+      const Aabb* ws = workspace ? &workspace->box : nullptr;
+      if (ws && !(b->x() >= ws->lo.x() && b->x() <= ws->hi.x() && b->y() >= ws->lo.y() &&
+                  b->y() <= ws->hi.y())) {
         json_util::add_error(issues, base_path,
-                             "must be inside the workspace (got " + json_util::format_point(*b) +
-                                 ", workspace " + json_util::format_point(workspace->lo) + " to " +
-                                 json_util::format_point(workspace->hi) + ")");
+                             "must be inside the workspace (got " + json_util::format_value(*base) +
+                                 ", workspace " + workspace->text + ")");
       }
     }
   }
@@ -202,12 +207,8 @@ void read_arm(const Json& value, const std::string& path, std::size_t index,
             json_util::read_array(*links, links_path, issues, kMinLinks, kMaxLinks, "links")) {
       for (std::size_t k = 0; k < list->size(); ++k) {
         const std::string link_path = json_util::index_path(links_path, k);
-        const auto l = json_util::read_number((*list)[k], link_path, issues);
-        if (l && *l <= 0.0) {
-          json_util::add_error(
-              issues, link_path,
-              "link length must be > 0 (got " + json_util::format_number(*l) + ")");
-        }
+        const auto l = json_util::read_number((*list)[k], link_path, issues,
+                                              json_util::Sign::Positive, "link length");
         out.links.push_back(l.value_or(0.0));
       }
       shape.known = true;
@@ -217,13 +218,9 @@ void read_arm(const Json& value, const std::string& path, std::size_t index,
 
   if (const Json* radius = json_util::optional_member(value, "radius")) {
     const std::string radius_path = path + ".radius";
-    if (const auto r = json_util::read_number(*radius, radius_path, issues)) {
-      if (*r < 0.0) {
-        json_util::add_error(issues, radius_path,
-                             "must be >= 0 (got " + json_util::format_number(*r) + ")");
-      }
-      out.radius = *r;
-    }
+    const auto r =
+        json_util::read_number(*radius, radius_path, issues, json_util::Sign::NonNegative);
+    out.radius = r.value_or(0.0);
   }
 
   const std::size_t n = shape.joints;
@@ -244,7 +241,7 @@ void read_arm(const Json& value, const std::string& path, std::size_t index,
   }
 }
 
-void read_arms(const Json& root, const std::optional<Aabb>& workspace, Issues& issues,
+void read_arms(const Json& root, const std::optional<Workspace>& workspace, Issues& issues,
                std::array<Arm, 2>& out, std::array<ArmShape, 2>& shapes) {
   out[0].name = "arm1";
   out[1].name = "arm2";
@@ -264,12 +261,7 @@ void read_bar(const Json& root, Issues& issues, Bar& out) {
 
   std::optional<double> length;
   if (const Json* l = json_util::required_member(*bar, "length", "object", issues)) {
-    length = json_util::read_number(*l, "object.length", issues);
-    if (length && *length <= 0.0) {
-      json_util::add_error(issues, "object.length",
-                           "must be > 0 (got " + json_util::format_number(*length) + ")");
-      length.reset();
-    }
+    length = json_util::read_number(*l, "object.length", issues, json_util::Sign::Positive);
   }
   if (length) {
     out.length = *length;
@@ -278,13 +270,8 @@ void read_bar(const Json& root, Issues& issues, Bar& out) {
 
   out.radius = 0.0;
   if (const Json* r = json_util::optional_member(*bar, "radius")) {
-    if (const auto radius = json_util::read_number(*r, "object.radius", issues)) {
-      if (*radius < 0.0) {
-        json_util::add_error(issues, "object.radius",
-                             "must be >= 0 (got " + json_util::format_number(*radius) + ")");
-      }
-      out.radius = *radius;
-    }
+    out.radius = json_util::read_number(*r, "object.radius", issues, json_util::Sign::NonNegative)
+                     .value_or(0.0);
   }
 
   if (const Json* g = json_util::optional_member(*bar, "grasp_points")) {
@@ -295,9 +282,9 @@ void read_bar(const Json& root, Issues& issues, Bar& out) {
     const auto g1 = json_util::read_point((*list)[1], "object.grasp_points[1]", issues);
     if (!g0 || !g1) return;
     if (*g0 == *g1) {
-      json_util::add_error(
-          issues, "object.grasp_points",
-          "the two grasp points must differ (got " + json_util::format_point(*g0) + " twice)");
+      json_util::add_error(issues, "object.grasp_points",
+                           "the two grasp points must differ (got " +
+                               json_util::format_value((*list)[0]) + " twice)");
     }
     out.grasp_points = {*g0, *g1};
   }
@@ -477,9 +464,9 @@ SceneReadResult read_scene(std::string_view text) {
       scene.description = std::move(*s);
     }
   }
-  std::optional<Aabb> workspace;
-  if (Aabb box; read_workspace(root, issues, box)) workspace = box;
-  if (workspace) scene.workspace = *workspace;
+  std::optional<Workspace> workspace;
+  if (Workspace ws; read_workspace(root, issues, ws)) workspace = std::move(ws);
+  if (workspace) scene.workspace = workspace->box;
   if (const Json* layer = json_util::optional_member(root, "arms_layer")) {
     const auto k = json_util::read_choice(*layer, "arms_layer", issues, {"same", "above"});
     scene.arms_layer = k == 1u ? ArmsLayer::Above : ArmsLayer::Same;

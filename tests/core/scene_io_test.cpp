@@ -168,10 +168,10 @@ TEST_CASE("every broken scene rule is reported with its path and rule", "[scene_
       {{{"/workspace/min", "[0, 0, 0]"}}, "workspace.min: must have exactly 2 values (got 3)", 1},
       {{{"/workspace/max/1", "\"8\""}}, "workspace.max[1]: must be a number, got string", 1},
       {{{"/workspace/max", "[10, 0]"}},
-       "workspace: min must be < max on both axes (got min [0.0, 0.0], max [10.0, 0.0])",
+       "workspace: min must be < max on both axes (got min [0, 0], max [10, 0])",
        1},
       {{{"/workspace/min", "[10, 0]"}},
-       "workspace: min must be < max on both axes (got min [10.0, 0.0], max [10.0, 8.0])",
+       "workspace: min must be < max on both axes (got min [10, 0], max [10, 8])",
        1},
       // arms_layer
       {{{"/arms_layer", "\"below\""}}, R"(arms_layer: must be "same" or "above" (got "below"))", 1},
@@ -206,19 +206,18 @@ TEST_CASE("every broken scene rule is reported with its path and rule", "[scene_
       {{{"/arms/0/name", "false"}}, "arms[0].name: must be a string, got boolean", 1},
       {{{"/arms/0/base", nullptr}}, "arms[0].base: required key is missing", 1},
       {{{"/arms/0/base", "[12, 0.5]"}},
-       "arms[0].base: must be inside the workspace (got [12.0, 0.5], workspace [0.0, 0.0] to "
-       "[10.0, 8.0])",
+       "arms[0].base: must be inside the workspace (got [12, 0.5], workspace [0, 0] to [10, 8])",
        1},
       {{{"/arms/1/base", "[7.5, -0.1]"}},
-       "arms[1].base: must be inside the workspace (got [7.5, -0.1], workspace [0.0, 0.0] to "
-       "[10.0, 8.0])",
+       "arms[1].base: must be inside the workspace (got [7.5, -0.1], workspace [0, 0] to [10, "
+       "8])",
        1},
       {{{"/arms/1/links", nullptr}}, "arms[1].links: required key is missing", 1},
       {{{"/arms/1/links", "[2.4]"}}, "arms[1].links: must have 2 to 8 links (got 1)", 1},
       {{{"/arms/1/links", "[1, 1, 1, 1, 1, 1, 1, 1, 1]"}},
        "arms[1].links: must have 2 to 8 links (got 9)",
        1},
-      {{{"/arms/1/links/1", "0"}}, "arms[1].links[1]: link length must be > 0 (got 0.0)", 1},
+      {{{"/arms/1/links/1", "0"}}, "arms[1].links[1]: link length must be > 0 (got 0)", 1},
       {{{"/arms/0/links/0", "-2.4"}}, "arms[0].links[0]: link length must be > 0 (got -2.4)", 1},
       {{{"/arms/0/links/0", "\"2.4\""}}, "arms[0].links[0]: must be a number, got string", 1},
       {{{"/arms/0/radius", "-0.1"}}, "arms[0].radius: must be >= 0 (got -0.1)", 1},
@@ -227,7 +226,7 @@ TEST_CASE("every broken scene rule is reported with its path and rule", "[scene_
        "arms[0].joint_limits: must have exactly 2 entries, one per joint (got 1)",
        1},
       {{{"/arms/0/joint_limits", "[[1, -1], null]"}},
-       "arms[0].joint_limits[0]: lo must be < hi (got [1.0, -1.0])",
+       "arms[0].joint_limits[0]: lo must be < hi (got [1, -1])",
        1},
       {{{"/arms/0/joint_limits", "[null, [0.5, 0.5]]"}},
        "arms[0].joint_limits[1]: lo must be < hi (got [0.5, 0.5])",
@@ -238,12 +237,12 @@ TEST_CASE("every broken scene rule is reported with its path and rule", "[scene_
       {{{"/arms/0/joint_limits", "[null, [-1, 0, 1]]"}},
        "arms[0].joint_limits[1]: must have exactly 2 values (got 3)",
        1},
-      {{{"/arms/0/max_velocity", "[1, 0]"}}, "arms[0].max_velocity[1]: must be > 0 (got 0.0)", 1},
+      {{{"/arms/0/max_velocity", "[1, 0]"}}, "arms[0].max_velocity[1]: must be > 0 (got 0)", 1},
       {{{"/arms/0/max_velocity", "[1, 1, 1]"}},
        "arms[0].max_velocity: must have exactly 2 values, one per joint (got 3)",
        1},
       {{{"/arms/1/max_acceleration", "[-2, 2]"}},
-       "arms[1].max_acceleration[0]: must be > 0 (got -2.0)",
+       "arms[1].max_acceleration[0]: must be > 0 (got -2)",
        1},
       {{{"/arms/1/max_acceleration", "2"}},
        "arms[1].max_acceleration: must be an array, got number",
@@ -251,10 +250,10 @@ TEST_CASE("every broken scene rule is reported with its path and rule", "[scene_
       // object
       {{{"/object", nullptr}}, "object: required key is missing", 1},
       {{{"/object/length", nullptr}}, "object.length: required key is missing", 1},
-      {{{"/object/length", "0"}}, "object.length: must be > 0 (got 0.0)", 1},
-      {{{"/object/radius", "-1"}}, "object.radius: must be >= 0 (got -1.0)", 1},
+      {{{"/object/length", "0"}}, "object.length: must be > 0 (got 0)", 1},
+      {{{"/object/radius", "-1"}}, "object.radius: must be >= 0 (got -1)", 1},
       {{{"/object/grasp_points", "[[0.5, 0], [0.5, 0]]"}},
-       "object.grasp_points: the two grasp points must differ (got [0.5, 0.0] twice)",
+       "object.grasp_points: the two grasp points must differ (got [0.5, 0] twice)",
        1},
       {{{"/object/grasp_points", "[[0, 0], [1, 0], [2, 0]]"}},
        "object.grasp_points: must have exactly 2 points (got 3)",
@@ -315,7 +314,7 @@ TEST_CASE("start and goal are checked only when every other rule holds", "[scene
   const SceneReadResult r =
       read_scene(edited({{"/start/object", "[5, 3.75, 0]"}, {"/arms/0/links/0", "0"}}));
   CHECK(texts(r.errors) ==
-        std::vector<std::string>{"arms[0].links[0]: link length must be > 0 (got 0.0)"});
+        std::vector<std::string>{"arms[0].links[0]: link length must be > 0 (got 0)"});
 }
 
 TEST_CASE("all the errors of a document are reported in document order", "[scene_io]") {
@@ -327,8 +326,8 @@ TEST_CASE("all the errors of a document are reported in document order", "[scene
   CHECK(texts(r.errors) == std::vector<std::string>{
                                "name: must be 1 to 100 characters (got 0)",
                                "obstacles[0].polygon[0][1]: must be a number, got boolean",
-                               "arms[1].radius: must be >= 0 (got -1.0)",
-                               "object.length: must be > 0 (got -3.0)",
+                               "arms[1].radius: must be >= 0 (got -1)",
+                               "object.length: must be > 0 (got -3)",
                                "goal.arms[1]: must have exactly 2 values, one per joint of arm "
                                "'right' (got 1)",
                            });
@@ -344,7 +343,7 @@ TEST_CASE("parse_scene throws one InputError that carries every issue", "[scene_
     CHECK(e.issues()[0].path == "name");
     CHECK(e.issues()[0].message == "must be 1 to 100 characters (got 0)");
     CHECK(std::string(e.what()) ==
-          "name: must be 1 to 100 characters (got 0)\nobject.radius: must be >= 0 (got -1.0)");
+          "name: must be 1 to 100 characters (got 0)\nobject.radius: must be >= 0 (got -1)");
   }
   CHECK_NOTHROW(parse_scene(kBase));
 }
