@@ -34,17 +34,19 @@ struct Ik2 {
 struct Ik2Result {
   int count = 0;  // 0 unreachable, otherwise 2 (the two elbow branches, equal when singular)
   std::array<Ik2, 2> solutions{};  // [0] has elbow +1, [1] elbow -1
-  bool near_singular = false;      // the links are within `singular_tol` of aligned (q2 near 0 or pi)
+  bool near_singular = false;  // the links are within `singular_tol` of aligned (q2 near 0 or pi)
 };
 
 /// Inverse kinematics of a 2-link arm to a point. Targets slightly outside the reachable annulus
-/// (by at most `reach_tol` metres) are projected onto it; farther ones are unreachable.
+/// (by at most `reach_tol` metres) are projected onto it; farther ones are unreachable. With the
+/// target on the base of equal links, where any q1 works, q1 = 0 and q2 = +-pi.
 Ik2Result ik_2link(const Vec2& base, double l1, double l2, const Vec2& target,
                    double singular_tol_rad = 1e-9, double reach_tol = 1e-12);
 
 /// Inverse kinematics of a 3-link arm whose effector reaches `target` with its last link at
 /// absolute angle `phi3`: the wrist is target - l3 (cos phi3, sin phi3), then 2-link IK.
-/// Each solution is {q1, q2, q3} for the two elbow branches.
+/// Each solution is {q1, q2, q3} for the two elbow branches, q3 in (-pi, pi]. Arms without exactly
+/// 3 links give none.
 struct Ik3Result {
   int count = 0;
   std::array<std::array<double, 3>, 2> solutions{};
@@ -53,7 +55,8 @@ struct Ik3Result {
 };
 Ik3Result ik_3link(const Arm& arm, const Vec2& target, double phi3, double singular_tol_rad = 1e-9);
 
-/// A grasp configuration of both 2-link arms at a bar pose: arm i's effector on grasp point pairing[i].
+/// A grasp configuration of both 2-link arms at a bar pose: arm i's effector on grasp point
+/// pairing[i].
 struct GraspConfig {
   std::array<int, 2> pairing{0, 1};
   std::array<int, 2> elbow{+1, +1};
@@ -61,7 +64,9 @@ struct GraspConfig {
 };
 
 /// All grasp configurations of two 2-link arms at a bar pose for one pairing ({0,1} or {1,0}):
-/// up to 4 (elbow posture of each arm). Arms with other link counts give none.
+/// up to 4 (elbow posture of each arm), arm 1's elbow varying slowest, +1 before -1. An arm whose
+/// two postures coincide (within 1e-12 rad modulo 2 pi, at a singularity) contributes one. Joint
+/// limits and collisions are not checked. Arms with other link counts give none.
 std::vector<GraspConfig> grasp_configurations(const Scene& scene, const Pose& pose,
                                               std::array<int, 2> pairing);
 

@@ -22,11 +22,11 @@ struct JointLimit {
 
 struct Arm {
   std::string name;
-  Vec2 base{0.0, 0.0};                 // m
-  std::vector<double> links;           // m, 2 to kMaxLinks lengths
-  double radius = 0.0;                 // m, every link is a capsule of this radius
-  std::vector<JointLimit> limits;      // one per joint
-  std::vector<double> max_velocity;    // rad/s, one per joint
+  Vec2 base{0.0, 0.0};                   // m
+  std::vector<double> links;             // m, 2 to kMaxLinks lengths
+  double radius = 0.0;                   // m, every link is a capsule of this radius
+  std::vector<JointLimit> limits;        // one per joint
+  std::vector<double> max_velocity;      // rad/s, one per joint
   std::vector<double> max_acceleration;  // rad/s^2, one per joint
 
   int joints() const { return static_cast<int>(links.size()); }
@@ -41,8 +41,8 @@ struct Obstacle {
 
 /// The movable bar AB, a capsule of `radius` around a segment of `length`.
 struct Bar {
-  double length = 1.0;  // m
-  double radius = 0.0;  // m
+  double length = 1.0;                                                // m
+  double radius = 0.0;                                                // m
   std::array<Vec2, 2> grasp_points{Vec2{-0.5, 0.0}, Vec2{0.5, 0.0}};  // m, in the bar frame
 };
 
