@@ -26,6 +26,10 @@ if(NOT EMSCRIPTEN)
   target_link_libraries(dualarm_schema_tests PRIVATE dualarm_core dualarm_warnings Catch2::Catch2)
   target_compile_definitions(dualarm_schema_tests PRIVATE DUALARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+  # Writes the path checker's plan fixtures: make_plan_fixtures <repo root> (run after changing them).
+  add_executable(make_plan_fixtures data/make_plan_fixtures.cpp)
+  target_link_libraries(make_plan_fixtures PRIVATE dualarm_core dualarm_warnings)
+
   add_test(NAME core_unit COMMAND dualarm_tests)
   add_test(NAME scene_schema COMMAND dualarm_schema_tests)
   add_test(NAME cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh" $<TARGET_FILE:dualarm>

@@ -126,7 +126,7 @@ std::optional<std::string> arm_difference(const Scene& scene, int i, const Confi
   const auto& q = got.arms[static_cast<std::size_t>(i)];
   const auto& r = want.arms[static_cast<std::size_t>(i)];
   for (std::size_t j = 0; j < q.size(); ++j) {
-    const bool limited = arm.limits[j].limited;
+    const bool limited = j < arm.limits.size() && arm.limits[j].limited;
     const std::string what = arm_name(scene, i) + " joint " + std::to_string(j + 1);
     const char* note = modular && limited ? ", a joint with limits does not wrap" : "";
     if (auto d = value_difference(what, q[j], r[j], tol, modular && !limited, ref_name, note)) {
@@ -216,7 +216,7 @@ void check_scene_shape(CheckRun& run) {
       add(run, "structure", -1, -1, 0.0,
           "the scene's " + arm_name(scene, i) + " has " + std::to_string(n) +
               " links; the checker handles 1 to " + std::to_string(kMaxLinks));
-    } else if (arm.limits.size() != n ||
+    } else if ((!arm.limits.empty() && arm.limits.size() != n) ||
                scene.start.arms[static_cast<std::size_t>(i)].size() != n ||
                scene.goal.arms[static_cast<std::size_t>(i)].size() != n) {
       add(run, "structure", -1, -1, 0.0,
@@ -397,7 +397,6 @@ void check_motion(CheckRun& run, int s, int w, bool test_first) {
   const Config& a = seg.waypoints[static_cast<std::size_t>(w)];
   const Config& b = seg.waypoints[static_cast<std::size_t>(w) + 1];
   const long n = static_cast<long>(motion_steps(run, a, b));
-  const std::string name = segment_name(run.plan, s);
   // after the first report of a rule, move on to the next waypoint pair for that rule
   bool limit_done = false;
   bool collision_done = false;
@@ -420,8 +419,8 @@ void check_motion(CheckRun& run, int s, int w, bool test_first) {
         const JointLimit& lim =
             scene.arms[static_cast<std::size_t>(arm)].limits[static_cast<std::size_t>(joint)];
         add(run, "joint-limit", s, at_w, at_t,
-            name + " " + where(at_w, at_t) + ": " + arm_name(scene, arm) + " joint " +
-                std::to_string(joint + 1) + " is " +
+            segment_name(run.plan, s) + " " + where(at_w, at_t) + ": " + arm_name(scene, arm) +
+                " joint " + std::to_string(joint + 1) + " is " +
                 num(run.sample
                         .arms[static_cast<std::size_t>(arm)][static_cast<std::size_t>(joint)]) +
                 " rad, outside its limits [" + num(lim.lo) + ", " + num(lim.hi) + "] rad");
@@ -438,9 +437,10 @@ void check_motion(CheckRun& run, int s, int w, bool test_first) {
         run.collision.open = false;
       } else if (begins_stretch(run.collision, collision_key(r))) {
         add(run, "collision", s, at_w, at_t,
-            name + " " + where(at_w, at_t) + ": " + describe_collision(scene, r) +
-                " collide (sampled every " + num(run.settings.joint_step_rad * 180.0 / kPi) +
-                " degrees of joint motion and " + num(run.travel_step) + " m of travel)");
+            segment_name(run.plan, s) + " " + where(at_w, at_t) + ": " +
+                describe_collision(scene, r) + " collide (sampled every " +
+                num(run.settings.joint_step_rad * 180.0 / kPi) + " degrees of joint motion and " +
+                num(run.travel_step) + " m of travel)");
         collision_done = true;
         if (full(run)) return;
       }
@@ -457,9 +457,10 @@ void check_motion(CheckRun& run, int s, int w, bool test_first) {
           !begins_stretch(run.closure[i], {static_cast<int>(i), g, 0, 0, 0, 0}))
         continue;
       add(run, "closure", s, at_w, at_t,
-          name + " " + where(at_w, at_t) + ": " + arm_name(scene, static_cast<int>(i)) +
-              "'s effector is " + num(d) + " m from " + grasp_name(g) + " (tolerance " +
-              num(run.closure_tol) + " m, 0.5 % of the bar's length)");
+          segment_name(run.plan, s) + " " + where(at_w, at_t) + ": " +
+              arm_name(scene, static_cast<int>(i)) + "'s effector is " + num(d) + " m from " +
+              grasp_name(g) + " (tolerance " + num(run.closure_tol) +
+              " m, 0.5 % of the bar's length)");
       closure_done[i] = true;
       if (full(run)) return;
     }
