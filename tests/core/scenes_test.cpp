@@ -21,7 +21,9 @@ std::string read_text(const std::filesystem::path& path) {
   return out.str();
 }
 
-std::filesystem::path scenes_dir() { return std::filesystem::path(DUALARM_SOURCE_DIR) / "scenes"; }
+std::filesystem::path scenes_dir() {
+  return std::filesystem::path(DUALARM_SOURCE_DIR) / "scenes";
+}
 
 struct Expected {
   const char* name;
