@@ -102,21 +102,24 @@ bool same_config(const Config& a, const Config& b) {
          a.object.theta == b.object.theta;
 }
 
-// One value against its reference; `wrap` compares modulo 2 pi. Empty when within `tol`.
-std::optional<std::string> value_difference(const std::string& what, double got, double want,
-                                            double tol, bool wrap, const std::string& ref_name,
-                                            const char* note = "") {
+// One value (in `unit`) against its reference; `wrap` compares modulo 2 pi. Empty when within
+// `tol`.
+std::optional<std::string> value_difference(const std::string& what, const char* unit, double got,
+                                            double want, double tol, bool wrap,
+                                            const std::string& ref_name, const char* note = "") {
   const double d = wrap ? wrap_angle(got - want) : got - want;
   if (std::abs(d) <= tol) return std::nullopt;
-  return what + " is " + num(got) + " but " + ref_name + " has " + num(want) + " (difference " +
-         num(std::abs(d)) + (wrap ? " modulo 2 pi" : "") + note + ", tolerance " + num(tol) + ")";
+  const std::string u = std::string(" ") + unit;
+  return what + " is " + num(got) + u + " but " + ref_name + " has " + num(want) + u +
+         " (difference " + num(std::abs(d)) + u + (wrap ? " modulo 2 pi" : "") + note +
+         ", tolerance " + num(tol) + u + ")";
 }
 
 std::optional<std::string> pose_difference(const Pose& got, const Pose& want, double tol,
                                            bool modular, const std::string& ref_name) {
-  if (auto d = value_difference("the bar's x", got.x, want.x, tol, false, ref_name)) return d;
-  if (auto d = value_difference("the bar's y", got.y, want.y, tol, false, ref_name)) return d;
-  return value_difference("the bar's theta", got.theta, want.theta, tol, modular, ref_name);
+  if (auto d = value_difference("the bar's x", "m", got.x, want.x, tol, false, ref_name)) return d;
+  if (auto d = value_difference("the bar's y", "m", got.y, want.y, tol, false, ref_name)) return d;
+  return value_difference("the bar's theta", "rad", got.theta, want.theta, tol, modular, ref_name);
 }
 
 std::optional<std::string> arm_difference(const Scene& scene, int i, const Config& got,
@@ -129,7 +132,8 @@ std::optional<std::string> arm_difference(const Scene& scene, int i, const Confi
     const bool limited = j < arm.limits.size() && arm.limits[j].limited;
     const std::string what = arm_name(scene, i) + " joint " + std::to_string(j + 1);
     const char* note = modular && limited ? ", a joint with limits does not wrap" : "";
-    if (auto d = value_difference(what, q[j], r[j], tol, modular && !limited, ref_name, note)) {
+    if (auto d =
+            value_difference(what, "rad", q[j], r[j], tol, modular && !limited, ref_name, note)) {
       return d;
     }
   }
@@ -294,8 +298,9 @@ void check_structure(CheckRun& run) {
   }
 }
 
+// `who` names the effector for the message: "the effector of arm 'left' ".
 void check_grasp_at_waypoint(CheckRun& run, const char* rule, Stretch& stretch, int s, int w,
-                             int arm, int g, const Pose& pose, const std::string& role) {
+                             int arm, int g, const Pose& pose, const std::string& who) {
   const double d = grasp_distance(run, arm, pose, g);
   if (d <= run.grasp_tol) {
     stretch.open = false;
@@ -303,9 +308,9 @@ void check_grasp_at_waypoint(CheckRun& run, const char* rule, Stretch& stretch, 
   }
   if (!begins_stretch(stretch, {arm, g, 0, 0, 0, 0})) return;
   add(run, rule, s, w, 0.0,
-      segment_name(run.plan, s) + " waypoint " + std::to_string(w) + ": " + role +
-          arm_name(run.scene, arm) + "'s effector is " + num(d) + " m from " + grasp_name(g) +
-          " (tolerance " + num(run.grasp_tol) + " m, 1e-6 of the workspace diagonal)");
+      segment_name(run.plan, s) + " waypoint " + std::to_string(w) + ": " + who + "is " + num(d) +
+          " m from " + grasp_name(g) + " (tolerance " + num(run.grasp_tol) +
+          " m, 1e-6 of the workspace diagonal)");
 }
 
 // The rules that hold at waypoint w of segment s (start, continuity, fixed bar, grasps, goal).
@@ -347,7 +352,8 @@ void check_waypoint(CheckRun& run, int s, int w, bool& bar_moved) {
     compute_points(run, c);
     for (int i = 0; i < 2 && !full(run); ++i) {
       check_grasp_at_waypoint(run, "closure", run.closure[static_cast<std::size_t>(i)], s, w, i,
-                              seg.pairing[static_cast<std::size_t>(i)], c.object, "");
+                              seg.pairing[static_cast<std::size_t>(i)], c.object,
+                              "the effector of " + arm_name(scene, i) + " ");
     }
   } else if (seg.kind == SegmentKind::OneArmTransit) {
     compute_points(run, c);
@@ -365,14 +371,15 @@ void check_waypoint(CheckRun& run, int s, int w, bool& bar_moved) {
     } else {
       check_grasp_at_waypoint(run, "holding-arm", run.holding, s, w, holder,
                               seg.pairing[static_cast<std::size_t>(holder)], c.object,
-                              "the holding ");
+                              "the effector of the holding " + arm_name(scene, holder) + " ");
     }
     if ((w == 0 || w == last_w) && !full(run)) {
       Stretch once{};  // the moving arm's two ends are separate checks
-      check_grasp_at_waypoint(
-          run, "holding-arm", once, s, w, mover, seg.pairing[static_cast<std::size_t>(mover)],
-          c.object,
-          w == 0 ? "the moving arm starts off its grasp: " : "the moving arm ends off its grasp: ");
+      check_grasp_at_waypoint(run, "holding-arm", once, s, w, mover,
+                              seg.pairing[static_cast<std::size_t>(mover)], c.object,
+                              "the moving " + arm_name(scene, mover) + " must " +
+                                  (w == 0 ? "start" : "end") +
+                                  " on its grasp point, but its effector ");
     }
   }
   if (full(run)) return;
@@ -457,10 +464,9 @@ void check_motion(CheckRun& run, int s, int w, bool test_first) {
           !begins_stretch(run.closure[i], {static_cast<int>(i), g, 0, 0, 0, 0}))
         continue;
       add(run, "closure", s, at_w, at_t,
-          segment_name(run.plan, s) + " " + where(at_w, at_t) + ": " +
-              arm_name(scene, static_cast<int>(i)) + "'s effector is " + num(d) + " m from " +
-              grasp_name(g) + " (tolerance " + num(run.closure_tol) +
-              " m, 0.5 % of the bar's length)");
+          segment_name(run.plan, s) + " " + where(at_w, at_t) + ": " + "the effector of " +
+              arm_name(scene, static_cast<int>(i)) + " is " + num(d) + " m from " + grasp_name(g) +
+              " (tolerance " + num(run.closure_tol) + " m, 0.5 % of the bar's length)");
       closure_done[i] = true;
       if (full(run)) return;
     }
