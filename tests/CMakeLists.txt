@@ -22,7 +22,7 @@ if(NOT EMSCRIPTEN)
 
   # Every bundled scene against the published JSON Schema (valijson, native only).
   add_executable(dualarm_schema_tests core/main.cpp core/schema_test.cpp)
-  target_include_directories(dualarm_schema_tests SYSTEM PRIVATE /usr/include/valijson)
+  target_include_directories(dualarm_schema_tests SYSTEM PRIVATE /usr/include)
   target_link_libraries(dualarm_schema_tests PRIVATE dualarm_core dualarm_warnings Catch2::Catch2)
   target_compile_definitions(dualarm_schema_tests PRIVATE DUALARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
