@@ -172,6 +172,27 @@ TEST_CASE("the upper-layer fixture really passes an arm over the ridge", "[check
   CHECK(over_ridge > 0);
 }
 
+TEST_CASE("the valid manipulation fixture holds the bar with tips that overlap it", "[check]") {
+  const Scene scene = parse_scene(read_repo_file("tests/data/scenes/check-basic.json"));
+  const Plan plan = parse_plan(read_repo_file("tests/data/plans/basic-valid.json"), scene);
+  REQUIRE(scene.arms_layer == ArmsLayer::Same);
+  REQUIRE(check_plan(scene, plan).valid);
+  // without the tip exemption every transfer waypoint would be a link-bar collision
+  int transfers = 0;
+  for (const PlanSegment& seg : plan.segments) {
+    if (seg.kind != SegmentKind::Transfer) continue;
+    ++transfers;
+    for (const Config& c : seg.waypoints) {
+      const Segment bar = bar_segment(scene.object, c.object);
+      for (std::size_t i = 0; i < 2; ++i) {
+        const Vec2 tip = effector_point(scene.arms[i], c.arms[i]);
+        CHECK(point_segment_distance(tip, bar) < scene.arms[i].radius + scene.object.radius);
+      }
+    }
+  }
+  CHECK(transfers == 2);
+}
+
 TEST_CASE("a plan that is not solved gets one status violation", "[check]") {
   const Scene scene = open_scene();
   Plan plan;
