@@ -62,7 +62,10 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 std::string joined(const std::vector<InputIssue>& issues) {
   std::string text;
-  for (const InputIssue& issue : issues) text += (text.empty() ? "" : "\n") + issue.text();
+  for (const InputIssue& issue : issues) {
+    if (!text.empty()) text += '\n';
+    text += issue.text();
+  }
   return text;
 }
 
