@@ -247,5 +247,14 @@ for verb in validate check render; do
   done
 done
 
+# ---- the README's picture is what the renderer draws today ----
+CASE="README picture"
+if "$BIN" render "$ROOT/scenes/figure-1.json" -o - >"$OUT" 2>"$ERR" &&
+  cmp -s "$OUT" "$ROOT/docs/figure-1.svg"; then
+  pass
+else
+  fail "docs/figure-1.svg differs from 'dualarm render scenes/figure-1.json'; regenerate it"
+fi
+
 echo "$PASSED passed, $FAILED failed"
 [[ $FAILED -eq 0 ]]
