@@ -6,6 +6,7 @@ add_library(dualarm_core STATIC
   src/json_util.cpp
   src/kinematics.cpp
   src/plan.cpp
+  src/plan_context.cpp
   src/plan_io.cpp
   src/render_svg.cpp
   src/scene.cpp

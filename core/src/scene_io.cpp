@@ -337,17 +337,25 @@ OrderedJson scene_to_ordered_json(const Scene& scene) {
   }
   OrderedJson arms = OrderedJson::array();
   for (const Arm& arm : scene.arms) {
+    // A scene built in code may leave the per-joint lists empty: that means the defaults.
+    const std::size_t n = arm.links.size();
     OrderedJson limits = OrderedJson::array();
     for (const JointLimit& l : arm.limits) {
       limits.push_back(l.limited ? OrderedJson::array({l.lo, l.hi}) : OrderedJson(nullptr));
     }
+    if (arm.limits.empty()) {
+      for (std::size_t j = 0; j < n; ++j) limits.push_back(nullptr);
+    }
+    const auto rates = [n](const std::vector<double>& given, double fallback) {
+      return given.empty() ? std::vector<double>(n, fallback) : given;
+    };
     arms.push_back({{"name", arm.name},
                     {"base", point_json(arm.base)},
                     {"links", arm.links},
                     {"radius", arm.radius},
                     {"joint_limits", std::move(limits)},
-                    {"max_velocity", arm.max_velocity},
-                    {"max_acceleration", arm.max_acceleration}});
+                    {"max_velocity", rates(arm.max_velocity, kDefaultMaxVelocity)},
+                    {"max_acceleration", rates(arm.max_acceleration, kDefaultMaxAcceleration)}});
   }
   return {
       {"format", kFormat},

@@ -13,6 +13,7 @@
 
 namespace dualarm {
 
+/// What reading a plan found; `parse_plan` is the throwing form.
 struct PlanReadResult {
   std::optional<Plan> plan;          // set when there is no error
   std::vector<InputIssue> errors;    // every rule broken (hostile-input limits stop at the first)
@@ -26,7 +27,8 @@ PlanReadResult read_plan(std::string_view text, const Scene& scene);
 /// The same, throwing InputError with the JSON path of every problem.
 Plan parse_plan(std::string_view text, const Scene& scene);
 
-/// Writes every field; read_plan(write_plan(p), scene) gives p back.
+/// Writes every field a plan and each segment's kind use (a pairing for transfers and one-arm
+/// transits, an arm for one-arm transits); read_plan(write_plan(p), scene) gives p back.
 nlohmann::json plan_to_json(const Plan& plan);
 std::string write_plan(const Plan& plan, int indent = 2);
 

@@ -34,6 +34,7 @@ class InputError : public std::runtime_error {
   std::vector<InputIssue> issues_;
 };
 
+/// What reading a scene found; `parse_scene` is the throwing form.
 struct SceneReadResult {
   std::optional<Scene> scene;        // set when there is no error
   std::vector<InputIssue> errors;    // every rule broken (hostile-input limits stop at the first)

@@ -1,0 +1,42 @@
+#pragma once
+/// What a planner run is given besides the scene and its settings: the seed, a time limit,
+/// progress reports and cancellation. The core knows nothing of threads, terminals or JavaScript.
+
+#include "dualarm/plan.h"
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string_view>
+
+namespace dualarm {
+
+/// Called with the fraction done (0..1, an estimate) and the phase name; returning false cancels.
+using ProgressFn = std::function<bool(double fraction, std::string_view phase)>;
+
+class PlanContext {
+ public:
+  PlanContext(std::uint64_t seed = 1, double time_limit_s = 60.0, ProgressFn progress = {});
+
+  /// Polled in every planner loop: false once the time limit is past or the caller cancelled.
+  /// Cheap enough to call per expansion; reports progress at most every `report_interval_s`.
+  bool keep_going(double fraction, std::string_view phase);
+  /// Timeout or Cancelled after keep_going returned false; Solved before.
+  PlanStatus stop_status() const { return stop_; }
+  double elapsed_ms() const;
+
+  std::uint64_t seed() const { return seed_; }
+  double time_limit_s() const { return time_limit_s_; }
+
+  double report_interval_s = 0.05;  // s, between two progress calls
+
+ private:
+  std::uint64_t seed_;
+  double time_limit_s_;
+  ProgressFn progress_;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_report_;
+  PlanStatus stop_ = PlanStatus::Solved;
+};
+
+}  // namespace dualarm

@@ -1,0 +1,29 @@
+#pragma once
+/// Planner 1 of Koga and Latombe (section 4): arms above the bar's plane, two 2-link arms without
+/// joint stops. A bar path by best-first search on a grid over C_obj with grasp-type continuity,
+/// the fewest regrasps along it, and transit paths on a 4-D grid over the arms.
+
+#include "dualarm/plan.h"
+#include "dualarm/plan_context.h"
+#include "dualarm/scene.h"
+#include "dualarm/workspace_potential.h"
+
+namespace dualarm {
+
+struct Planner1Settings {
+  int grid_x = 128;      // cells over the workspace width (paper: 128)
+  int grid_y = 128;      // cells over the workspace height (paper: 128)
+  int grid_theta = 120;  // cells over a full turn (paper: 120, i.e. 3 degrees)
+  Arbitration arbitration = Arbitration::MinPlusMax;
+  double arbitration_epsilon = 0.1;  // weight of the trailing control point
+  double closeness_cells = 2.0;      // elbows may move this many translational increments per step
+  bool allow_regrasps = true;        // false: the whole bar path keeps one grasp type
+  double transit_step_rad = 3.0 * kPi / 180.0;  // 4-D transit grid increment (paper: 3 degrees)
+  long max_bar_expansions = 10'000'000;         // search bound, work done
+};
+
+/// Plans the scene; the result is checked by the path checker and is `solved` only if accepted.
+/// Scenes outside the planner's assumptions get `invalid_scene` with the reason.
+Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanContext& context);
+
+}  // namespace dualarm

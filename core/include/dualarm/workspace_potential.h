@@ -1,0 +1,50 @@
+#pragma once
+/// Workspace bitmaps and NF1 wavefront potentials for control points, and their arbitration into
+/// one configuration-space potential (background notes 2.2 and 2.4).
+
+#include "dualarm/scene.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace dualarm {
+
+/// A regular nx x ny grid over the workspace rectangle; cell (i, j) has its centre at
+/// min + ((i + 0.5) dx, (j + 0.5) dy).
+struct WorkspaceGrid {
+  int nx = 128;
+  int ny = 128;
+  Vec2 origin{0.0, 0.0};  // m, workspace min
+  double dx = 0.0;        // m
+  double dy = 0.0;        // m
+
+  int index(int i, int j) const { return j * nx + i; }
+  Vec2 centre(int i, int j) const;
+  /// The cell holding point p, clamped to the grid.
+  void cell_of(const Vec2& p, int& i, int& j) const;
+};
+
+WorkspaceGrid make_workspace_grid(const Scene& scene, int nx, int ny);
+
+/// Free cells for a disc of `radius` metres at the cell centre: inside the workspace and clear of
+/// every obstacle (exact distance tests, boxes culled). 1 free, 0 blocked.
+std::vector<std::uint8_t> point_free_bitmap(const Scene& scene, const WorkspaceGrid& grid,
+                                            double radius);
+
+constexpr std::int32_t kUnreached = INT32_MAX;
+
+/// NF1: breadth-first wavefront over 4-neighbours of the free cells from `goal`; the value is the
+/// L1 geodesic distance in cells, kUnreached where the goal cannot be reached. A blocked goal cell
+/// starts the wave from the nearest free cell instead (by BFS over all cells).
+std::vector<std::int32_t> nf1(const WorkspaceGrid& grid, const std::vector<std::uint8_t>& free,
+                              const Vec2& goal);
+
+enum class Arbitration {
+  MinPlusMax,  // min_j V_j + epsilon * max_j V_j: one control point leads, the others follow
+  Sum,         // sum_j V_j: simple, but the points compete and make more local minima
+};
+
+/// Combines the control points' potentials (kUnreached stays unreachable: returns +infinity).
+double arbitrate(Arbitration rule, double epsilon, double va, double vb);
+
+}  // namespace dualarm
