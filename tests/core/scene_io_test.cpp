@@ -610,6 +610,19 @@ TEST_CASE("the writer makes every default explicit", "[scene_io]") {
   CHECK(j.at("arms")[1].at("name") == "arm2");
 }
 
+TEST_CASE("a scene built in code with empty per-joint lists is written with the defaults",
+          "[scene_io]") {
+  Scene s = parse_scene(kBase);
+  s.arms[0].limits.clear();
+  s.arms[0].max_velocity.clear();
+  s.arms[1].max_acceleration.clear();
+  const Json j = scene_to_json(s);
+  CHECK(j.at("arms")[0].at("joint_limits") == Json::parse("[null, null]"));
+  CHECK(j.at("arms")[0].at("max_velocity") == Json::parse("[1.0, 1.0]"));
+  CHECK(j.at("arms")[1].at("max_acceleration") == Json::parse("[2.0, 2.0]"));
+  CHECK(read_scene(write_scene(s)).scene.has_value());
+}
+
 TEST_CASE("written numbers keep every bit of the doubles", "[scene_io]") {
   Scene s = parse_scene(kBase);
   s.start.object.theta = 0.1 + 0.2;  // 0.30000000000000004
