@@ -38,10 +38,14 @@ else()
 endif()
 
 add_library(dualarm_warnings INTERFACE)
+# Same bits natively and in wasm: no fused multiply-add contraction anywhere.
+add_compile_options(-ffp-contract=off)
 target_compile_options(dualarm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                   -Wno-sign-conversion)
 if(DUALARM_WERROR)
-  target_compile_options(dualarm_warnings INTERFACE -Werror)
+  # Same bits natively and in wasm: no fused multiply-add contraction anywhere.
+add_compile_options(-ffp-contract=off)
+target_compile_options(dualarm_warnings INTERFACE -Werror)
 endif()
 if(DUALARM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -2,6 +2,7 @@ add_library(dualarm_core STATIC
   src/api.cpp
   src/check.cpp
   src/collision.cpp
+  src/detmath.cpp
   src/geometry.cpp
   src/json_util.cpp
   src/kinematics.cpp
@@ -11,6 +12,8 @@ add_library(dualarm_core STATIC
   src/render_svg.cpp
   src/scene.cpp
   src/scene_io.cpp
+  src/validity.cpp
+  src/workspace_potential.cpp
 )
 target_include_directories(dualarm_core PUBLIC include PRIVATE src)
 target_link_libraries(dualarm_core PUBLIC dualarm_deps PRIVATE dualarm_warnings)

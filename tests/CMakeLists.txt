@@ -3,6 +3,7 @@ set(DUALARM_TEST_SOURCES
   core/main.cpp
   core/api_test.cpp
   core/check_test.cpp
+  core/detmath_test.cpp
   core/collision_test.cpp
   core/geometry_test.cpp
   core/kinematics_test.cpp
@@ -10,6 +11,8 @@ set(DUALARM_TEST_SOURCES
   core/render_svg_test.cpp
   core/scene_io_test.cpp
   core/scenes_test.cpp
+  core/validity_test.cpp
+  core/workspace_potential_test.cpp
 )
 
 add_executable(dualarm_tests ${DUALARM_TEST_SOURCES})

@@ -1,5 +1,7 @@
 #include "dualarm/kinematics.h"
 
+#include "dualarm/detmath.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -28,7 +30,7 @@ void forward_kinematics(const Arm& arm, std::span<const double> q, ArmPoints& ou
   double phi = 0.0;
   for (std::size_t k = 0; k < arm.links.size(); ++k) {
     phi += q[k];
-    out.p[k + 1] = out.p[k] + arm.links[k] * Vec2{std::cos(phi), std::sin(phi)};
+    out.p[k + 1] = out.p[k] + arm.links[k] * Vec2{dm::cos(phi), dm::sin(phi)};
   }
 }
 
@@ -54,16 +56,16 @@ Ik2Result ik_2link(const Vec2& base, double l1, double l2, const Vec2& target,
   // Project onto the annulus, then the law of cosines gives the elbow angle.
   const double dc = std::clamp(d, inner, outer);
   const double c2 = std::clamp((dc * dc - l1 * l1 - l2 * l2) / (2.0 * l1 * l2), -1.0, 1.0);
-  const double q2 = std::acos(c2);  // [0, pi]
+  const double q2 = dm::acos(c2);  // [0, pi]
   // With the target on the base the direction is undefined: measure it from the x axis.
-  const double direction = d == 0.0 ? 0.0 : std::atan2(v.y(), v.x());
+  const double direction = d == 0.0 ? 0.0 : dm::atan2(v.y(), v.x());
 
   for (int i = 0; i < 2; ++i) {
     const double sigma = i == 0 ? 1.0 : -1.0;
     const double q2s = sigma * q2;
     // The shoulder-to-effector vector is (l1 + l2 cos q2, l2 sin q2) in link 1's frame; when it is
     // zero (l1 == l2, target on the base) any q1 works and we choose 0.
-    const double offset = dc == 0.0 ? 0.0 : std::atan2(l2 * std::sin(q2s), l1 + l2 * std::cos(q2s));
+    const double offset = dc == 0.0 ? 0.0 : dm::atan2(l2 * dm::sin(q2s), l1 + l2 * dm::cos(q2s));
     Ik2& s = result.solutions[static_cast<std::size_t>(i)];
     s.q1 = wrap_angle(direction - offset);
     s.q2 = q2s;
@@ -77,7 +79,7 @@ Ik2Result ik_2link(const Vec2& base, double l1, double l2, const Vec2& target,
 Ik3Result ik_3link(const Arm& arm, const Vec2& target, double phi3, double singular_tol_rad) {
   Ik3Result result;
   if (arm.joints() != 3) return result;
-  const Vec2 wrist = target - arm.links[2] * Vec2{std::cos(phi3), std::sin(phi3)};
+  const Vec2 wrist = target - arm.links[2] * Vec2{dm::cos(phi3), dm::sin(phi3)};
   const Ik2Result two = ik_2link(arm.base, arm.links[0], arm.links[1], wrist, singular_tol_rad);
   if (two.count == 0) return result;
   for (std::size_t i = 0; i < 2; ++i) {

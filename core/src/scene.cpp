@@ -1,5 +1,7 @@
 #include "dualarm/scene.h"
 
+#include "dualarm/detmath.h"
+
 #include <cassert>
 #include <cmath>
 #include <numeric>
@@ -16,15 +18,15 @@ double Scene::diagonal() const {
 
 Segment bar_segment(const Bar& bar, const Pose& pose) {
   const Vec2 mid{pose.x, pose.y};
-  const Vec2 half = 0.5 * bar.length * Vec2{std::cos(pose.theta), std::sin(pose.theta)};
+  const Vec2 half = 0.5 * bar.length * Vec2{dm::cos(pose.theta), dm::sin(pose.theta)};
   return {mid - half, mid + half};
 }
 
 Vec2 grasp_point(const Bar& bar, const Pose& pose, int j) {
   assert(j == 0 || j == 1);
   const Vec2& g = bar.grasp_points[static_cast<std::size_t>(j)];
-  const double c = std::cos(pose.theta);
-  const double s = std::sin(pose.theta);
+  const double c = dm::cos(pose.theta);
+  const double s = dm::sin(pose.theta);
   return {pose.x + c * g.x() - s * g.y(), pose.y + s * g.x() + c * g.y()};
 }
 

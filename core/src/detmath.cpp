@@ -1,0 +1,131 @@
+#include "dualarm/detmath.h"
+
+#include <cmath>
+
+namespace dualarm::dm {
+namespace {
+
+// pi/2 split in three parts of 33 bits each (Cody-Waite), so k * part is exact for |k| < 2^20.
+constexpr double kPio2Hi = 1.57079632673412561417e+00;
+constexpr double kPio2Mid = 6.07710050630396597660e-11;
+constexpr double kPio2Lo = 2.02226624871116645580e-21;
+constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+constexpr double kPi = 3.14159265358979311600e+00;
+constexpr double kPio2 = 1.57079632679489655800e+00;
+constexpr double kPio4 = 7.85398163397448278999e-01;
+constexpr double kTanPio8 = 4.14213562373095034e-01;  // sqrt(2) - 1
+
+// Taylor kernels on [-pi/4, pi/4]: the first omitted term is below 1e-19.
+double sin_kernel(double r) {
+  const double z = r * r;
+  double p = -1.0 / 121645100408832000.0;  // -1/19!
+  p = p * z + 1.0 / 355687428096000.0;     // 1/17!
+  p = p * z - 1.0 / 1307674368000.0;       // -1/15!
+  p = p * z + 1.0 / 6227020800.0;          // 1/13!
+  p = p * z - 1.0 / 39916800.0;            // -1/11!
+  p = p * z + 1.0 / 362880.0;              // 1/9!
+  p = p * z - 1.0 / 5040.0;                // -1/7!
+  p = p * z + 1.0 / 120.0;                 // 1/5!
+  p = p * z - 1.0 / 6.0;                   // -1/3!
+  return r + r * z * p;
+}
+
+double cos_kernel(double r) {
+  const double z = r * r;
+  double p = 1.0 / 2432902008176640000.0;  // 1/20!
+  p = p * z - 1.0 / 6402373705728000.0;    // -1/18!
+  p = p * z + 1.0 / 20922789888000.0;      // 1/16!
+  p = p * z - 1.0 / 87178291200.0;         // -1/14!
+  p = p * z + 1.0 / 479001600.0;           // 1/12!
+  p = p * z - 1.0 / 3628800.0;             // -1/10!
+  p = p * z + 1.0 / 40320.0;               // 1/8!
+  p = p * z - 1.0 / 720.0;                 // -1/6!
+  p = p * z + 1.0 / 24.0;                  // 1/4!
+  return 1.0 - 0.5 * z + z * z * p;
+}
+
+// atan on [-tan(pi/8), tan(pi/8)] by its series; 24 terms leave less than 1e-19.
+double atan_kernel(double t) {
+  const double z = t * t;
+  double p = 0.0;
+  for (int n = 23; n >= 1; --n) {
+    const double term = 1.0 / static_cast<double>(2 * n + 1);
+    p = p * z + ((n % 2) != 0 ? -term : term);
+  }
+  return t + t * z * p;
+}
+
+}  // namespace
+
+void sincos(double x, double& s, double& c) {
+  if (!std::isfinite(x)) {
+    s = c = x - x;  // NaN
+    return;
+  }
+  // Past 1e9 the three-part reduction loses its exactness; fmod is exact, so the result stays
+  // deterministic and bounded there, if not accurate.
+  if (std::fabs(x) > 1e9) x = std::fmod(x, 2.0 * kPi);
+  const double k = std::round(x * kTwoOverPi);
+  const double r = ((x - k * kPio2Hi) - k * kPio2Mid) - k * kPio2Lo;
+  const double sr = sin_kernel(r);
+  const double cr = cos_kernel(r);
+  const double quadrant = k - 4.0 * std::floor(k * 0.25);  // k mod 4
+  if (quadrant == 0.0) {
+    s = sr;
+    c = cr;
+  } else if (quadrant == 1.0) {
+    s = cr;
+    c = -sr;
+  } else if (quadrant == 2.0) {
+    s = -sr;
+    c = -cr;
+  } else {
+    s = -cr;
+    c = sr;
+  }
+}
+
+double sin(double x) {
+  double s = 0.0;
+  double c = 0.0;
+  sincos(x, s, c);
+  return s;
+}
+
+double cos(double x) {
+  double s = 0.0;
+  double c = 0.0;
+  sincos(x, s, c);
+  return c;
+}
+
+double atan2(double y, double x) {
+  if (std::isnan(x) || std::isnan(y)) return x + y;
+  if (y == 0.0 && x == 0.0) return 0.0;
+  const double ax = std::fabs(x);
+  const double ay = std::fabs(y);
+  // atan of ay/ax in [0, pi/2], reduced to the kernel's interval.
+  double a = 0.0;
+  if (ay <= ax) {
+    const double t = ay / ax;  // [0, 1]
+    a = t <= kTanPio8 ? atan_kernel(t) : kPio4 + atan_kernel((ay - ax) / (ay + ax));
+  } else {
+    const double t = ax / ay;  // [0, 1)
+    a = t <= kTanPio8 ? kPio2 - atan_kernel(t) : kPio4 - atan_kernel((ax - ay) / (ax + ay));
+  }
+  if (x < 0.0) a = kPi - a;
+  return y < 0.0 ? -a : a;
+}
+
+double acos(double x) {
+  if (std::isnan(x)) return x;
+  if (x >= 1.0) return 0.0;
+  if (x <= -1.0) return kPi;
+  return atan2(std::sqrt((1.0 - x) * (1.0 + x)), x);
+}
+
+double hypot(double x, double y) {
+  return std::sqrt(x * x + y * y);
+}
+
+}  // namespace dualarm::dm
