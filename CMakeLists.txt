@@ -43,9 +43,12 @@ add_compile_options(-ffp-contract=off)
 target_compile_options(dualarm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                   -Wno-sign-conversion)
 if(DUALARM_WERROR)
-  # Same bits natively and in wasm: no fused multiply-add contraction anywhere.
-add_compile_options(-ffp-contract=off)
-target_compile_options(dualarm_warnings INTERFACE -Werror)
+  target_compile_options(dualarm_warnings INTERFACE -Werror)
+endif()
+if(DUALARM_FUZZ)
+  # Coverage feedback from the core itself, not only from the fuzz target's own file.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 if(DUALARM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
