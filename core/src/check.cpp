@@ -3,6 +3,7 @@
 #include "dualarm/collision.h"
 #include "dualarm/geometry.h"
 #include "dualarm/kinematics.h"
+#include "dualarm/validity.h"
 
 #include <algorithm>
 #include <array>
@@ -151,32 +152,9 @@ std::optional<std::string> config_difference(const Scene& scene, const Config& g
   return pose_difference(got.object, want.object, tol, modular, ref_name);
 }
 
-// Number of equal steps of the linear motion a -> b such that no joint turns more than
-// joint_step_rad and no point of any body travels more than travel_step between two samples.
-double motion_steps(const CheckRun& run, const Config& a, const Config& b) {
-  double joint = 0.0;   // rad, largest joint change
-  double travel = 0.0;  // m, bound on the travel of any point
-  for (std::size_t i = 0; i < 2; ++i) {
-    const Arm& arm = run.scene.arms[i];
-    double turn = 0.0;  // rad, bound on the turn of the current link's absolute angle
-    double arm_travel = 0.0;
-    for (std::size_t m = 0; m < arm.links.size(); ++m) {
-      const double dq = std::abs(b.arms[i][m] - a.arms[i][m]);
-      joint = std::max(joint, dq);
-      turn += dq;
-      arm_travel += arm.links[m] * turn;
-    }
-    travel = std::max(travel, arm_travel);
-  }
-  const Bar& bar = run.scene.object;
-  const double bar_reach =
-      std::max({0.5 * bar.length, bar.grasp_points[0].norm(), bar.grasp_points[1].norm()});
-  const double bar_travel = std::hypot(b.object.x - a.object.x, b.object.y - a.object.y) +
-                            std::abs(b.object.theta - a.object.theta) * bar_reach;
-  travel = std::max(travel, bar_travel);
-  // point travel <= sum_m l_m |dphi_m|, |dphi_m| <= sum_{j<=m} |dq_j|; bar: |dxy| + |dth| * reach
-  return std::max(
-      1.0, std::ceil(std::max(joint / run.settings.joint_step_rad, travel / run.travel_step)));
+// The planners sample motions through the same function, at the checker's density.
+SamplingSettings sampling(const CheckSettings& settings) {
+  return {settings.joint_step_rad, settings.travel_step_fraction};
 }
 
 void interpolate(const Config& a, const Config& b, double t, Config& out) {
@@ -286,8 +264,9 @@ void check_structure(CheckRun& run) {
     }
     // a motion too long to sample would hang the checker
     for (int w = 0; readable && w + 1 < static_cast<int>(seg.waypoints.size()) && !full(run); ++w) {
-      const double steps = motion_steps(run, seg.waypoints[static_cast<std::size_t>(w)],
-                                        seg.waypoints[static_cast<std::size_t>(w) + 1]);
+      const double steps = motion_steps_unbounded(
+          run.scene, seg.waypoints[static_cast<std::size_t>(w)],
+          seg.waypoints[static_cast<std::size_t>(w) + 1], sampling(run.settings));
       if (!(steps <= static_cast<double>(run.settings.max_samples_per_motion))) {
         add(run, "structure", s, w, 0.0,
             name + " moves from waypoint " + std::to_string(w) + " to " + std::to_string(w + 1) +
@@ -403,7 +382,7 @@ void check_motion(CheckRun& run, int s, int w, bool test_first) {
   const PlanSegment& seg = run.plan.segments[static_cast<std::size_t>(s)];
   const Config& a = seg.waypoints[static_cast<std::size_t>(w)];
   const Config& b = seg.waypoints[static_cast<std::size_t>(w) + 1];
-  const long n = static_cast<long>(motion_steps(run, a, b));
+  const long n = motion_steps(scene, a, b, sampling(run.settings));
   // after the first report of a rule, move on to the next waypoint pair for that rule
   bool limit_done = false;
   bool collision_done = false;

@@ -14,16 +14,27 @@ struct SamplingSettings {
 
 /// Number of equal steps that sample the straight motion a -> b at the spec's density: a sound
 /// upper bound on the travel of any point of any body, divided by the allowed step.
+/// At least 1; saturates at kMaxMotionSteps.
 long motion_steps(const Scene& scene, const Config& a, const Config& b,
                   const SamplingSettings& sampling = {});
+/// The same count before it is made a long: not bounded, for callers that refuse a motion too
+/// long to sample (the path checker).
+double motion_steps_unbounded(const Scene& scene, const Config& a, const Config& b,
+                              const SamplingSettings& sampling = {});
+
+constexpr long kMaxMotionSteps = 1L << 40;
 
 /// Configuration validity: collision model of the scene plus joint limits.
 struct Validity {
   explicit Validity(const Scene& scene, SamplingSettings sampling = {});
 
   bool is_free(const Config& c) const;
-  /// Samples a -> b at motion_steps density (both ends included).
+  /// Samples a -> b at motion_steps density (both ends included), at t = k / n by std::lerp as
+  /// the path checker does, so a motion accepted here is accepted there. The samples are tested
+  /// coarse to fine (n/2 first), which finds a collision early; nothing is allocated.
   bool is_motion_free(const Config& a, const Config& b) const;
+  /// The same without the two ends, for callers that have just tested them.
+  bool is_interior_free(const Config& a, const Config& b) const;
 
   const Scene* scene;
   CollisionModel model;

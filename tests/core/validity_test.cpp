@@ -1,0 +1,218 @@
+// The validity seam: free configurations, free motions, and the sampling density it shares with
+// the path checker, so that a motion it accepts is one the checker accepts.
+
+#include "dualarm/validity.h"
+
+#include "dualarm/check.h"
+#include "dualarm/scene_io.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace dualarm {
+namespace {
+
+// Arms above the bar: only the two arms collide with each other; the bar sits high up, out of
+// their way. Arm 2's elbow is limited to [-2, 2].
+constexpr const char* kAboveScene = R"({
+  "format": "dualarm-scene/1",
+  "name": "validity-above",
+  "workspace": {"min": [0, 0], "max": [10, 8]},
+  "arms_layer": "above",
+  "obstacles": [],
+  "arms": [
+    {"name": "left", "base": [4, 1], "links": [2, 2], "radius": 0.1},
+    {"name": "right", "base": [6, 1], "links": [2, 2], "radius": 0.1,
+     "joint_limits": [null, [-2, 2]]}
+  ],
+  "object": {"length": 2},
+  "start": {"object": [5, 7, 0], "arms": [[3.0, 0.0], [0.1, 0.0]]},
+  "goal": {"object": [5, 7, 0], "arms": [[3.0, 0.0], [0.1, 0.0]]}
+})";
+
+// Arms in the bar's layer with a thin wall between them: links hit the obstacle.
+constexpr const char* kSameScene = R"({
+  "format": "dualarm-scene/1",
+  "name": "validity-same",
+  "workspace": {"min": [0, 0], "max": [10, 8]},
+  "arms_layer": "same",
+  "obstacles": [{"name": "post", "polygon": [[4.98, 3], [5.02, 3], [5.02, 3.2], [4.98, 3.2]]}],
+  "arms": [
+    {"name": "left", "base": [3, 1], "links": [2, 1.5]},
+    {"name": "right", "base": [7, 1], "links": [2, 1.5]}
+  ],
+  "object": {"length": 2},
+  "start": {"object": [5, 7, 0], "arms": [[1.5, 0.0], [1.6, 0.0]]},
+  "goal": {"object": [5, 7, 0], "arms": [[1.5, 0.0], [1.6, 0.0]]}
+})";
+
+Config arms_at(const Scene& scene, std::vector<double> left, std::vector<double> right) {
+  Config c;
+  c.object = scene.start.object;
+  c.arms = {std::move(left), std::move(right)};
+  return c;
+}
+
+// The checker's verdict on the single motion a -> b.
+bool checker_accepts(Scene scene, const Config& a, const Config& b) {
+  scene.start = a;
+  scene.goal = b;
+  Plan plan;
+  plan.status = PlanStatus::Solved;
+  PlanSegment seg;
+  seg.kind = SegmentKind::TwoArmTransit;
+  seg.waypoints = {a, b};
+  plan.segments = {seg};
+  return check_plan(scene, plan).valid;
+}
+
+// A seeded generator local to the test: splitmix64, one draw per call.
+struct SplitMix {
+  std::uint64_t state;
+  double uniform(double lo, double hi) {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31;
+    const double u = static_cast<double>(z >> 11) * 0x1.0p-53;
+    return lo + (hi - lo) * u;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a motion that does not move needs one step", "[validity]") {
+  const Scene scene = parse_scene(kAboveScene);
+  CHECK(motion_steps(scene, scene.start, scene.start) == 1);
+}
+
+TEST_CASE("motion steps follow the joint step, the travel bound and the bar's motion",
+          "[validity]") {
+  const Scene scene = parse_scene(kAboveScene);
+  const double travel_step = 0.001 * scene.diagonal();
+  Config b = scene.start;
+
+  SECTION("an elbow turn moves the effector by at most l2 * dq") {
+    const double dq = 0.05;
+    b.arms[0][1] += dq;
+    const double expected = std::ceil(std::max(dq / (0.5 * kPi / 180.0), 2.0 * dq / travel_step));
+    CHECK(motion_steps(scene, scene.start, b) == static_cast<long>(expected));
+  }
+  SECTION("a shoulder turn moves the effector by at most (l1 + l1 + l2) * dq") {
+    // the bound sums l_m times the turn of link m's absolute angle, which both joints add to
+    const double dq = 0.05;
+    b.arms[1][0] -= dq;
+    CHECK(motion_steps(scene, scene.start, b) ==
+          static_cast<long>(std::ceil((2.0 * dq + 2.0 * dq) / travel_step)));
+  }
+  SECTION("a tiny joint turn is bounded by the joint step") {
+    SamplingSettings coarse;
+    coarse.travel_step_fraction = 1.0;
+    b.arms[0][1] += 0.1;
+    CHECK(motion_steps(scene, scene.start, b, coarse) ==
+          static_cast<long>(std::ceil(0.1 / coarse.joint_step_rad)));
+  }
+  SECTION("the bar counts its translation plus its turn times its half length") {
+    b.object.x += 0.3;
+    b.object.y += 0.4;
+    b.object.theta += 0.2;
+    CHECK(motion_steps(scene, scene.start, b) ==
+          static_cast<long>(std::ceil((0.5 + 0.2 * 1.0) / travel_step)));
+  }
+  SECTION("a motion too long to count saturates, and the unbounded count says how long") {
+    b.arms[0][0] += 1e300;
+    CHECK(motion_steps(scene, scene.start, b) == kMaxMotionSteps);
+    CHECK(motion_steps_unbounded(scene, scene.start, b) > 1e300);
+  }
+}
+
+TEST_CASE("a configuration is free only without collision and within the joint limits",
+          "[validity]") {
+  const Scene scene = parse_scene(kAboveScene);
+  const Validity v(scene);
+  CHECK(v.is_free(scene.start));
+  // the right arm folded back over the left one
+  CHECK_FALSE(v.is_free(arms_at(scene, {3.0, 0.0}, {kPi, 0.0})));
+  // collision-free, but the right elbow is past its limit of 2 rad
+  CHECK_FALSE(v.is_free(arms_at(scene, {3.0, 0.0}, {0.1, 2.1})));
+  CHECK(v.is_free(arms_at(scene, {3.0, 0.0}, {0.1, 2.0})));
+  // the left elbow has no stop
+  CHECK(v.is_free(arms_at(scene, {3.0, 9.0}, {0.1, 0.0})));
+}
+
+TEST_CASE("a motion between free ends fails when it sweeps through the other arm", "[validity]") {
+  const Scene scene = parse_scene(kAboveScene);
+  const Validity v(scene);
+  // the left arm points left; the right arm, pointing right, swings up to just short of it
+  const Config a = arms_at(scene, {kPi, 0.0}, {0.0, 0.0});
+  const Config b = arms_at(scene, {kPi, 0.0}, {kPi - 0.4, 0.0});
+  REQUIRE(v.is_free(a));
+  REQUIRE(v.is_free(b));
+  CHECK(v.is_motion_free(a, b));
+  // the same end reached the other way round, down through pointing left, crosses the left arm
+  const Config c = arms_at(scene, {kPi, 0.0}, {kPi - 0.4 - kTwoPi, 0.0});
+  REQUIRE(v.is_free(c));
+  CHECK_FALSE(v.is_motion_free(a, c));
+  CHECK_FALSE(v.is_interior_free(a, c));
+  CHECK_FALSE(checker_accepts(scene, a, c));
+}
+
+TEST_CASE("a motion fails when either end is not free, but its interior may be", "[validity]") {
+  const Scene scene = parse_scene(kAboveScene);
+  const Validity v(scene);
+  const Config a = arms_at(scene, {3.0, 0.0}, {0.1, 0.0});
+  const Config b = arms_at(scene, {3.0, 0.0}, {0.1, 2.2});  // elbow past its limit
+  CHECK_FALSE(v.is_motion_free(a, b));
+  CHECK_FALSE(v.is_motion_free(b, a));
+  const Config c = arms_at(scene, {3.0, 0.0}, {0.1, 2.0});
+  CHECK(v.is_motion_free(a, c));
+  // only the end is past the limit: every interior sample is within it
+  const Config d = arms_at(scene, {3.0, 0.0}, {0.1, 2.0 + 1e-6});
+  CHECK_FALSE(v.is_motion_free(a, d));
+  CHECK(v.is_interior_free(a, d));
+}
+
+TEST_CASE("a thin post that a link sweeps across is found by the sampling", "[validity]") {
+  const Scene scene = parse_scene(kSameScene);
+  const Validity v(scene);
+  // the left arm's effector sweeps across the 4 cm post at 1.5 m from its elbow
+  const Config a = arms_at(scene, {0.3, 0.9}, {1.6, 0.0});
+  const Config b = arms_at(scene, {0.3, 1.6}, {1.6, 0.0});
+  REQUIRE(v.is_free(a));
+  REQUIRE(v.is_free(b));
+  CHECK_FALSE(v.is_motion_free(a, b));
+  CHECK_FALSE(checker_accepts(scene, a, b));
+}
+
+TEST_CASE("the seam and the path checker give the same verdict on every motion", "[validity]") {
+  const std::string text = GENERATE(std::string(kAboveScene), std::string(kSameScene));
+  const Scene scene = parse_scene(text);
+  INFO("scene " << scene.name);
+  const Validity v(scene);
+  SplitMix rng{7};
+  int accepted = 0;
+  int refused = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    Config a = scene.start;
+    for (auto& arm : a.arms) {
+      for (double& q : arm) q = rng.uniform(-kPi, kPi);
+    }
+    Config b = a;
+    for (auto& arm : b.arms) {
+      for (double& q : arm) q += rng.uniform(-0.6, 0.6);
+    }
+    const bool seam = v.is_motion_free(a, b);
+    INFO("trial " << trial);
+    CHECK(seam == checker_accepts(scene, a, b));
+    (seam ? accepted : refused) += 1;
+  }
+  // both verdicts occur, so the agreement says something
+  CHECK(accepted > 10);
+  CHECK(refused > 10);
+}
+
+}  // namespace dualarm
