@@ -2,6 +2,9 @@
 
 #include "json_util.h"
 
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <utility>
 
@@ -128,6 +131,118 @@ OrderedJson plan_to_ordered_json(const Plan& plan) {
           {"stats", std::move(stats)}, {"segments", std::move(segments)}};
 }
 
+// FNV-1a 64, fed the canonical text piece by piece so that no copy of a large plan is built.
+struct Fnv1a {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  void add(std::string_view bytes) {
+    for (const char c : bytes) {
+      hash ^= static_cast<unsigned char>(c);
+      hash *= 0x100000001b3ULL;
+    }
+  }
+};
+
+// The JSON text of a string, with bytes that are not UTF-8 replaced as the writers do.
+std::string quoted(const std::string& s) {
+  return Json(s).dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace);
+}
+
+// Canonical text: sorted keys (the tree keeps them so), no spaces, %.17g for floating point so
+// that 2 and 2.0 agree, integers exactly (seeds exceed a double's 53 bits), null for what JSON
+// cannot hold (the writers do the same).
+void add_value(const Json& value, Fnv1a& out) {
+  switch (value.type()) {
+    case Json::value_t::object: {
+      out.add("{");
+      bool first = true;
+      for (auto it = value.begin(); it != value.end(); ++it) {
+        if (!first) out.add(",");
+        first = false;
+        out.add(quoted(it.key()));
+        out.add(":");
+        add_value(it.value(), out);
+      }
+      out.add("}");
+      return;
+    }
+    case Json::value_t::array: {
+      out.add("[");
+      bool first = true;
+      for (const Json& item : value) {
+        if (!first) out.add(",");
+        first = false;
+        add_value(item, out);
+      }
+      out.add("]");
+      return;
+    }
+    case Json::value_t::string:
+      out.add(quoted(value.get_ref<const std::string&>()));
+      return;
+    case Json::value_t::boolean:
+      out.add(value.get<bool>() ? "true" : "false");
+      return;
+    case Json::value_t::number_integer:
+      out.add(std::to_string(value.get<std::int64_t>()));
+      return;
+    case Json::value_t::number_unsigned:
+      out.add(std::to_string(value.get<std::uint64_t>()));
+      return;
+    case Json::value_t::number_float: {
+      const double x = value.get<double>();
+      if (!std::isfinite(x)) {
+        out.add("null");
+        return;
+      }
+      char text[32];
+      const int n = std::snprintf(text, sizeof text, "%.17g", x);
+      out.add(std::string_view(text, static_cast<std::size_t>(n)));
+      return;
+    }
+    default:
+      out.add("null");
+      return;
+  }
+}
+
+// "time_ms" and every phase time: the only things that differ between two runs of a plan.
+bool is_timing_stat(std::string_view key) {
+  constexpr std::string_view kSuffix = "_ms";
+  return key.size() >= kSuffix.size() && key.substr(key.size() - kSuffix.size()) == kSuffix;
+}
+
+std::string document_digest(const Json& root) {
+  Fnv1a out;
+  out.add("{");
+  bool first = true;
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    if (it.key() == "$schema") continue;
+    if (!first) out.add(",");
+    first = false;
+    out.add(quoted(it.key()));
+    out.add(":");
+    if (it.key() != "stats" || !it->is_object()) {
+      add_value(it.value(), out);
+      continue;
+    }
+    out.add("{");
+    bool first_stat = true;
+    for (auto stat = it->begin(); stat != it->end(); ++stat) {
+      if (is_timing_stat(stat.key())) continue;
+      if (!first_stat) out.add(",");
+      first_stat = false;
+      out.add(quoted(stat.key()));
+      out.add(":");
+      add_value(stat.value(), out);
+    }
+    out.add("}");
+  }
+  out.add("}");
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(out.hash));
+  return hex;
+}
+
 }  // namespace
 
 PlanReadResult read_plan(std::string_view text, const Scene& scene) {
@@ -221,6 +336,23 @@ nlohmann::json plan_to_json(const Plan& plan) {
 
 std::string write_plan(const Plan& plan, int indent) {
   return json_util::dump_pretty(plan_to_ordered_json(plan), indent);
+}
+
+std::string plan_digest(const Plan& plan) {
+  return document_digest(plan_to_json(plan));
+}
+
+std::string plan_document_digest(std::string_view text) {
+  Issues issues;
+  const std::optional<Json> doc = json_util::parse_document(text, issues);
+  if (doc && json_util::expect_object(*doc, "", issues)) {
+    if (const Json* format = json_util::required_member(*doc, "format", "", issues)) {
+      json_util::read_choice(*format, "format", issues, {kFormat});
+    }
+  }
+  json_util::close_issues(issues);
+  if (json_util::has_errors(issues)) throw InputError(std::move(issues.errors));
+  return document_digest(*doc);
 }
 
 }  // namespace dualarm

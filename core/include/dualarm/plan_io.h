@@ -32,4 +32,14 @@ Plan parse_plan(std::string_view text, const Scene& scene);
 nlohmann::json plan_to_json(const Plan& plan);
 std::string write_plan(const Plan& plan, int indent = 2);
 
+/// A fingerprint of everything a plan says except how long it took: FNV-1a 64 (16 hex digits) of
+/// its document with the stats whose key ends in "_ms" left out, keys sorted, floating-point
+/// numbers written with %.17g and integers exactly. Equal plans from any machine give equal
+/// digests; golden tests pin them.
+std::string plan_digest(const Plan& plan);
+
+/// The same digest of a plan document's text, read without a scene: it must be a JSON object whose
+/// `format` is "dualarm-plan/1" (a top-level `$schema` is left out too). Throws InputError.
+std::string plan_document_digest(std::string_view text);
+
 }  // namespace dualarm
