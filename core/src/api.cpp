@@ -1,16 +1,29 @@
 #include "dualarm/api.h"
 
+#include "api_detail.h"
 #include "dualarm/kinematics.h"
 #include "dualarm/plan_io.h"
 #include "dualarm/scene_io.h"
+#include "json_util.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <exception>
+#include <limits>
+#include <optional>
 #include <utility>
+#include <vector>
 
 namespace dualarm::api {
 namespace {
+
+using detail::in_document;
+using detail::is_planner;
+using detail::parse_scene_of;
+using detail::unknown_planner;
 
 using nlohmann::json;
 
@@ -28,25 +41,6 @@ std::vector<std::string> issue_texts(const std::vector<InputIssue>& issues) {
   texts.reserve(issues.size());
   for (const InputIssue& issue : issues) texts.push_back(issue.text());
   return texts;
-}
-
-// With two documents in play, every path names its document so that "format: ..." is not ambiguous.
-InputError in_document(const InputError& error, std::string_view document) {
-  std::vector<InputIssue> issues = error.issues();
-  for (InputIssue& issue : issues) {
-    std::string path(document);
-    if (!issue.path.empty() && issue.path.front() != '[') path += '.';
-    issue.path = path + issue.path;
-  }
-  return InputError(std::move(issues));
-}
-
-Scene parse_scene_of(std::string_view scene_text) {
-  try {
-    return parse_scene(scene_text);
-  } catch (const InputError& error) {
-    throw in_document(error, "scene");
-  }
 }
 
 Plan parse_plan_of(std::string_view plan_text, const Scene& scene) {
@@ -85,7 +79,185 @@ json configuration_json(const Scene& scene, const Config& c) {
                                         point_json(grasp_point(scene.object, c.object, 1))})}};
 }
 
+// ---- the options of plan ----
+
+using json_util::Issues;
+using json_util::Sign;
+
+const std::initializer_list<std::string_view> kOptionKeys = {"planner",
+                                                             "grid",
+                                                             "time_limit_s",
+                                                             "seed",
+                                                             "allow_regrasps",
+                                                             "arbitration",
+                                                             "arbitration_epsilon",
+                                                             "closeness_cells",
+                                                             "transit_step_deg",
+                                                             "progress_interval_s"};
+// In the order of the enum, so that read_choice's index casts to it.
+const std::initializer_list<std::string_view> kArbitrationNames = {"min_plus_max", "sum"};
+
+// Bounds past which a setting is surely a mistake; the reasons are in docs/api.md.
+constexpr double kMaxEpsilon = 1.0;           // the trailing point weighs at most the leading one
+constexpr double kMaxClosenessCells = 100.0;  // beyond, "close" no longer tells postures apart
+constexpr double kMinTransitStepDeg = 0.5;    // finer makes the 4-D grid too large to search
+constexpr double kMaxTransitStepDeg = 30.0;   // coarser misses passages between the arms
+
+// A bound as a person writes it: 30, not 30.0.
+std::string bound_text(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+
+// A number read with `sign`, then held to `hi` (and to `lo` when it is given).
+std::optional<double> read_bounded(const json_util::Json& value, const std::string& path,
+                                   Issues& issues, Sign sign, std::optional<double> lo, double hi) {
+  const std::optional<double> x = json_util::read_number(value, path, issues, sign);
+  if (!x) return std::nullopt;
+  if ((lo && *x < *lo) || *x > hi) {
+    std::string rule = lo ? "must be from " : "must be at most ";
+    if (lo) {
+      rule += bound_text(*lo);
+      rule += " to ";
+    }
+    rule += bound_text(hi);
+    rule += " (got ";
+    rule += json_util::format_value(value);
+    rule += ")";
+    add_error(issues, path, std::move(rule));
+    return std::nullopt;
+  }
+  return x;
+}
+
+void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out) {
+  using json_util::optional_member;
+  if (!json_util::expect_object(root, "", issues)) return;
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    if (std::find(kOptionKeys.begin(), kOptionKeys.end(), it.key()) != kOptionKeys.end()) continue;
+    std::string known;
+    for (const std::string_view key : kOptionKeys) {
+      if (!known.empty()) known += ", ";
+      known += key;
+    }
+    add_error(issues, json_util::key_path("", it.key()),
+              "unknown key (the options are " + known + ")");
+  }
+
+  if (const auto* v = optional_member(root, "planner")) {
+    constexpr auto kLo = std::numeric_limits<std::int64_t>::min();
+    constexpr auto kHi = std::numeric_limits<std::int64_t>::max();
+    if (const auto p = json_util::read_integer(*v, "planner", issues, kLo, kHi)) {
+      if (is_planner(*p)) {
+        out.planner = static_cast<int>(*p);
+      } else {
+        add_error(issues, "planner", unknown_planner(*p));
+      }
+    }
+  }
+  if (const auto* v = optional_member(root, "grid")) {
+    const auto* cells = json_util::read_array(*v, "grid", issues, 3, 3, "entries [nx, ny, ntheta]");
+    if (cells != nullptr) {
+      const auto nx =
+          json_util::read_integer((*cells)[0], "grid[0]", issues, kMinGridCells, kMaxGridCells);
+      const auto ny =
+          json_util::read_integer((*cells)[1], "grid[1]", issues, kMinGridCells, kMaxGridCells);
+      const auto nt =
+          json_util::read_integer((*cells)[2], "grid[2]", issues, kMinThetaCells, kMaxThetaCells);
+      if (nx) out.planner1.grid_x = static_cast<int>(*nx);
+      if (ny) out.planner1.grid_y = static_cast<int>(*ny);
+      if (nt) out.planner1.grid_theta = static_cast<int>(*nt);
+    }
+  }
+  if (const auto* v = optional_member(root, "time_limit_s")) {
+    if (const auto x = json_util::read_number(*v, "time_limit_s", issues, Sign::Positive)) {
+      out.time_limit_s = *x;
+    }
+  }
+  if (const auto* v = optional_member(root, "seed")) {
+    if (const auto x = json_util::read_unsigned(*v, "seed", issues)) out.seed = *x;
+  }
+  if (const auto* v = optional_member(root, "allow_regrasps")) {
+    if (v->is_boolean()) {
+      out.planner1.allow_regrasps = v->get<bool>();
+    } else {
+      add_error(issues, "allow_regrasps",
+                std::string("must be true or false, got ") + json_util::type_name(*v));
+    }
+  }
+  if (const auto* v = optional_member(root, "arbitration")) {
+    if (const auto k = json_util::read_choice(*v, "arbitration", issues, kArbitrationNames)) {
+      out.planner1.arbitration = static_cast<Arbitration>(*k);
+    }
+  }
+  if (const auto* v = optional_member(root, "arbitration_epsilon")) {
+    const auto x = read_bounded(*v, "arbitration_epsilon", issues, Sign::NonNegative, std::nullopt,
+                                kMaxEpsilon);
+    if (x) out.planner1.arbitration_epsilon = *x;
+  }
+  if (const auto* v = optional_member(root, "closeness_cells")) {
+    const auto x = read_bounded(*v, "closeness_cells", issues, Sign::Positive, std::nullopt,
+                                kMaxClosenessCells);
+    if (x) out.planner1.closeness_cells = *x;
+  }
+  if (const auto* v = optional_member(root, "transit_step_deg")) {
+    const auto x = read_bounded(*v, "transit_step_deg", issues, Sign::Any, kMinTransitStepDeg,
+                                kMaxTransitStepDeg);
+    if (x) out.planner1.transit_step_rad = *x * kPi / 180.0;
+  }
+  if (const auto* v = optional_member(root, "progress_interval_s")) {
+    const auto x = json_util::read_number(*v, "progress_interval_s", issues, Sign::NonNegative);
+    if (x) out.progress_interval_s = *x;
+  }
+}
+
 }  // namespace
+
+namespace detail {
+
+// With two documents in play, every path names its document so that "format: ..." is not ambiguous.
+InputError in_document(const InputError& error, std::string_view document) {
+  std::vector<InputIssue> issues = error.issues();
+  for (InputIssue& issue : issues) {
+    std::string path(document);
+    if (!issue.path.empty() && issue.path.front() != '[') path += '.';
+    issue.path = path + issue.path;
+  }
+  return InputError(std::move(issues));
+}
+
+Scene parse_scene_of(std::string_view scene_text) {
+  try {
+    return parse_scene(scene_text);
+  } catch (const InputError& error) {
+    throw in_document(error, "scene");
+  }
+}
+
+std::string planner_list() {
+  std::string names;
+  for (const int p : kPlanners) {
+    if (!names.empty()) names += ", ";
+    names += std::to_string(p);
+  }
+  return names;
+}
+
+bool is_planner(std::int64_t number) {
+  return std::find(kPlanners.begin(), kPlanners.end(), number) != kPlanners.end();
+}
+
+std::string unknown_planner(std::int64_t number) {
+  std::string text = "unknown planner ";
+  text += std::to_string(number);
+  text += " (available: ";
+  text += planner_list();
+  text += ")";
+  return text;
+}
+
+}  // namespace detail
 
 SceneReadResult validate_scene_result(std::string_view scene_text) {
   try {
@@ -173,8 +345,69 @@ std::string render_svg(std::string_view scene_text, std::string_view plan_text) 
   return render_svg_with(scene_text, plan_text, RenderSettings{});
 }
 
+PlanOptions read_plan_options(std::string_view options_text) {
+  PlanOptions options;
+  if (options_text.empty()) return options;
+  Issues issues;
+  if (const std::optional<json_util::Json> doc = json_util::parse_document(options_text, issues)) {
+    read_options(*doc, issues, options);
+  }
+  json_util::close_issues(issues);
+  if (json_util::has_errors(issues)) {
+    throw in_document(InputError(std::move(issues.errors)), "options");
+  }
+  return options;
+}
+
+std::string plan_json(const Plan& plan) {
+  return write_plan(plan, -1);
+}
+
+std::string plan_digest(std::string_view plan_text) {
+  try {
+    return plan_document_digest(plan_text);
+  } catch (const InputError& error) {
+    throw in_document(error, "plan");
+  }
+}
+
 std::string version() {
   return std::string("dualarm ") + DUALARM_VERSION;
+}
+
+std::string build_info() {
+  // CMake's Release (and RelWithDebInfo, MinSizeRel) optimize and define NDEBUG; Debug does not.
+#if defined(__OPTIMIZE__) && defined(NDEBUG)
+  const char* build_type = "Release";
+#elif defined(__OPTIMIZE__)
+  const char* build_type = "optimized with assertions";
+#else
+  const char* build_type = "Debug";
+#endif
+#if defined(__EMSCRIPTEN__)
+  std::string compiler = "emscripten ";
+  compiler += std::to_string(__EMSCRIPTEN_major__);
+  compiler += '.';
+  compiler += std::to_string(__EMSCRIPTEN_minor__);
+  compiler += '.';
+  compiler += std::to_string(__EMSCRIPTEN_tiny__);
+  const char* target = "wasm";
+#elif defined(__clang__)
+  const std::string compiler = std::string("clang ") + __clang_version__;
+  const char* target = "native";
+#elif defined(__GNUC__)
+  const std::string compiler = std::string("GCC ") + __VERSION__;
+  const char* target = "native";
+#else
+  const std::string compiler = "unknown";
+  const char* target = "native";
+#endif
+  json out;
+  out["version"] = DUALARM_VERSION;
+  out["build_type"] = build_type;
+  out["compiler"] = compiler;
+  out["target"] = target;
+  return dump(out);
 }
 
 }  // namespace dualarm::api

@@ -248,3 +248,149 @@ TEST_CASE("version names the program and its version", "[api]") {
   CHECK_THAT(api::version(), StartsWith("dualarm "));
   CHECK(api::version().size() > std::string("dualarm ").size());
 }
+
+TEST_CASE("plan options default to the paper's settings when the text is empty or {}", "[api]") {
+  for (const char* text : {"", "{}"}) {
+    const api::PlanOptions options = api::read_plan_options(text);
+    CHECK(options.planner == 1);
+    CHECK(options.seed == 1);
+    CHECK(options.time_limit_s == 60.0);
+    CHECK(options.planner1.grid_x == 128);
+    CHECK(options.planner1.grid_y == 128);
+    CHECK(options.planner1.grid_theta == 120);
+    CHECK(options.planner1.allow_regrasps);
+    CHECK(options.planner1.arbitration == Arbitration::MinPlusMax);
+  }
+}
+
+TEST_CASE("plan options set every key they name", "[api]") {
+  const api::PlanOptions options = api::read_plan_options(R"({
+    "planner": 1, "grid": [32, 48, 40], "time_limit_s": 2.5, "seed": 18446744073709551615,
+    "allow_regrasps": false, "arbitration": "sum", "arbitration_epsilon": 0.25,
+    "closeness_cells": 3, "transit_step_deg": 6, "progress_interval_s": 0})");
+  CHECK(options.planner1.grid_x == 32);
+  CHECK(options.planner1.grid_y == 48);
+  CHECK(options.planner1.grid_theta == 40);
+  CHECK(options.time_limit_s == 2.5);
+  CHECK(options.seed == 18446744073709551615ULL);
+  CHECK_FALSE(options.planner1.allow_regrasps);
+  CHECK(options.planner1.arbitration == Arbitration::Sum);
+  CHECK(options.planner1.arbitration_epsilon == 0.25);
+  CHECK(options.planner1.closeness_cells == 3.0);
+  CHECK_THAT(options.planner1.transit_step_rad, WithinAbs(6.0 * kPi / 180.0, 1e-15));
+  CHECK(options.progress_interval_s == 0.0);
+}
+
+TEST_CASE("bad plan options are refused with the options path and the value written", "[api]") {
+  const auto [text, message] = GENERATE(table<const char*, const char*>({
+      {"[1]", "options: must be an object, got array"},
+      {"{", "options: "},
+      {R"({"grid": [128, 128]})",
+       "options.grid: must have exactly 3 entries [nx, ny, ntheta] (got 2)"},
+      {R"({"grid": [2, 128, 120]})", "options.grid[0]: must be from 4 to 1024 (got 2)"},
+      {R"({"grid": [128, 128, 1000]})", "options.grid[2]: must be from 8 to 720 (got 1000)"},
+      {R"({"grid": [128, 128.5, 120]})", "options.grid[1]: must be an integer (got 128.5)"},
+      {R"({"planner": 1.5})", "options.planner: must be an integer (got 1.5)"},
+      {R"({"planner": 4})", "options.planner: unknown planner 4 (available: 1)"},
+      {R"({"seed": -1})", "options.seed: must be an unsigned 64-bit integer (got -1)"},
+      {R"({"time_limit_s": 0})", "options.time_limit_s: must be > 0 (got 0)"},
+      {R"({"time_limit_s": "10"})", "options.time_limit_s: must be a number, got string"},
+      {R"({"allow_regrasps": 1})", "options.allow_regrasps: must be true or false, got number"},
+      {R"({"arbitration": "max"})",
+       R"(options.arbitration: must be "min_plus_max" or "sum" (got "max"))"},
+      {R"({"arbitration_epsilon": 2})", "options.arbitration_epsilon: must be at most 1 (got 2)"},
+      {R"({"closeness_cells": -1})", "options.closeness_cells: must be > 0 (got -1)"},
+      {R"({"transit_step_deg": 0.1})",
+       "options.transit_step_deg: must be from 0.5 to 30 (got 0.1)"},
+      {R"({"progress_interval_s": -0.5})", "options.progress_interval_s: must be >= 0 (got -0.5)"},
+      {R"({"gird": [32, 32, 40]})", "options.gird: unknown key (the options are planner, grid, "},
+      {R"({"seed": 1, "seed": 2})", "options.seed: "},
+  }));
+  CAPTURE(text);
+  try {
+    api::read_plan_options(text);
+    FAIL("accepted");
+  } catch (const InputError& error) {
+    CHECK_THAT(error.what(), StartsWith(message));
+  }
+}
+
+TEST_CASE("bad plan options are all reported at once", "[api]") {
+  try {
+    api::read_plan_options(R"({"grid": [1, 2, 3], "seed": 0.5})");
+    FAIL("accepted");
+  } catch (const InputError& error) {
+    REQUIRE(error.issues().size() == 4);
+    CHECK(error.issues()[0].path == "options.grid[0]");
+    CHECK(error.issues()[3].path == "options.seed");
+  }
+}
+
+TEST_CASE("the plan digest ignores timings and nothing else", "[api]") {
+  const Scene scene = parse_scene(kScene);
+  Plan plan = parse_plan(kGoodPlan, scene);
+  plan.stats["regrasps"] = 0;
+  plan.stats["time_ms"] = 12.5;
+  plan.stats["bar_search_ms"] = 3.25;
+  const std::string digest = plan_digest(plan);
+  CHECK(digest.size() == 16);
+  CHECK(digest.find_first_not_of("0123456789abcdef") == std::string::npos);
+
+  Plan slower = plan;
+  slower.stats["time_ms"] = 99.0;
+  slower.stats["transit_ms"] = 1.0;
+  CHECK(plan_digest(slower) == digest);
+
+  Plan moved = plan;
+  moved.segments[0].waypoints[1].arms[0][1] =
+      std::nextafter(moved.segments[0].waypoints[1].arms[0][1], 9.0);
+  CHECK(plan_digest(moved) != digest);
+  Plan counted = plan;
+  counted.stats["cells_expanded"] = 1;
+  CHECK(plan_digest(counted) != digest);
+  Plan reseeded = plan;
+  reseeded.seed = 2;
+  CHECK(plan_digest(reseeded) != digest);
+  Plan renamed = plan;
+  renamed.message = "x";
+  CHECK(plan_digest(renamed) != digest);
+}
+
+TEST_CASE("the plan digest of a document is that of the plan it holds, however written", "[api]") {
+  const Scene scene = parse_scene(kScene);
+  Plan plan = parse_plan(kGoodPlan, scene);
+  plan.seed = 18446744073709551615ULL;
+  plan.stats["regrasps"] = 2;
+  plan.segments[0].waypoints[0].arms[1][0] = 0.1 + 0.2;  // not a short decimal
+  const std::string digest = plan_digest(plan);
+  CHECK(api::plan_digest(write_plan(plan, 2)) == digest);
+  CHECK(api::plan_digest(write_plan(plan, -1)) == digest);
+  // 2 and 2.0 are the same number, and key order is not the plan's content
+  std::string text = write_plan(plan, -1);
+  text = replaced(text, R"("regrasps":2.0)", R"("regrasps":2)");
+  text = replaced(text, R"({"format":"dualarm-plan/1",)",
+                  R"({"$schema":"x","format":"dualarm-plan/1",)");
+  CHECK(api::plan_digest(text) == digest);
+}
+
+TEST_CASE("the plan digest refuses what is not a plan document", "[api]") {
+  CHECK_THROWS_WITH(api::plan_digest("[]"), StartsWith("plan: must be an object"));
+  CHECK_THROWS_WITH(api::plan_digest(R"({"format": "dualarm-scene/1"})"),
+                    StartsWith("plan.format: must be \"dualarm-plan/1\""));
+  CHECK_THROWS_AS(api::plan_digest("{"), InputError);
+}
+
+TEST_CASE("build info names the build type, the compiler and the target", "[api]") {
+  const json info = json::parse(api::build_info());
+  CHECK(info["version"].get<std::string>() + "" != "");
+  CHECK_THAT(api::version(), Contains(info["version"].get<std::string>()));
+  CHECK(info["compiler"].get<std::string>().size() > 3);
+#ifdef __EMSCRIPTEN__
+  CHECK(info["target"] == "wasm");
+#else
+  CHECK(info["target"] == "native");
+#endif
+#ifdef NDEBUG
+  CHECK(info["build_type"] != "Debug");
+#endif
+}

@@ -4,9 +4,15 @@
 /// rule).
 
 #include "dualarm/check.h"
+#include "dualarm/plan.h"
+#include "dualarm/plan_context.h"
+#include "dualarm/planner1.h"
 #include "dualarm/render_svg.h"
 #include "dualarm/scene_io.h"
 
+#include <array>
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -31,8 +37,24 @@ std::string check_plan(std::string_view scene_text, std::string_view plan_text);
 /// An SVG document of the scene, or of the plan's filmstrip when `plan_text` is not empty.
 std::string render_svg(std::string_view scene_text, std::string_view plan_text);
 
+/// Plans the scene with the options (a JSON object, see docs/api.md; empty text for the
+/// defaults) and returns the plan document, compact, whatever its status. `progress` is called
+/// with (fraction, phase) and returning false cancels. Throws InputError when the scene or the
+/// options cannot be used, every issue's path starting with "scene" or "options"; a scene that is
+/// valid but outside the planner's assumptions gives a plan with status invalid_scene.
+std::string plan(std::string_view scene_text, std::string_view options_text,
+                 ProgressFn progress = {});
+
+/// plan_digest of a plan document (see plan_io.h): 16 hex digits, the same for equal plans
+/// whatever their timings. Throws InputError when the text is not a dualarm-plan/1 document.
+std::string plan_digest(std::string_view plan_text);
+
 /// The version string of the core ("dualarm 0.1.0").
 std::string version();
+
+/// How this core was built, for benchmark tables:
+/// {"version": "0.1.0", "build_type": "Release", "compiler": "...", "target": "native"|"wasm"}.
+std::string build_info();
 
 // The same doors with the structs and settings the CLI needs; the JSON functions above are these
 // plus the conversion, so both front ends see the same result.
@@ -50,5 +72,34 @@ std::string check_report_json(const CheckReport& report);
 /// render_svg with explicit filmstrip settings (the CLI's --columns and --between).
 std::string render_svg_with(std::string_view scene_text, std::string_view plan_text,
                             const RenderSettings& settings);
+
+/// The planners `plan` can run, by their number in the paper (Planner 1 is its section 4).
+inline constexpr std::array<int, 1> kPlanners{1};
+// Limits of the options' grid, also the CLI's --grid.
+inline constexpr int kMinGridCells = 4;     // per axis of the workspace
+inline constexpr int kMaxGridCells = 1024;  // per axis of the workspace
+inline constexpr int kMinThetaCells = 8;    // over a full turn
+inline constexpr int kMaxThetaCells = 720;  // over a full turn (half a degree)
+
+/// The options document of `plan`, read.
+struct PlanOptions {
+  int planner = 1;
+  double time_limit_s = 60.0;         // s; past it the plan comes back with status timeout
+  std::uint64_t seed = 1;             // written into the plan; randomized planners draw from it
+  double progress_interval_s = 0.05;  // s, at least this long between two progress calls
+  Planner1Settings planner1{};        // planner 1's settings (grid, arbitration, ...)
+};
+
+/// Reads an options document; empty text gives the defaults. Throws InputError with paths that
+/// start with "options" ("options.grid[2]: must be from 8 to 720 (got 4)"); unknown keys are
+/// errors, since a misspelt setting would otherwise be silently ignored.
+PlanOptions read_plan_options(std::string_view options_text);
+
+/// `plan` with the options read and then changed by `adjust` (the CLI's flags over its --options
+/// file), returning the struct. Scene and options errors are reported together, as by `plan`.
+Plan plan_result(std::string_view scene_text, std::string_view options_text,
+                 const std::function<void(PlanOptions&)>& adjust, ProgressFn progress);
+/// The JSON text `plan` returns for a plan (compact, one line).
+std::string plan_json(const Plan& plan);
 
 }  // namespace dualarm::api
