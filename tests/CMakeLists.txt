@@ -11,6 +11,7 @@ set(DUALARM_TEST_SOURCES
   core/render_svg_test.cpp
   core/scene_io_test.cpp
   core/scenes_test.cpp
+  core/transit_test.cpp
   core/validity_test.cpp
   core/workspace_potential_test.cpp
 )

@@ -1,0 +1,357 @@
+// Transit paths: the arms move with the bar fixed, by best-first search on a joint grid. Every path
+// found is certified by the path checker as a two-arm transit of a scene whose start and goal are
+// its ends.
+
+#include "dualarm/transit.h"
+
+#include "dualarm/check.h"
+#include "dualarm/scene_io.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dualarm {
+namespace {
+
+using Catch::Matchers::WithinAbs;
+
+// Two 2-link arms of reach 2 whose bases are 2 m apart, above the bar: each arm's direct motion
+// from start to goal points at the other's base on the way, so both must fold to get past.
+constexpr const char* kCrossing = R"({
+  "format": "dualarm-scene/1",
+  "name": "transit-crossing",
+  "workspace": {"min": [0, 0], "max": [10, 8]},
+  "arms_layer": "above",
+  "obstacles": [],
+  "arms": [
+    {"name": "left", "base": [4, 4], "links": [1, 1], "radius": 0.05},
+    {"name": "right", "base": [6, 4], "links": [1, 1], "radius": 0.05}
+  ],
+  "object": {"length": 2},
+  "start": {"object": [5, 7.5, 0], "arms": [[-0.3, 0.0], [1.5707963267948966, 0.0]]},
+  "goal": {"object": [5, 7.5, 0], "arms": [[0.9, 0.0], [3.4415926535897931, 0.0]]}
+})";
+
+// The right arm hangs from (2, 4) just left of the left arm's reach; the left arm turns from 2.4
+// to -2.4 rad, the short way round through pi, where it points at the right arm's base.
+constexpr const char* kWrap = R"({
+  "format": "dualarm-scene/1",
+  "name": "transit-wrap",
+  "workspace": {"min": [0, 0], "max": [10, 8]},
+  "arms_layer": "above",
+  "obstacles": [],
+  "arms": [
+    {"name": "left", "base": [4, 4], "links": [1, 1], "radius": 0.05},
+    {"name": "right", "base": [2, 4], "links": [1, 1], "radius": 0.05}
+  ],
+  "object": {"length": 2},
+  "start": {"object": [5, 7.5, 0], "arms": [[2.4, 0.0], [-1.5707963267948966, 0.0]]},
+  "goal": {"object": [5, 7.5, 0], "arms": [[-2.4, 0.0], [-1.5707963267948966, 0.0]]}
+})";
+
+// The left arm turns from 2.8 to -2.8 rad; its shoulder stops at +-3 rad, so it must go round
+// through 0, where the right arm leans over its reach and has to make way.
+constexpr const char* kLimited = R"({
+  "format": "dualarm-scene/1",
+  "name": "transit-limited",
+  "workspace": {"min": [0, 0], "max": [10, 8]},
+  "arms_layer": "above",
+  "obstacles": [],
+  "arms": [
+    {"name": "left", "base": [4, 4], "links": [0.8, 0.8], "radius": 0.05,
+     "joint_limits": [[-3, 3], null]},
+    {"name": "right", "base": [6, 4], "links": [1.5, 1.5], "radius": 0.05}
+  ],
+  "object": {"length": 2},
+  "start": {"object": [5, 7.5, 0], "arms": [[2.8, 0.0], [2.4, 0.0]]},
+  "goal": {"object": [5, 7.5, 0], "arms": [[-2.8, 0.0], [2.4, 0.0]]}
+})";
+
+// The left arm must swing from -0.5 to 2.0 rad past the right arm, which leans into its reach;
+// with its shoulder stopped at +-3 and its elbow at +-1 rad it can neither go round nor fold
+// enough, so the goal is reachable only if the right arm moves.
+constexpr const char* kPocket = R"({
+  "format": "dualarm-scene/1",
+  "name": "transit-pocket",
+  "workspace": {"min": [0, 0], "max": [10, 8]},
+  "arms_layer": "above",
+  "obstacles": [],
+  "arms": [
+    {"name": "left", "base": [4, 4], "links": [1, 1], "radius": 0.05,
+     "joint_limits": [[-3, 3], [-1, 1]]},
+    {"name": "right", "base": [6, 4], "links": [1, 1], "radius": 0.05}
+  ],
+  "object": {"length": 2},
+  "start": {"object": [5, 7.5, 0], "arms": [[-0.5, 0.0], [2.5415926535897931, 0.0]]},
+  "goal": {"object": [5, 7.5, 0], "arms": [[2.0, 0.0], [2.5415926535897931, 0.0]]}
+})";
+
+std::string replaced(std::string text, std::string_view from, std::string_view to) {
+  const std::size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+// The checker's verdict on the path as the one segment of a plan from its first to its last
+// waypoint.
+CheckReport check_path(Scene scene, const std::vector<Config>& waypoints) {
+  scene.start = waypoints.front();
+  scene.goal = waypoints.back();
+  Plan plan;
+  plan.status = PlanStatus::Solved;
+  PlanSegment seg;
+  seg.kind = SegmentKind::TwoArmTransit;
+  seg.waypoints = waypoints;
+  plan.segments = {seg};
+  return check_plan(scene, plan);
+}
+
+TransitResult transit(const Validity& v, const Config& from, const Config& to,
+                      const TransitSettings& settings = {}) {
+  PlanContext context;
+  TransitResult r = plan_transit(v, from, to, settings, context);
+  CHECK(context.stop_status() == PlanStatus::Solved);
+  return r;
+}
+
+// Found, from `from` exactly to `to` modulo 2 pi on joints without stop (exactly on the others),
+// and certified by the checker.
+void require_path(const Scene& scene, const TransitResult& r, const Config& from,
+                  const Config& to) {
+  REQUIRE(r.found);
+  REQUIRE(r.waypoints.size() >= 2);
+  CHECK(r.waypoints.front().arms == from.arms);
+  const Config& last = r.waypoints.back();
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t k = 0; k < last.arms[i].size(); ++k) {
+      const std::vector<JointLimit>& limits = scene.arms[i].limits;
+      if (k < limits.size() && limits[k].limited) {
+        CHECK(last.arms[i][k] == to.arms[i][k]);
+      } else {
+        CHECK_THAT(wrap_angle(last.arms[i][k] - to.arms[i][k]), WithinAbs(0.0, 1e-12));
+      }
+    }
+  }
+  for (const Config& c : r.waypoints) {
+    CHECK(c.object.x == from.object.x);
+    CHECK(c.object.y == from.object.y);
+    CHECK(c.object.theta == from.object.theta);
+  }
+  const CheckReport report = check_path(scene, r.waypoints);
+  INFO((report.violations.empty() ? std::string() : report.violations.front().message));
+  CHECK(report.valid);
+}
+
+}  // namespace
+
+TEST_CASE("a transit with a free straight motion is that motion, without search", "[transit]") {
+  const Scene scene = parse_scene(kCrossing);
+  const Validity v(scene);
+  Config to = scene.start;
+  to.arms[0] = {-0.6, 0.4};
+  to.arms[1] = {1.8, -0.5};
+  const TransitResult r = transit(v, scene.start, to);
+  require_path(scene, r, scene.start, to);
+  CHECK(r.waypoints.size() == 2);
+  CHECK(r.waypoints.back().arms == to.arms);
+  CHECK(r.expanded == 0);
+}
+
+TEST_CASE("arms whose straight motions sweep through each other fold past one another",
+          "[transit]") {
+  const Scene scene = parse_scene(kCrossing);
+  const Validity v(scene);
+  REQUIRE_FALSE(v.is_motion_free(scene.start, scene.goal));
+  const TransitResult r = transit(v, scene.start, scene.goal);
+  require_path(scene, r, scene.start, scene.goal);
+  CHECK(r.waypoints.size() > 2);
+  CHECK(r.expanded > 0);
+  // to get past, some elbow bends away from its straight start and goal value
+  double bend = 0.0;
+  for (const Config& c : r.waypoints) {
+    bend = std::max({bend, std::abs(c.arms[0][1]), std::abs(c.arms[1][1])});
+  }
+  CHECK(bend > 0.5);
+}
+
+TEST_CASE("collinear grid steps are merged into one straight motion", "[transit]") {
+  const Scene scene = parse_scene(kCrossing);
+  const Validity v(scene);
+  const TransitResult r = transit(v, scene.start, scene.goal);
+  REQUIRE(r.found);
+  const double step = TransitSettings{}.step_rad;
+  // consecutive motions of one grid joint never keep going the same way
+  for (std::size_t w = 0; w + 3 < r.waypoints.size(); ++w) {
+    const Config& a = r.waypoints[w];
+    const Config& b = r.waypoints[w + 1];
+    const Config& c = r.waypoints[w + 2];
+    int changed = 0;
+    bool same_direction = true;
+    for (std::size_t i = 0; i < 2; ++i) {
+      for (std::size_t k = 0; k < 2; ++k) {
+        const double d1 = b.arms[i][k] - a.arms[i][k];
+        const double d2 = c.arms[i][k] - b.arms[i][k];
+        if (d1 != 0.0 || d2 != 0.0) ++changed;
+        if ((d1 > 0.0) != (d2 > 0.0) || d1 == 0.0 || d2 == 0.0) same_direction = false;
+      }
+    }
+    INFO("waypoint " << w);
+    CHECK_FALSE((changed == 1 && same_direction));
+  }
+  // and the waypoints between the ends lie on the grid
+  for (std::size_t w = 1; w + 1 < r.waypoints.size(); ++w) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      for (std::size_t k = 0; k < 2; ++k) {
+        const double n = (r.waypoints[w].arms[i][k] - scene.start.arms[i][k]) / step;
+        CHECK_THAT(n - std::round(n), WithinAbs(0.0, 1e-9));
+      }
+    }
+  }
+}
+
+TEST_CASE("a joint without stop takes the short way round across +-pi", "[transit]") {
+  const Scene scene = parse_scene(kWrap);
+  const Validity v(scene);
+  const double goal_q1 = -2.4 + kTwoPi;  // the short way from 2.4
+
+  SECTION("in a straight motion when the way is free") {
+    Config from = scene.start;
+    Config to = scene.goal;
+    from.arms[0][1] = 1.0;  // folded, the left arm passes the right one's base
+    to.arms[0][1] = 1.0;
+    const TransitResult r = transit(v, from, to);
+    require_path(scene, r, from, to);
+    REQUIRE(r.waypoints.size() == 2);
+    CHECK_THAT(r.waypoints.back().arms[0][0], WithinAbs(goal_q1, 1e-12));
+  }
+  SECTION("by search, folding rather than going the long way round") {
+    Config short_way = scene.goal;
+    short_way.arms[0][0] = goal_q1;
+    REQUIRE_FALSE(v.is_motion_free(scene.start, short_way));
+    const TransitResult r = transit(v, scene.start, scene.goal);
+    require_path(scene, r, scene.start, scene.goal);
+    CHECK(r.waypoints.size() > 2);
+    CHECK_THAT(r.waypoints.back().arms[0][0], WithinAbs(goal_q1, 1e-12));
+    for (const Config& c : r.waypoints) {
+      CHECK(c.arms[0][0] >= 2.4 - 0.2);
+      CHECK(c.arms[0][0] <= goal_q1 + 0.2);
+    }
+  }
+}
+
+TEST_CASE("a limited joint goes the long way when the short way crosses its stop", "[transit]") {
+  SECTION("with the stop, round through 0, the right arm making way") {
+    const Scene scene = parse_scene(kLimited);
+    const Validity v(scene);
+    REQUIRE_FALSE(v.is_motion_free(scene.start, scene.goal));
+    const TransitResult r = transit(v, scene.start, scene.goal);
+    require_path(scene, r, scene.start, scene.goal);
+    CHECK(r.waypoints.back().arms[0][0] == -2.8);
+    bool through_zero = false;
+    for (std::size_t w = 0; w < r.waypoints.size(); ++w) {
+      const double q1 = r.waypoints[w].arms[0][0];
+      CHECK(q1 >= -3.0);
+      CHECK(q1 <= 3.0);
+      if (w > 0 && (r.waypoints[w - 1].arms[0][0] >= 0.0) != (q1 >= 0.0)) through_zero = true;
+    }
+    CHECK(through_zero);
+  }
+  SECTION("without it, straight the short way across pi") {
+    const Scene scene = parse_scene(replaced(kLimited, "[[-3, 3], null]", "[null, null]"));
+    const Validity v(scene);
+    const TransitResult r = transit(v, scene.start, scene.goal);
+    require_path(scene, r, scene.start, scene.goal);
+    CHECK(r.waypoints.size() == 2);
+    CHECK_THAT(r.waypoints.back().arms[0][0], WithinAbs(-2.8 + kTwoPi, 1e-12));
+  }
+}
+
+TEST_CASE("a one-arm transit keeps the other arm exactly where it is", "[transit]") {
+  const Scene scene = parse_scene(kWrap);
+  const Validity v(scene);
+  TransitSettings settings;
+  settings.moving = {true, false};
+  const TransitResult r = transit(v, scene.start, scene.goal, settings);
+  require_path(scene, r, scene.start, scene.goal);
+  CHECK(r.waypoints.size() > 2);
+  for (const Config& c : r.waypoints) CHECK(c.arms[1] == scene.start.arms[1]);
+}
+
+TEST_CASE("a goal the moving arm cannot reach is not found once the grid is exhausted",
+          "[transit]") {
+  const Scene scene = parse_scene(kPocket);
+  const Validity v(scene);
+  TransitSettings one_arm;
+  one_arm.moving = {true, false};
+  const TransitResult r = transit(v, scene.start, scene.goal, one_arm);
+  CHECK_FALSE(r.found);
+  CHECK(r.waypoints.empty());
+  // the left arm's reachable grid: under 120 shoulder by 40 elbow nodes, far below the bound
+  CHECK(r.expanded > 100);
+  CHECK(r.expanded < 120 * 40);
+
+  // when the right arm may make way, the same goal is reached
+  const TransitResult both = transit(v, scene.start, scene.goal);
+  require_path(scene, both, scene.start, scene.goal);
+}
+
+TEST_CASE("a goal in collision is refused without search", "[transit]") {
+  const Scene scene = parse_scene(kCrossing);
+  const Validity v(scene);
+  Config to = scene.start;
+  to.arms[0] = {0.0, 0.0};  // the left effector on the right arm's base
+  REQUIRE_FALSE(v.is_free(to));
+  const TransitResult r = transit(v, scene.start, to);
+  CHECK_FALSE(r.found);
+  CHECK(r.expanded == 0);
+}
+
+TEST_CASE("the search stops at its expansion bound", "[transit]") {
+  const Scene scene = parse_scene(kCrossing);
+  const Validity v(scene);
+  TransitSettings settings;
+  settings.max_expansions = 5;
+  const TransitResult r = transit(v, scene.start, scene.goal, settings);
+  CHECK_FALSE(r.found);
+  CHECK(r.expanded == 5);
+}
+
+TEST_CASE("a cancelled transit stops and the context reports it", "[transit]") {
+  const Scene scene = parse_scene(kCrossing);
+  const Validity v(scene);
+  int calls = 0;
+  PlanContext context(1, 60.0, [&calls](double fraction, std::string_view phase) {
+    ++calls;
+    CHECK(fraction >= 0.0);
+    CHECK(fraction <= 1.0);
+    CHECK(phase == "transit");
+    return false;
+  });
+  context.report_interval_s = 0.0;
+  const TransitResult r = plan_transit(v, scene.start, scene.goal, TransitSettings{}, context);
+  CHECK_FALSE(r.found);
+  CHECK(r.expanded == 0);
+  CHECK(calls == 1);
+  CHECK(context.stop_status() == PlanStatus::Cancelled);
+}
+
+TEST_CASE("the same transit twice gives the same waypoints bit for bit", "[transit]") {
+  const std::string text = GENERATE(std::string(kCrossing), std::string(kLimited));
+  const Scene scene = parse_scene(text);
+  const Validity v(scene);
+  const TransitResult a = transit(v, scene.start, scene.goal);
+  const TransitResult b = transit(v, scene.start, scene.goal);
+  REQUIRE(a.found);
+  CHECK(a.expanded == b.expanded);
+  REQUIRE(a.waypoints.size() == b.waypoints.size());
+  for (std::size_t w = 0; w < a.waypoints.size(); ++w) {
+    CHECK(a.waypoints[w].arms == b.waypoints[w].arms);
+  }
+}
+
+}  // namespace dualarm
