@@ -1,5 +1,7 @@
 add_library(dualarm_core STATIC
   src/api.cpp
+  src/api_plan.cpp
+  src/bar_grid.cpp
   src/check.cpp
   src/collision.cpp
   src/detmath.cpp
@@ -9,6 +11,7 @@ add_library(dualarm_core STATIC
   src/plan.cpp
   src/plan_context.cpp
   src/plan_io.cpp
+  src/planner1.cpp
   src/render_svg.cpp
   src/scene.cpp
   src/scene_io.cpp

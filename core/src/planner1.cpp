@@ -1,0 +1,1049 @@
+#include "dualarm/planner1.h"
+
+#include "dualarm/bar_grid.h"
+#include "dualarm/check.h"
+#include "dualarm/detmath.h"
+#include "dualarm/kinematics.h"
+#include "dualarm/transit.h"
+#include "dualarm/validity.h"
+#include "dualarm/workspace_potential.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <queue>
+#include <string>
+#include <vector>
+
+namespace dualarm {
+namespace {
+
+// Grasp types, as the paper names them: pairing x elbow posture of arm 1 x posture of arm 2. Type t
+// has pairing bit t >> 2 (0: arm 1 holds G1, 1: arm 1 holds G2), then arm 1's elbow bit, then arm
+// 2's (0: elbow +1, 1: elbow -1): the order of grasp_configurations, so ties go the same way.
+constexpr int kTypes = 8;
+using TypeMask = std::uint8_t;
+
+int pairing_bit(int type) {
+  return type >> 2;
+}
+int elbow_bit(int type, int arm) {
+  return arm == 0 ? (type >> 1) & 1 : type & 1;
+}
+// The grasp point arm `arm` holds in type `type`.
+int held_point(int type, int arm) {
+  return arm == 0 ? pairing_bit(type) : 1 - pairing_bit(type);
+}
+std::array<int, 2> pairing_of(int type) {
+  return {held_point(type, 0), held_point(type, 1)};
+}
+bool has_type(TypeMask mask, int type) {
+  return ((mask >> type) & 1) != 0;
+}
+
+// A grasp point nearer than this to a base of equal links leaves the shoulder angle undefined.
+constexpr double kMinReach = 1e-9;  // m
+// The checker's closure tolerance is 0.5 % of the bar's length; densified motions aim for a
+// quarter of it, leaving room for the checker's own sampling between our test points.
+constexpr double kClosureFraction = 0.005 * 0.25;
+constexpr int kMaxDensifyDepth = 8;  // at most 2^8 pieces per grid step
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string arm_label(const Scene& scene, int i) {
+  const std::string& name = scene.arms[static_cast<std::size_t>(i)].name;
+  return name.empty() ? "arm " + std::to_string(i + 1) : "arm '" + name + "'";
+}
+
+std::string pose_text(const Pose& p) {
+  std::string s = "(";
+  s += num(p.x);
+  s += ", ";
+  s += num(p.y);
+  s += ", ";
+  s += num(p.theta);
+  s += ")";
+  return s;
+}
+
+// The paper's two assumptions, and the 2-link arms its inverse kinematics needs.
+std::optional<std::string> broken_assumption(const Scene& scene) {
+  if (scene.arms_layer != ArmsLayer::Above) {
+    return std::string(
+        "planner 1 needs arms_layer \"above\" (the arms move above the bar's plane); this scene "
+        "has \"same\"");
+  }
+  for (int i = 0; i < 2; ++i) {
+    const Arm& arm = scene.arms[static_cast<std::size_t>(i)];
+    if (arm.joints() != 2) {
+      std::string m = "planner 1 needs two 2-link arms; ";
+      m += arm_label(scene, i);
+      m += " has ";
+      m += std::to_string(arm.joints());
+      m += " links";
+      return m;
+    }
+  }
+  for (int i = 0; i < 2; ++i) {
+    const Arm& arm = scene.arms[static_cast<std::size_t>(i)];
+    for (std::size_t j = 0; j < arm.limits.size(); ++j) {
+      if (!arm.limits[j].limited) continue;
+      std::string m = "planner 1 needs joints without stops; ";
+      m += arm_label(scene, i);
+      m += " joint ";
+      m += std::to_string(j + 1);
+      m += " is limited to [";
+      m += num(arm.limits[j].lo);
+      m += ", ";
+      m += num(arm.limits[j].hi);
+      m += "]";
+      return m;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> bad_settings(const Planner1Settings& s) {
+  const double cells = static_cast<double>(s.grid_x) * s.grid_y * s.grid_theta;
+  if (s.grid_x < 1 || s.grid_y < 1 || s.grid_theta < 3 || cells > 2.0e8) {
+    return "planner 1 needs a grid of at least 1 x 1 x 3 and at most 2e8 cells; got " +
+           std::to_string(s.grid_x) + "x" + std::to_string(s.grid_y) + "x" +
+           std::to_string(s.grid_theta);
+  }
+  if (!(s.closeness_cells > 0.0) || !(s.closeness_max_turn_rad > 0.0) ||
+      !(s.transit_step_rad > 0.0) || !(s.arm_clearance_m >= 0.0) || s.max_bar_expansions < 1) {
+    return std::string(
+        "planner 1 needs closeness_cells, closeness_max_turn_rad and transit_step_rad > 0, "
+        "arm_clearance_m >= 0 and max_bar_expansions >= 1");
+  }
+  return std::nullopt;
+}
+
+// What the grasp-type tests need of the arms, computed once per run.
+struct ArmsModel {
+  std::array<Vec2, 2> base{};
+  std::array<double, 2> l1{};
+  std::array<double, 2> l2{};
+  std::array<double, 2> inner2{};  // m^2, squared inner radius of the reachable annulus
+  std::array<double, 2> outer2{};  // m^2, squared outer radius
+  double radii = 0.0;              // m, sum of the two arms' radii
+  double min_clearance = 0.0;      // m, kept between the arms at a grasp configuration
+  double close2 = 0.0;             // m^2, squared largest elbow motion of one step
+  double max_chord = 0.0;          // chord on the unit circle of the largest link turn of one step
+  double clearance_cap = 0.0;      // m, more than both arms' largest travel in one step
+  std::array<Vec2, 2> grasp_local{};  // m, grasp points in the bar frame
+};
+
+// An upper bound of the angle between two unit vectors a chord c apart: 2 asin(c / 2) <=
+// c / sqrt(1 - c^2 / 4), tight for small steps and free of trigonometry.
+double turn_bound(double chord) {
+  return chord / std::sqrt(1.0 - 0.25 * chord * chord);
+}
+
+// step_m: the grid increments dx, dy (m) and dtheta (rad).
+ArmsModel make_arms_model(const Scene& scene, const Planner1Settings& settings,
+                          const std::array<double, 3>& step_m) {
+  const double cell_m = std::min(step_m[0], step_m[1]);
+  ArmsModel m;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Arm& arm = scene.arms[i];
+    m.base[i] = arm.base;
+    m.l1[i] = arm.links[0];
+    m.l2[i] = arm.links[1];
+    const double inner = std::abs(m.l1[i] - m.l2[i]);
+    const double outer = m.l1[i] + m.l2[i];
+    m.inner2[i] = inner * inner;
+    m.outer2[i] = outer * outer;
+  }
+  m.radii = scene.arms[0].radius + scene.arms[1].radius;
+  m.min_clearance = settings.arm_clearance_m;
+  const double close = settings.closeness_cells * cell_m;
+  m.close2 = close * close;
+  m.max_chord = 2.0 * dm::sin(0.5 * std::min(settings.closeness_max_turn_rad, kPi));
+  m.grasp_local = scene.object.grasp_points;
+  // Largest travel of the arms in one step: the elbow moves at most `close`, the effector at
+  // most the grasp point's largest travel in a step or a join (one cell per axis).
+  const double grasp_reach = std::max(m.grasp_local[0].norm(), m.grasp_local[1].norm());
+  const double grasp_step = step_m[0] + step_m[1] + grasp_reach * step_m[2];
+  m.clearance_cap = 0.0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const double chord1 = std::min(m.max_chord, close / m.l1[i]);
+    const double chord2 = std::min(m.max_chord, (close + grasp_step) / m.l2[i]);
+    m.clearance_cap += m.l1[i] * turn_bound(chord1) + m.l2[i] * turn_bound(chord2);
+  }
+  m.clearance_cap = std::max(1.01 * m.clearance_cap, m.min_clearance) + 1e-6;
+  return m;
+}
+
+// The grasp configurations at one bar pose, by elbow points: enough for the type tests, and the
+// joint values follow from them (grasp_joints). Computed with +, *, / and sqrt only.
+struct GraspSet {
+  TypeMask present = 0;                                       // types whose arms keep apart here
+  std::array<Vec2, 2> grasp{};                                // m, world grasp points G1, G2
+  std::array<std::array<bool, 2>, 2> reachable{};             // [arm][grasp point]
+  std::array<std::array<std::array<Vec2, 2>, 2>, 2> elbow{};  // m, [arm][grasp point][elbow bit]
+  std::array<double, kTypes> clearance{};  // m, between the arms, for present types
+};
+
+double cross2(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+double point_segment_sq(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const Vec2 ap = p - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp(ap.dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (ap - t * ab).squaredNorm();
+}
+
+// Squared distance of two closed segments: 0 when they cross, else the nearest end point.
+double segment_segment_sq(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1) {
+  const Vec2 da = a1 - a0;
+  const Vec2 db = b1 - b0;
+  const double o1 = cross2(da, b0 - a0);
+  const double o2 = cross2(da, b1 - a0);
+  const double o3 = cross2(db, a0 - b0);
+  const double o4 = cross2(db, a1 - b0);
+  if (((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0)) &&
+      ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0))) {
+    return 0.0;
+  }
+  return std::min(std::min(point_segment_sq(a0, b0, b1), point_segment_sq(a1, b0, b1)),
+                  std::min(point_segment_sq(b0, a0, a1), point_segment_sq(b1, a0, a1)));
+}
+
+// Squared gap between the boxes of segments a0a1 and b0b1: a lower bound of their distance.
+double box_gap_sq(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1) {
+  const double gx = std::max({0.0, std::min(b0.x(), b1.x()) - std::max(a0.x(), a1.x()),
+                              std::min(a0.x(), a1.x()) - std::max(b0.x(), b1.x())});
+  const double gy = std::max({0.0, std::min(b0.y(), b1.y()) - std::max(a0.y(), a1.y()),
+                              std::min(a0.y(), a1.y()) - std::max(b0.y(), b1.y())});
+  return gx * gx + gy * gy;
+}
+
+// Clearance between the two arms' links (base-elbow, elbow-effector): the planner needs its
+// value, not the collision model's yes or no, to certify the steps between cells. Returns a value
+// <= floor when the clearance is at most `floor`, and min(clearance, cap) otherwise: no step
+// needs more than `cap`, so farther link pairs are culled by their boxes.
+double chains_clearance(const ArmsModel& m, const Vec2& e0, const Vec2& g0, const Vec2& e1,
+                        const Vec2& g1) {
+  const std::array<std::array<Vec2, 2>, 2> arm0{{{m.base[0], e0}, {e0, g0}}};
+  const std::array<std::array<Vec2, 2>, 2> arm1{{{m.base[1], e1}, {e1, g1}}};
+  const double limit = m.clearance_cap + m.radii;
+  const double touch = std::max(0.0, m.min_clearance + m.radii);
+  double best2 = limit * limit;
+  for (const auto& s : arm0) {
+    for (const auto& t : arm1) {
+      if (box_gap_sq(s[0], s[1], t[0], t[1]) >= best2) continue;
+      best2 = std::min(best2, segment_segment_sq(s[0], s[1], t[0], t[1]));
+      if (best2 <= touch * touch) return m.min_clearance;
+    }
+  }
+  return std::min(std::sqrt(best2) - m.radii, m.clearance_cap);
+}
+
+void compute_grasp_set(const ArmsModel& m, const Vec2& mid, double c, double s, GraspSet& out) {
+  for (std::size_t j = 0; j < 2; ++j) {
+    const Vec2& g = m.grasp_local[j];
+    out.grasp[j] = Vec2{mid.x() + c * g.x() - s * g.y(), mid.y() + s * g.x() + c * g.y()};
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    const double l1 = m.l1[i];
+    const double l2 = m.l2[i];
+    for (std::size_t j = 0; j < 2; ++j) {
+      const Vec2 v = out.grasp[j] - m.base[i];
+      const double d2 = v.squaredNorm();
+      out.reachable[i][j] = d2 >= m.inner2[i] && d2 <= m.outer2[i] && d2 >= kMinReach * kMinReach;
+      if (!out.reachable[i][j]) continue;
+      // The elbow is on the base-target line at a from the base, and h off it on either side.
+      const double d = std::sqrt(d2);
+      const double a = (d2 + l1 * l1 - l2 * l2) / (2.0 * d);
+      const double h = std::sqrt(std::max(0.0, l1 * l1 - a * a));
+      const Vec2 u = v / d;
+      const Vec2 n{-u.y(), u.x()};
+      // Elbow +1 (q2 >= 0) turns link 2 counterclockwise from link 1: its elbow is right of the
+      // line. At a singularity both coincide and both types stay, since both continue from it.
+      out.elbow[i][j][0] = m.base[i] + a * u - h * n;
+      out.elbow[i][j][1] = m.base[i] + a * u + h * n;
+    }
+  }
+  out.present = 0;
+  for (int t = 0; t < kTypes; ++t) {
+    const std::size_t j0 = static_cast<std::size_t>(held_point(t, 0));
+    const std::size_t j1 = static_cast<std::size_t>(held_point(t, 1));
+    if (!out.reachable[0][j0] || !out.reachable[1][j1]) continue;
+    const Vec2& e0 = out.elbow[0][j0][static_cast<std::size_t>(elbow_bit(t, 0))];
+    const Vec2& e1 = out.elbow[1][j1][static_cast<std::size_t>(elbow_bit(t, 1))];
+    const double clearance = chains_clearance(m, e0, out.grasp[j0], e1, out.grasp[j1]);
+    if (clearance > m.min_clearance) {
+      out.present = static_cast<TypeMask>(out.present | (1u << t));
+      out.clearance[static_cast<std::size_t>(t)] = clearance;
+    }
+  }
+}
+
+void compute_grasp_set(const ArmsModel& m, const Pose& pose, GraspSet& out) {
+  double s = 0.0;
+  double c = 0.0;
+  dm::sincos(pose.theta, s, c);
+  compute_grasp_set(m, Vec2{pose.x, pose.y}, c, s, out);
+}
+
+// The types among `candidates` present at a and b whose grasp configurations are close (the
+// paper: each elbow moves about one translational increment or less; here also each link turns
+// at most closeness_max_turn_rad) and whose straight joint motion a -> b is free: every link point
+// travels at most t * travel in the first part t of it, so the arms stay apart when the
+// clearances at both ends add up to more than their travels.
+TypeMask continuing_types(const ArmsModel& m, const GraspSet& a, const GraspSet& b,
+                          TypeMask candidates) {
+  const TypeMask both = static_cast<TypeMask>(a.present & b.present & candidates);
+  TypeMask out = 0;
+  for (int t = 0; t < kTypes; ++t) {
+    if (!has_type(both, t)) continue;
+    double travel = 0.0;  // m, both arms
+    bool close = true;
+    for (std::size_t i = 0; i < 2 && close; ++i) {
+      const std::size_t j = static_cast<std::size_t>(held_point(t, static_cast<int>(i)));
+      const std::size_t e = static_cast<std::size_t>(elbow_bit(t, static_cast<int>(i)));
+      const Vec2& ea = a.elbow[i][j][e];
+      const Vec2& eb = b.elbow[i][j][e];
+      const double de2 = (eb - ea).squaredNorm();
+      if (de2 > m.close2) {
+        close = false;
+        break;
+      }
+      const double chord1 = std::sqrt(de2) / m.l1[i];
+      const double chord2 = ((b.grasp[j] - eb) - (a.grasp[j] - ea)).norm() / m.l2[i];
+      if (chord1 > m.max_chord || chord2 > m.max_chord) {
+        close = false;
+        break;
+      }
+      travel += m.l1[i] * turn_bound(chord1) + m.l2[i] * turn_bound(chord2);
+    }
+    // clearances are clipped at the cap, which no step's travel reaches
+    if (!close || travel >= m.clearance_cap) continue;
+    const std::size_t ti = static_cast<std::size_t>(t);
+    if (a.clearance[ti] + b.clearance[ti] > travel) out = static_cast<TypeMask>(out | (1u << t));
+  }
+  return out;
+}
+
+using ArmJoints = std::array<std::array<double, 2>, 2>;  // rad, per arm {q1, q2}
+
+// Joint values of type t, from its elbow points; each near `reference` modulo 2 pi when given.
+ArmJoints grasp_joints(const ArmsModel& m, const GraspSet& set, int type,
+                       const ArmJoints* reference) {
+  ArmJoints q{};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::size_t j = static_cast<std::size_t>(held_point(type, static_cast<int>(i)));
+    const Vec2& e = set.elbow[i][j][static_cast<std::size_t>(elbow_bit(type, static_cast<int>(i)))];
+    const Vec2 link1 = e - m.base[i];
+    const Vec2 link2 = set.grasp[j] - e;
+    const double q1 = dm::atan2(link1.y(), link1.x());
+    const double q2 = wrap_angle(dm::atan2(link2.y(), link2.x()) - q1);
+    q[i] = {q1, q2};
+    if (reference != nullptr) {
+      for (std::size_t k = 0; k < 2; ++k) q[i][k] = nearest_equivalent(q[i][k], (*reference)[i][k]);
+    }
+  }
+  return q;
+}
+
+ArmJoints joints_of(const Config& c) {
+  return {std::array<double, 2>{c.arms[0][0], c.arms[0][1]},
+          std::array<double, 2>{c.arms[1][0], c.arms[1][1]}};
+}
+
+Config make_config(const ArmJoints& q, const Pose& pose) {
+  Config c;
+  for (std::size_t i = 0; i < 2; ++i) c.arms[i] = {q[i][0], q[i][1]};
+  c.object = pose;
+  return c;
+}
+
+// The types of `candidates` continuing from exact-pose set a to set b (a join between an off-grid
+// pose and a cell, longer than a grid step and not along one axis, so not covered by the grid's
+// margin): close as above, and the whole straight motion sampled by the validity seam.
+TypeMask joining_types(const ArmsModel& m, const Validity& validity, const GraspSet& a,
+                       const Pose& pa, const GraspSet& b, const Pose& pb, TypeMask candidates) {
+  const TypeMask close = continuing_types(m, a, b, candidates);
+  TypeMask out = 0;
+  for (int t = 0; t < kTypes; ++t) {
+    if (!has_type(close, t)) continue;
+    const ArmJoints qa = grasp_joints(m, a, t, nullptr);
+    const ArmJoints qb = grasp_joints(m, b, t, &qa);
+    if (validity.is_motion_free(make_config(qa, pa), make_config(qb, pb))) {
+      out = static_cast<TypeMask>(out | (1u << t));
+    }
+  }
+  return out;
+}
+
+// U over the bar grid: NF1 of the control points A and B combined by the arbitration function.
+struct BarPotential {
+  WorkspaceGrid grid{};
+  std::vector<std::int32_t> va;
+  std::vector<std::int32_t> vb;
+  double unreached = 0.0;  // the value standing for kUnreached: explored last, not excluded
+  double half_length = 0.0;
+  Arbitration rule = Arbitration::MinPlusMax;
+  double epsilon = 0.1;
+};
+
+double control_value(const BarPotential& p, const std::vector<std::int32_t>& v, const Vec2& at) {
+  int i = 0;
+  int j = 0;
+  p.grid.cell_of(at, i, j);
+  const std::int32_t value = v[static_cast<std::size_t>(p.grid.index(i, j))];
+  return value == kUnreached ? p.unreached : static_cast<double>(value);
+}
+
+double potential_at(const BarPotential& p, const Vec2& mid, double c, double s) {
+  const Vec2 half{p.half_length * c, p.half_length * s};
+  return arbitrate(p.rule, p.epsilon, control_value(p, p.va, mid - half),
+                   control_value(p, p.vb, mid + half));
+}
+
+// One accepted cell of the bar search.
+struct Node {
+  std::int32_t i = 0;
+  std::int32_t j = 0;
+  std::int32_t k = 0;
+  std::int32_t parent = -1;  // node index; -1 for a cell joined to the exact start pose
+  TypeMask types = 0;        // the types associated with the cell
+};
+
+struct QueueEntry {
+  double u = 0.0;
+  std::uint64_t order = 0;  // insertion order breaks ties
+  std::int32_t node = 0;
+};
+
+struct Later {
+  bool operator()(const QueueEntry& a, const QueueEntry& b) const {
+    if (a.u != b.u) return a.u > b.u;
+    return a.order > b.order;
+  }
+};
+
+// The accepted cells, by grid index: open addressing with linear probing, so a run touches memory
+// in proportion to the cells it reaches, not to the grid (fresh pages are costly). Never iterated.
+class CellSet {
+ public:
+  CellSet() : slots_(1u << 12, kEmpty) {}
+
+  bool contains(std::int64_t cell) const {
+    for (std::size_t at = slot(cell);; at = (at + 1) & (slots_.size() - 1)) {
+      if (slots_[at] == cell) return true;
+      if (slots_[at] == kEmpty) return false;
+    }
+  }
+  void insert(std::int64_t cell) {
+    if (2 * (size_ + 1) > slots_.size()) grow();
+    std::size_t at = slot(cell);
+    while (slots_[at] != kEmpty && slots_[at] != cell) at = (at + 1) & (slots_.size() - 1);
+    if (slots_[at] == kEmpty) ++size_;
+    slots_[at] = cell;
+  }
+
+ private:
+  static constexpr std::int64_t kEmpty = -1;
+  std::size_t slot(std::int64_t cell) const {
+    // Fibonacci hashing: the top bits of the product spread neighbouring cells apart
+    const std::uint64_t h = static_cast<std::uint64_t>(cell) * 0x9E3779B97F4A7C15ull;
+    return static_cast<std::size_t>(h >> 20) & (slots_.size() - 1);
+  }
+  void grow() {
+    std::vector<std::int64_t> old(slots_.size() * 2, kEmpty);
+    old.swap(slots_);
+    size_ = 0;
+    for (std::int64_t c : old) {
+      if (c != kEmpty) insert(c);
+    }
+  }
+  std::vector<std::int64_t> slots_;
+  std::size_t size_ = 0;
+};
+
+struct CellRef {
+  int i = 0;
+  int j = 0;
+  int k = 0;
+};
+
+// The grid cells around an off-grid pose: the corners of its grid box, nearest first (in grid
+// steps), ties by cell index.
+std::vector<CellRef> surrounding_cells(const BarGrid& g, const Pose& p) {
+  const double fx = (p.x - g.origin.x()) / g.dx - 0.5;
+  const double fy = (p.y - g.origin.y()) / g.dy - 0.5;
+  const double th = p.theta - kTwoPi * std::floor(p.theta / kTwoPi);  // [0, 2 pi]
+  const double fk = th / g.dtheta;
+  const int i0 = static_cast<int>(std::floor(fx));
+  const int j0 = static_cast<int>(std::floor(fy));
+  const int k0 = static_cast<int>(std::floor(fk));
+  struct Candidate {
+    double d2 = 0.0;
+    std::int64_t index = 0;
+    CellRef c{};
+  };
+  std::vector<Candidate> found;
+  for (int di = 0; di < 2; ++di) {
+    for (int dj = 0; dj < 2; ++dj) {
+      for (int dk = 0; dk < 2; ++dk) {
+        const int i = std::clamp(i0 + di, 0, g.spec.nx - 1);
+        const int j = std::clamp(j0 + dj, 0, g.spec.ny - 1);
+        const int k = ((k0 + dk) % g.spec.ntheta + g.spec.ntheta) % g.spec.ntheta;
+        const double ex = fx - i;
+        const double ey = fy - j;
+        const double ek = fk - (k0 + dk);
+        const Candidate cand{ex * ex + ey * ey + ek * ek, g.index(i, j, k), CellRef{i, j, k}};
+        const bool seen = std::any_of(found.begin(), found.end(),
+                                      [&](const Candidate& f) { return f.index == cand.index; });
+        if (!seen) found.push_back(cand);
+      }
+    }
+  }
+  std::sort(found.begin(), found.end(), [](const Candidate& a, const Candidate& b) {
+    if (a.d2 != b.d2) return a.d2 < b.d2;
+    return a.index < b.index;
+  });
+  std::vector<CellRef> out;
+  out.reserve(found.size());
+  for (const Candidate& f : found) out.push_back(f.c);
+  return out;
+}
+
+// A cell's pose with theta = k dtheta moved by whole turns to be nearest to `theta_ref`.
+Pose cell_pose(const BarGrid& g, const CellRef& c, double theta_ref) {
+  Pose p = g.pose(c.i, c.j, c.k);
+  p.theta = nearest_equivalent(p.theta, theta_ref);
+  return p;
+}
+
+// Everything the bar search returns.
+struct BarPath {
+  std::vector<Pose> poses;      // exact start, cells..., exact goal (theta unwrapped)
+  std::vector<GraspSet> sets;   // their grasp sets, computed as the search did
+  std::vector<TypeMask> joins;  // types continuing start -> first cell and last cell -> goal
+  long expanded = 0;
+  long accepted = 0;
+};
+
+enum class SearchEnd { Found, Exhausted, Bounded, Stopped };
+
+struct Search {
+  const Scene& scene;
+  const Planner1Settings& settings;
+  const BarGrid& grid;
+  const BarPotential& potential;
+  const ArmsModel& arms;
+  const Validity& validity;
+  PlanContext& context;
+  double fraction_from = 0.0;
+  double fraction_to = 1.0;
+};
+
+// The paper's bar search: best first on U from the cells joined to the start, a free neighbour
+// accepted only when a type associated with the current cell continues to it; accepted cells
+// take all their types (or, without regrasps, only those continuing), and the search stops at a
+// cell joined to the goal.
+SearchEnd search_bar_path(const Search& s, BarPath& out) {
+  const BarGrid& g = s.grid;
+  const int nx = g.spec.nx;
+  const int ny = g.spec.ny;
+  const int nt = g.spec.ntheta;
+  const Pose& start = s.scene.start.object;
+  const Pose& goal = s.scene.goal.object;
+
+  // sin and cos of every grid orientation, and the cell centres
+  std::vector<double> cos_k(static_cast<std::size_t>(nt));
+  std::vector<double> sin_k(static_cast<std::size_t>(nt));
+  for (int k = 0; k < nt; ++k) {
+    dm::sincos(k * g.dtheta, sin_k[static_cast<std::size_t>(k)],
+               cos_k[static_cast<std::size_t>(k)]);
+  }
+  auto centre = [&](int i, int j) {
+    return Vec2{g.origin.x() + (i + 0.5) * g.dx, g.origin.y() + (j + 0.5) * g.dy};
+  };
+  auto cell_set = [&](const Node& n, GraspSet& set) {
+    compute_grasp_set(s.arms, centre(n.i, n.j), cos_k[static_cast<std::size_t>(n.k)],
+                      sin_k[static_cast<std::size_t>(n.k)], set);
+  };
+  auto cell_u = [&](const Node& n) {
+    return potential_at(s.potential, centre(n.i, n.j), cos_k[static_cast<std::size_t>(n.k)],
+                        sin_k[static_cast<std::size_t>(n.k)]);
+  };
+
+  GraspSet start_set;
+  compute_grasp_set(s.arms, start, start_set);
+  GraspSet goal_set;
+  compute_grasp_set(s.arms, goal, goal_set);
+
+  CellSet visited;
+  std::vector<std::int64_t> goal_cells;  // the cells that may join the goal
+  for (const CellRef& c : surrounding_cells(g, goal)) goal_cells.push_back(g.index(c.i, c.j, c.k));
+
+  std::vector<Node> nodes;
+  nodes.reserve(1u << 14);
+  std::vector<TypeMask> root_joins;  // per root node, the types joining it to the start
+  std::priority_queue<QueueEntry, std::vector<QueueEntry>, Later> open;
+  std::uint64_t order = 0;
+  std::int32_t goal_node = -1;
+  TypeMask goal_join = 0;
+  GraspSet current;
+  GraspSet next;
+
+  // Accepts a cell: marks it, queues it, and tells whether it ends the search at the goal.
+  auto accept = [&](const Node& n, const GraspSet& set) {
+    const std::int64_t cell = g.index(n.i, n.j, n.k);
+    visited.insert(cell);
+    const std::int32_t id = static_cast<std::int32_t>(nodes.size());
+    nodes.push_back(n);
+    open.push({cell_u(n), order++, id});
+    if (std::find(goal_cells.begin(), goal_cells.end(), cell) == goal_cells.end()) return false;
+    const Pose pc = g.pose(n.i, n.j, n.k);
+    const Pose pg{goal.x, goal.y, nearest_equivalent(goal.theta, pc.theta)};
+    const TypeMask join = joining_types(s.arms, s.validity, set, pc, goal_set, pg, n.types);
+    if (join == 0) return false;
+    goal_node = id;
+    goal_join = join;
+    return true;
+  };
+
+  if (start_set.present == 0 || goal_set.present == 0) return SearchEnd::Exhausted;
+
+  // roots: the free cells around the start that the start joins
+  for (const CellRef& c : surrounding_cells(g, start)) {
+    if (!g.is_free(c.i, c.j, c.k) || visited.contains(g.index(c.i, c.j, c.k))) continue;
+    Node n{c.i, c.j, c.k, -1, 0};
+    cell_set(n, next);
+    const Pose pc = cell_pose(g, c, start.theta);
+    const TypeMask join =
+        joining_types(s.arms, s.validity, start_set, start, next, pc, start_set.present);
+    if (join == 0) continue;
+    n.types = s.settings.allow_regrasps ? next.present : join;
+    root_joins.push_back(join);
+    if (accept(n, next)) break;
+  }
+
+  const double u_start = open.empty() ? 1.0 : std::max(1.0, open.top().u);
+  SearchEnd end = SearchEnd::Exhausted;
+  if (goal_node >= 0) end = SearchEnd::Found;
+  while (end != SearchEnd::Found && !open.empty()) {
+    const QueueEntry top = open.top();
+    open.pop();
+    const double fraction = std::clamp(1.0 - top.u / u_start, 0.0, 1.0);
+    if (!s.context.keep_going(s.fraction_from + (s.fraction_to - s.fraction_from) * fraction,
+                              "bar search")) {
+      end = SearchEnd::Stopped;
+      break;
+    }
+    if (out.expanded >= s.settings.max_bar_expansions) {
+      end = SearchEnd::Bounded;
+      break;
+    }
+    ++out.expanded;
+    const Node cur = nodes[static_cast<std::size_t>(top.node)];
+    cell_set(cur, current);
+    // the 6 neighbours, in a fixed order: +x, -x, +y, -y, +theta, -theta (theta wraps)
+    const std::array<std::array<int, 3>, 6> steps{
+        {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}};
+    for (const auto& d : steps) {
+      const int i = cur.i + d[0];
+      const int j = cur.j + d[1];
+      if (i < 0 || i >= nx || j < 0 || j >= ny) continue;
+      int k = cur.k + d[2];
+      if (k < 0) k += nt;
+      if (k >= nt) k -= nt;
+      const std::int64_t at = g.index(i, j, k);
+      if (g.free[static_cast<std::size_t>(at)] == 0 || visited.contains(at)) continue;
+      Node n{i, j, k, top.node, 0};
+      cell_set(n, next);
+      const TypeMask cont = continuing_types(s.arms, current, next, cur.types);
+      if (cont == 0) continue;
+      n.types = s.settings.allow_regrasps ? next.present : cont;
+      if (accept(n, next)) {
+        end = SearchEnd::Found;
+        break;
+      }
+    }
+  }
+  out.accepted = static_cast<long>(nodes.size());
+  if (end != SearchEnd::Found) return end;
+
+  // the path by parents, from the start
+  std::vector<std::int32_t> chain;
+  for (std::int32_t id = goal_node; id >= 0; id = nodes[static_cast<std::size_t>(id)].parent) {
+    chain.push_back(id);
+  }
+  std::reverse(chain.begin(), chain.end());
+  const std::int32_t root = chain.front();
+  out.poses.clear();
+  out.sets.clear();
+  out.poses.push_back(start);
+  out.sets.push_back(start_set);
+  double theta = start.theta;
+  for (std::int32_t id : chain) {
+    const Node& n = nodes[static_cast<std::size_t>(id)];
+    const Pose p = cell_pose(g, CellRef{n.i, n.j, n.k}, theta);
+    theta = p.theta;
+    out.poses.push_back(p);
+    cell_set(n, next);
+    out.sets.push_back(next);
+  }
+  out.poses.push_back(Pose{goal.x, goal.y, nearest_equivalent(goal.theta, theta)});
+  out.sets.push_back(goal_set);
+  out.joins = {root_joins[static_cast<std::size_t>(root)], goal_join};
+  return SearchEnd::Found;
+}
+
+// One stretch of the bar path held with one grasp type: poses from..to.
+struct Run {
+  int type = 0;
+  int from = 0;
+  int to = 0;
+};
+
+// The paper's post-processing: from the first configuration, the type with the longest run of
+// continuation (ties: lowest type); at its end, the longest run among the types continuing from
+// there, and so on. Greedy farthest reach, which minimises the number of regrasps.
+std::vector<Run> choose_runs(const std::vector<TypeMask>& continues) {
+  const int steps = static_cast<int>(continues.size());
+  // reach[i][t]: how many steps from pose i type t continues
+  std::vector<std::array<int, kTypes>> reach(static_cast<std::size_t>(steps) + 1);
+  reach[static_cast<std::size_t>(steps)].fill(0);
+  for (int i = steps - 1; i >= 0; --i) {
+    for (int t = 0; t < kTypes; ++t) {
+      const std::size_t ii = static_cast<std::size_t>(i);
+      const std::size_t ti = static_cast<std::size_t>(t);
+      reach[ii][ti] = has_type(continues[ii], t) ? 1 + reach[ii + 1][ti] : 0;
+    }
+  }
+  std::vector<Run> runs;
+  int at = 0;
+  while (at < steps) {
+    int best = -1;
+    int best_len = 0;
+    for (int t = 0; t < kTypes; ++t) {
+      const int len = reach[static_cast<std::size_t>(at)][static_cast<std::size_t>(t)];
+      if (len > best_len) {
+        best = t;
+        best_len = len;
+      }
+    }
+    if (best < 0) return {};  // a step no type continues: not a path of the search
+    runs.push_back({best, at, at + best_len});
+    at += best_len;
+  }
+  return runs;
+}
+
+// Largest distance between an effector and its grasp point along the straight motion a -> b,
+// at a few points inside it.
+double closure_deviation(const Scene& scene, const Config& a, const Config& b, int type) {
+  double worst = 0.0;
+  for (double t : {0.25, 0.5, 0.75}) {
+    const Pose pose{std::lerp(a.object.x, b.object.x, t), std::lerp(a.object.y, b.object.y, t),
+                    std::lerp(a.object.theta, b.object.theta, t)};
+    for (std::size_t i = 0; i < 2; ++i) {
+      const std::array<double, 2> q{std::lerp(a.arms[i][0], b.arms[i][0], t),
+                                    std::lerp(a.arms[i][1], b.arms[i][1], t)};
+      const Vec2 e = effector_point(scene.arms[i], q);
+      const Vec2 g = grasp_point(scene.object, pose, held_point(type, static_cast<int>(i)));
+      worst = std::max(worst, (e - g).norm());
+    }
+  }
+  return worst;
+}
+
+// Appends the motion a -> b of a transfer (a already in `out`), with IK midpoints inserted where
+// the effectors would stray from their grasp points.
+void append_transfer_motion(const Scene& scene, const ArmsModel& m, const Config& a,
+                            const Config& b, int type, int depth, std::vector<Config>& out) {
+  const double tolerance = kClosureFraction * scene.object.length;
+  if (depth < kMaxDensifyDepth && closure_deviation(scene, a, b, type) > tolerance) {
+    const Pose mid{std::lerp(a.object.x, b.object.x, 0.5), std::lerp(a.object.y, b.object.y, 0.5),
+                   std::lerp(a.object.theta, b.object.theta, 0.5)};
+    GraspSet set;
+    compute_grasp_set(m, mid, set);
+    const std::size_t j0 = static_cast<std::size_t>(held_point(type, 0));
+    const std::size_t j1 = static_cast<std::size_t>(held_point(type, 1));
+    if (set.reachable[0][j0] && set.reachable[1][j1]) {
+      const ArmJoints qa = joints_of(a);
+      const Config c = make_config(grasp_joints(m, set, type, &qa), mid);
+      append_transfer_motion(scene, m, a, c, type, depth + 1, out);
+      append_transfer_motion(scene, m, c, b, type, depth + 1, out);
+      return;
+    }
+  }
+  out.push_back(b);
+}
+
+bool same_joints(const Config& a, const Config& b) {
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t k = 0; k < a.arms[i].size(); ++k) {
+      if (std::abs(wrap_angle(a.arms[i][k] - b.arms[i][k])) > 1e-9) return false;
+    }
+  }
+  return true;
+}
+
+std::string grid_text(const Planner1Settings& s) {
+  return std::to_string(s.grid_x) + "x" + std::to_string(s.grid_y) + "x" +
+         std::to_string(s.grid_theta);
+}
+
+std::string stop_message(PlanStatus status, const PlanContext& context, const char* phase) {
+  std::string m;
+  if (status == PlanStatus::Cancelled) {
+    m = "cancelled during the ";
+    m += phase;
+  } else {
+    m = "the time limit of ";
+    m += num(context.time_limit_s());
+    m += " s was reached during the ";
+    m += phase;
+  }
+  return m;
+}
+
+}  // namespace
+
+Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanContext& context) {
+  Plan plan;
+  plan.scene = scene.name;
+  plan.planner = "planner1";
+  plan.seed = context.seed();
+  plan.stats["regrasps"] = 0.0;
+  const double t0 = context.elapsed_ms();
+  auto finish = [&](PlanStatus status, std::string message) {
+    plan.status = status;
+    plan.message = std::move(message);
+    if (status != PlanStatus::Solved) plan.segments.clear();
+    plan.stats["time_ms"] = context.elapsed_ms() - t0;
+    return plan;
+  };
+  auto stopped = [&](const char* phase) {
+    return finish(context.stop_status(), stop_message(context.stop_status(), context, phase));
+  };
+
+  if (const auto why = broken_assumption(scene)) return finish(PlanStatus::InvalidScene, *why);
+  if (const auto why = bad_settings(settings)) return finish(PlanStatus::Failed, *why);
+  if (!context.keep_going(0.0, "grid")) return stopped("grid");
+
+  // C_obj grid, its margin making every step between adjacent free cells free
+  const Vec2 size = scene.workspace.hi - scene.workspace.lo;
+  const double dx = size.x() / settings.grid_x;
+  const double dy = size.y() / settings.grid_y;
+  const double dtheta = kTwoPi / settings.grid_theta;
+  BarGridSpec spec;
+  spec.nx = settings.grid_x;
+  spec.ny = settings.grid_y;
+  spec.ntheta = settings.grid_theta;
+  // the bar's segment points are at most L/2 from its midpoint; the radius rides on the capsule
+  spec.margin_m = settings.bar_margin_m >= 0.0
+                      ? settings.bar_margin_m
+                      : 0.5 * std::max({dx, dy, 0.5 * scene.object.length * dtheta});
+  const double t_grid = context.elapsed_ms();
+  const BarGrid grid = build_bar_grid(scene, spec);
+  plan.stats["grid_ms"] = context.elapsed_ms() - t_grid;
+  if (!context.keep_going(0.2, "potential")) return stopped("grid construction");
+
+  // NF1 of the control points A and B towards their goal positions
+  const double t_pot = context.elapsed_ms();
+  BarPotential potential;
+  potential.grid = make_workspace_grid(scene, settings.grid_x, settings.grid_y);
+  {
+    const std::vector<std::uint8_t> free =
+        point_free_bitmap(scene, potential.grid, scene.object.radius);
+    const Segment goal_ends = bar_segment(scene.object, scene.goal.object);
+    potential.va = nf1(potential.grid, free, goal_ends.a);
+    potential.vb = nf1(potential.grid, free, goal_ends.b);
+  }
+  potential.unreached = static_cast<double>(settings.grid_x) * settings.grid_y + 1.0;
+  potential.half_length = 0.5 * scene.object.length;
+  potential.rule = settings.arbitration;
+  potential.epsilon = settings.arbitration_epsilon;
+  plan.stats["potential_ms"] = context.elapsed_ms() - t_pot;
+
+  // bar path
+  const double t_bar = context.elapsed_ms();
+  const ArmsModel arms = make_arms_model(scene, settings, {dx, dy, dtheta});
+  const Validity validity(scene);
+  const Search search{scene, settings, grid, potential, arms, validity, context, 0.25, 0.8};
+  BarPath path;
+  const SearchEnd end = search_bar_path(search, path);
+  plan.stats["bar_search_ms"] = context.elapsed_ms() - t_bar;
+  plan.stats["cells_expanded"] = static_cast<double>(path.expanded);
+  if (end == SearchEnd::Stopped) return stopped("bar search");
+  if (end != SearchEnd::Found) {
+    GraspSet set;
+    compute_grasp_set(arms, scene.start.object, set);
+    if (set.present == 0) {
+      return finish(PlanStatus::Failed,
+                    "the arms cannot grasp the bar at its start pose without touching each other");
+    }
+    compute_grasp_set(arms, scene.goal.object, set);
+    if (set.present == 0) {
+      return finish(PlanStatus::Failed,
+                    "the arms cannot grasp the bar at its goal pose without touching each other");
+    }
+    if (end == SearchEnd::Bounded) {
+      return finish(PlanStatus::Failed, "no bar path at " + grid_text(settings) +
+                                            ": the search stopped at max_bar_expansions (" +
+                                            std::to_string(settings.max_bar_expansions) +
+                                            ") without reaching the goal");
+    }
+    const long free_cells = static_cast<long>(std::count(grid.free.begin(), grid.free.end(), 1));
+    if (path.accepted == 0) {
+      return finish(PlanStatus::Failed, "no bar path at " + grid_text(settings) +
+                                            ": no free grid cell next to the start pose " +
+                                            pose_text(scene.start.object) +
+                                            " keeps a grasp of the arms");
+    }
+    return finish(PlanStatus::Failed, "no bar path at " + grid_text(settings) +
+                                          ": the search reached " + std::to_string(path.accepted) +
+                                          " of " + std::to_string(free_cells) +
+                                          " free cells without reaching the goal");
+  }
+  plan.stats["bar_path_cells"] = static_cast<double>(path.poses.size() - 2);
+
+  // grasp sets along the path and the types continuing over each step
+  const std::size_t n = path.poses.size();
+  const std::vector<GraspSet>& sets = path.sets;
+  std::vector<TypeMask> continues(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (i == 0) {
+      continues[i] = path.joins[0];
+    } else if (i + 2 == n) {
+      continues[i] = path.joins[1];
+    } else {
+      continues[i] = continuing_types(arms, sets[i], sets[i + 1], 0xFF);
+    }
+  }
+  const std::vector<Run> runs = choose_runs(continues);
+  if (runs.empty()) return finish(PlanStatus::Failed, "internal: the bar path has a broken step");
+
+  // transfers along the runs, transits between them
+  const double t_transit = context.elapsed_ms();
+  long transit_expansions = 0;
+  TransitSettings transit;
+  transit.step_rad = settings.transit_step_rad;
+  transit.max_expansions = settings.transit_max_expansions;
+  Config arms_now = scene.start;  // where the arms are, joint values as reached
+  std::optional<PlanStatus> transit_stop;
+  std::string transit_failure;
+  // Moves the arms from arms_now to `to` (bar fixed), appending a transit segment.
+  auto add_transit = [&](Config to, std::array<bool, 2> moving, int fixed_pairing_type) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      for (std::size_t k = 0; k < 2; ++k) {
+        to.arms[i][k] = moving[i] ? nearest_equivalent(to.arms[i][k], arms_now.arms[i][k])
+                                  : arms_now.arms[i][k];
+      }
+    }
+    to.object = arms_now.object;
+    if (same_joints(arms_now, to)) return true;
+    transit.moving = moving;
+    const TransitResult r = plan_transit(validity, arms_now, to, transit, context);
+    transit_expansions += r.expanded;
+    if (!r.found) {
+      if (context.stop_status() != PlanStatus::Solved) {
+        transit_stop = context.stop_status();
+      } else {
+        transit_failure = "no transit path of the arms at bar pose " + pose_text(to.object) +
+                          " after " + std::to_string(r.expanded) + " expansions";
+      }
+      return false;
+    }
+    PlanSegment seg;
+    seg.kind = moving[0] && moving[1] ? SegmentKind::TwoArmTransit : SegmentKind::OneArmTransit;
+    if (seg.kind == SegmentKind::OneArmTransit) {
+      seg.arm = moving[0] ? 0 : 1;
+      seg.pairing = pairing_of(fixed_pairing_type);
+    }
+    seg.waypoints = r.waypoints;
+    seg.waypoints.front() = arms_now;
+    arms_now = seg.waypoints.back();
+    plan.segments.push_back(std::move(seg));
+    return true;
+  };
+
+  bool transits_ok = true;
+  int previous_type = -1;
+  for (const Run& run : runs) {
+    const std::size_t from = static_cast<std::size_t>(run.from);
+    const ArmJoints here = joints_of(arms_now);
+    const Config grasp =
+        make_config(grasp_joints(arms, sets[from], run.type, &here), path.poses[from]);
+    std::array<bool, 2> moving{true, true};
+    if (previous_type >= 0 && pairing_bit(previous_type) == pairing_bit(run.type)) {
+      for (int i = 0; i < 2; ++i) {
+        moving[static_cast<std::size_t>(i)] = elbow_bit(previous_type, i) != elbow_bit(run.type, i);
+      }
+    }
+    const bool one_arm = moving[0] != moving[1];
+    if (!add_transit(grasp, one_arm ? moving : std::array<bool, 2>{true, true}, run.type)) {
+      transits_ok = false;
+      break;
+    }
+    // the transfer, joints unwrapped along it
+    PlanSegment seg;
+    seg.kind = SegmentKind::Transfer;
+    seg.pairing = pairing_of(run.type);
+    seg.waypoints.push_back(arms_now);
+    for (int i = run.from + 1; i <= run.to; ++i) {
+      const Config& prev = seg.waypoints.back();
+      const ArmJoints ref = joints_of(prev);
+      const std::size_t ii = static_cast<std::size_t>(i);
+      const Config c = make_config(grasp_joints(arms, sets[ii], run.type, &ref), path.poses[ii]);
+      append_transfer_motion(scene, arms, prev, c, run.type, 0, seg.waypoints);
+    }
+    arms_now = seg.waypoints.back();
+    plan.segments.push_back(std::move(seg));
+    previous_type = run.type;
+  }
+  if (transits_ok) transits_ok = add_transit(scene.goal, {true, true}, 0);
+  plan.stats["transit_ms"] = context.elapsed_ms() - t_transit;
+  plan.stats["transit_expansions"] = static_cast<double>(transit_expansions);
+  if (transit_stop) return stopped("transit search");
+  if (!transits_ok) return finish(PlanStatus::Failed, transit_failure);
+
+  int transfers_seen = 0;
+  int regrasps = 0;
+  int pending = 0;
+  for (const PlanSegment& seg : plan.segments) {
+    if (seg.kind == SegmentKind::Transfer) {
+      if (transfers_seen > 0) regrasps += pending;
+      pending = 0;
+      ++transfers_seen;
+    } else {
+      ++pending;
+    }
+  }
+  plan.stats["regrasps"] = regrasps;
+
+  // the checker certifies the plan
+  if (!context.keep_going(0.95, "check")) return stopped("check");
+  const double t_check = context.elapsed_ms();
+  plan.status = PlanStatus::Solved;
+  const CheckReport report = check_plan(scene, plan);
+  plan.stats["check_ms"] = context.elapsed_ms() - t_check;
+  if (!report.valid) {
+    std::string m = "the checker rejected the plan: ";
+    m += report.violations.empty() ? std::string("no reason given")
+                                   : report.violations.front().message;
+    return finish(PlanStatus::Failed, m);
+  }
+  return finish(PlanStatus::Solved, "");
+}
+
+}  // namespace dualarm
