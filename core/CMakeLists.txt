@@ -1,7 +1,5 @@
 add_library(dualarm_core STATIC
   src/api.cpp
-  src/api_plan.cpp
-  src/bar_grid.cpp
   src/check.cpp
   src/collision.cpp
   src/detmath.cpp
