@@ -97,6 +97,13 @@ BodyRef obstacle_ref(int i) {
 constexpr BodyRef kBar{BodyKind::Bar, -1, -1};
 constexpr BodyRef kWall{BodyKind::Wall, -1, -1};
 
+// The bar against the wall, then the obstacles.
+CollisionResult bar_collision(const CollisionModel& model, const Capsule& bar) {
+  if (outside_wall(bar, model.scene->workspace)) return collision(kBar, kWall);
+  if (const int o = first_obstacle_hit(model, bar); o >= 0) return collision(kBar, obstacle_ref(o));
+  return {};
+}
+
 std::string quoted_or_number(const std::string& prefix, const std::string& name, int index) {
   if (name.empty()) return prefix + " " + std::to_string(index + 1);
   return prefix + " '" + name + "'";
@@ -138,8 +145,7 @@ CollisionResult check_collision(const CollisionModel& model, const std::array<Ar
 
   // The bar collides with the wall and the obstacles in both layers.
   const Capsule bar = make_capsule(bar_segment(scene.object, object), scene.object.radius);
-  if (outside_wall(bar, scene.workspace)) return collision(kBar, kWall);
-  if (const int o = first_obstacle_hit(model, bar); o >= 0) return collision(kBar, obstacle_ref(o));
+  if (const CollisionResult r = bar_collision(model, bar); !r.free) return r;
 
   // Every link as a capsule, computed once.
   std::array<std::array<Capsule, kMaxLinks>, 2> links;
@@ -176,6 +182,13 @@ CollisionResult check_collision(const CollisionModel& model, const std::array<Ar
     }
   }
   return {};
+}
+
+CollisionResult check_bar_collision(const CollisionModel& model, const Pose& object,
+                                    double margin_m) {
+  assert(model.scene != nullptr);
+  const Bar& bar = model.scene->object;
+  return bar_collision(model, make_capsule(bar_segment(bar, object), bar.radius + margin_m));
 }
 
 bool within_joint_limits(const Scene& scene, const Config& c, int* arm, int* joint) {

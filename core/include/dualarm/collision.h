@@ -46,6 +46,12 @@ CollisionResult check_collision(const CollisionModel& model, const Config& c);
 CollisionResult check_collision(const CollisionModel& model, const std::array<ArmPoints, 2>& arms,
                                 const Pose& object);
 
+/// The bar's pairs of check_collision alone: the bar, its radius grown by `margin_m`, at `object`
+/// against the wall, then the obstacles. check_collision uses the same test (margin 0), so grids of
+/// the bar's configurations built with it agree with the full query.
+CollisionResult check_bar_collision(const CollisionModel& model, const Pose& object,
+                                    double margin_m = 0.0);
+
 /// True when every limited joint of both arms satisfies lo <= q <= hi. On failure, sets arm and
 /// joint.
 bool within_joint_limits(const Scene& scene, const Config& c, int* arm = nullptr,
