@@ -16,9 +16,10 @@ enum class PlanStatus { Solved, Failed, Timeout, Cancelled, InvalidScene };
 
 struct PlanSegment {
   SegmentKind kind = SegmentKind::TwoArmTransit;
-  std::array<int, 2> pairing{0, 1};  // transfer and one-arm transit: arm i holds grasp point pairing[i]
-  int arm = -1;                      // one-arm transit: the arm that moves
-  std::vector<Config> waypoints;     // at least 2
+  std::array<int, 2> pairing{
+      0, 1};     // transfer and one-arm transit: arm i holds grasp point pairing[i]
+  int arm = -1;  // one-arm transit: the arm that moves
+  std::vector<Config> waypoints;  // at least 2
 };
 
 struct Plan {
@@ -31,7 +32,7 @@ struct Plan {
   std::vector<PlanSegment> segments;    // only a solved plan carries segments
 };
 
-const char* to_string(SegmentKind kind);  // "two_arm_transit", ...
+const char* to_string(SegmentKind kind);   // "two_arm_transit", ...
 const char* to_string(PlanStatus status);  // "solved", ...
 
 }  // namespace dualarm

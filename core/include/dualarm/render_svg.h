@@ -17,7 +17,9 @@ struct RenderSettings {
 /// The scene: workspace, obstacles, arms at start (solid) and goal (dashed), bar at start and goal.
 std::string render_scene_svg(const Scene& scene, const RenderSettings& settings = {});
 /// A filmstrip: one panel per event (start, grasp, each ungrasp and regrasp, each swap, goal) and
-/// evenly spaced panels between them, labelled (a), (b), ... with the event, and the bar's swept trace.
-std::string render_plan_svg(const Scene& scene, const Plan& plan, const RenderSettings& settings = {});
+/// evenly spaced panels between them, labelled (a), (b), ... with the event, and the bar's swept
+/// trace.
+std::string render_plan_svg(const Scene& scene, const Plan& plan,
+                            const RenderSettings& settings = {});
 
 }  // namespace dualarm
