@@ -1,5 +1,6 @@
 add_library(dualarm_core STATIC
   src/api.cpp
+  src/api_plan.cpp
   src/bar_grid.cpp
   src/check.cpp
   src/collision.cpp

@@ -8,8 +8,13 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 using namespace dualarm;
 using Catch::Matchers::Contains;
@@ -59,6 +64,17 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   REQUIRE(at != std::string::npos);
   return text.replace(at, from.size(), to);
 }
+
+std::string repo_file(const std::string& relative) {
+  std::ifstream in(std::string(DUALARM_SOURCE_DIR) + "/" + relative, std::ios::binary);
+  REQUIRE(in);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A coarse grid keeps a Planner-1 run of the small scenes to milliseconds.
+constexpr const char* kCoarse = R"({"grid": [32, 32, 40]})";
 
 std::string joined(const std::vector<InputIssue>& issues) {
   std::string text;
@@ -393,4 +409,83 @@ TEST_CASE("build info names the build type, the compiler and the target", "[api]
 #ifdef NDEBUG
   CHECK(info["build_type"] != "Debug");
 #endif
+}
+
+TEST_CASE("plan through the api returns the planner's plan as a compact document", "[api]") {
+  const std::string scene_text = repo_file("tests/data/scenes/p1-free.json");
+  const std::string text = api::plan(scene_text, kCoarse);
+  CHECK(text.find('\n') == std::string::npos);
+  const Scene scene = parse_scene(scene_text);
+  const Plan plan = parse_plan(text, scene);
+  CHECK(plan.status == PlanStatus::Solved);
+  CHECK(plan.scene == "p1-free");
+  CHECK(plan.seed == 1);
+  CHECK(dualarm::check_plan(scene, plan).valid);
+  const Plan direct = api::plan_result(scene_text, kCoarse, {}, {});
+  CHECK(plan_digest(direct) == api::plan_digest(text));
+  CHECK(api::plan_json(direct).find('\n') == std::string::npos);
+}
+
+TEST_CASE("plan takes the grid, the seed and the regrasp switch from its options", "[api]") {
+  const std::string scene_text = repo_file("tests/data/scenes/p1-wall.json");
+  const Plan plan = api::plan_result(scene_text, R"({"grid": [24, 20, 16], "seed": 99})", {}, {});
+  CHECK(plan.seed == 99);
+  CHECK(plan.status == PlanStatus::Failed);
+  CHECK_THAT(plan.message, Contains("24x20x16"));
+  // `adjust` runs after the options are read: the CLI's flags override its --options file
+  const Plan adjusted =
+      api::plan_result(scene_text, R"({"seed": 99})", [](api::PlanOptions& o) { o.seed = 5; }, {});
+  CHECK(adjusted.seed == 5);
+}
+
+TEST_CASE("plan gives a valid scene outside the planner's assumptions status invalid_scene",
+          "[api]") {
+  const Plan plan = api::plan_result(repo_file("scenes/figure-1.json"), "", {}, {});
+  CHECK(plan.status == PlanStatus::InvalidScene);
+  CHECK_FALSE(plan.message.empty());
+  CHECK(plan.segments.empty());
+}
+
+TEST_CASE("plan refuses a bad scene and bad options together, each path naming its document",
+          "[api]") {
+  const std::string bad_scene = replaced(kScene, R"("base": [7, 1])", R"("base": [70, 1])");
+  try {
+    api::plan(bad_scene, R"({"grid": [32, 32, 4]})");
+    FAIL("planned");
+  } catch (const InputError& error) {
+    REQUIRE(error.issues().size() == 2);
+    CHECK_THAT(error.issues()[0].path, StartsWith("scene.arms[1].base"));
+    CHECK(error.issues()[1].path == "options.grid[2]");
+  }
+  CHECK_THROWS_WITH(api::plan("{", ""), StartsWith("scene: "));
+  CHECK_THROWS_WITH(api::plan_result(kScene, "", [](api::PlanOptions& o) { o.planner = 3; }, {}),
+                    "options.planner: unknown planner 3 (available: 1)");
+}
+
+TEST_CASE("plan reports progress that never goes back, and cancels when told to", "[api]") {
+  const std::string scene_text = repo_file("tests/data/scenes/p1-half-turn.json");
+  const std::string options = R"({"grid": [32, 32, 40], "progress_interval_s": 0})";
+  std::vector<std::pair<double, std::string>> calls;
+  const Plan plan = api::plan_result(scene_text, options, {}, [&](double f, std::string_view p) {
+    calls.emplace_back(f, std::string(p));
+    return true;
+  });
+  REQUIRE(plan.status == PlanStatus::Solved);
+  REQUIRE(calls.size() >= 2);
+  for (std::size_t k = 0; k < calls.size(); ++k) {
+    CAPTURE(k, calls[k].first, calls[k].second);
+    CHECK(calls[k].first >= 0.0);
+    CHECK(calls[k].first <= 1.0);
+    CHECK_FALSE(calls[k].second.empty());
+    if (k > 0) CHECK(calls[k].first >= calls[k - 1].first);
+  }
+  CHECK(plan_digest(api::plan_result(scene_text, options, {}, {})) == plan_digest(plan));
+
+  const std::size_t stop_at = std::max<std::size_t>(1, calls.size() / 2);
+  std::size_t seen = 0;
+  const Plan cancelled = api::plan_result(
+      scene_text, options, {}, [&](double, std::string_view) { return ++seen < stop_at; });
+  CHECK(cancelled.status == PlanStatus::Cancelled);
+  CHECK(cancelled.segments.empty());
+  CHECK(seen == stop_at);
 }

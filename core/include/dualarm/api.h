@@ -39,7 +39,8 @@ std::string render_svg(std::string_view scene_text, std::string_view plan_text);
 
 /// Plans the scene with the options (a JSON object, see docs/api.md; empty text for the
 /// defaults) and returns the plan document, compact, whatever its status. `progress` is called
-/// with (fraction, phase) and returning false cancels. Throws InputError when the scene or the
+/// with (fraction, phase), the fraction in [0, 1] and never smaller than the one before;
+/// returning false cancels (status cancelled). Throws InputError when the scene or the
 /// options cannot be used, every issue's path starting with "scene" or "options"; a scene that is
 /// valid but outside the planner's assumptions gives a plan with status invalid_scene.
 std::string plan(std::string_view scene_text, std::string_view options_text,
