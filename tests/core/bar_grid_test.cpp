@@ -125,6 +125,49 @@ long disagreements(const Scene& scene, const BarGrid& g, long step, long& free_c
   return bad;
 }
 
+// A small local generator (splitmix64), uniform in [0, 1), so random scenes are the same
+// everywhere.
+double next_unit(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+// Star-shaped polygons around random centres; half the scenes snap every vertex, the bar's length
+// and radius to quarter cells, where bars touch edges and vertices exactly at cell centres.
+Case random_case(std::uint64_t seed) {
+  std::uint64_t state = seed;
+  const bool snap = next_unit(state) < 0.5;
+  Case c{"random", {}, {32, 28, snap ? 24 : 17, 0.0}};
+  const double length =
+      snap ? 0.25 * std::floor(1.0 + 16.0 * next_unit(state)) : 0.3 + 5.0 * next_unit(state);
+  const double pick = next_unit(state);
+  const double radius = pick < 0.3   ? 0.0
+                        : pick < 0.4 ? 1e-12
+                        : snap       ? 0.125 * std::floor(4.0 * next_unit(state))
+                                     : 0.4 * next_unit(state);
+  std::vector<Obstacle> obstacles;
+  const int count = 1 + static_cast<int>(3.0 * next_unit(state));
+  for (int o = 0; o < count; ++o) {
+    const Vec2 centre{8.0 * next_unit(state), -1.0 + 7.0 * next_unit(state)};
+    const int n = 3 + static_cast<int>(7.0 * next_unit(state));
+    std::vector<Vec2> points;
+    for (int v = 0; v < n; ++v) {
+      const double angle = (v + 0.8 * next_unit(state)) * kTwoPi / n;
+      const double reach = 0.3 + 2.5 * next_unit(state);
+      Vec2 p = centre + reach * Vec2{std::cos(angle), std::sin(angle)};
+      if (snap) p = Vec2{std::round(4.0 * p.x()), std::round(4.0 * p.y())} / 4.0;
+      points.push_back(p);
+    }
+    if (polygon_is_simple(points)) obstacles.push_back(polygon("star", points));
+  }
+  c.scene = bar_scene({{0.0, -1.0}, {8.0, 6.0}}, length, radius, obstacles);
+  if (next_unit(state) < 0.3) c.spec.margin_m = 0.1 * next_unit(state);
+  return c;
+}
+
 std::string read_text(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream out;
@@ -237,6 +280,21 @@ TEST_CASE("every cell of the bar grid agrees with the exact test on hard scenes"
     CHECK(free_cells > tested / 20);
     CHECK(free_cells < tested - tested / 20);
   }
+}
+
+TEST_CASE("every cell of the bar grid agrees with the exact test on random scenes", "[bar_grid]") {
+  long exact_checks = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const Case c = random_case(seed);
+    INFO("seed " << seed);
+    const BarGrid g = build_bar_grid(c.scene, c.spec);
+    exact_checks += g.exact_checks;
+    long free_cells = 0;
+    long tested = 0;
+    CHECK(disagreements(c.scene, g, 1, free_cells, tested) == 0);
+  }
+  // Snapped scenes touch at cell centres, so the bands are exercised.
+  CHECK(exact_checks > 0);
 }
 
 TEST_CASE("cells touching at their centres are settled by the exact test", "[bar_grid]") {
