@@ -1,17 +1,29 @@
 // The `dualarm` command line: one function per verb, each a thin shell around the api layer, so
 // the CLI and the wasm module give the same answers and the same messages.
 
+#include "bench_table.h"
 #include "dualarm/api.h"
+#include "dualarm/plan_io.h"
 #include "dualarm/scene_io.h"
 #include "file_io.h"
+#include "terminal.h"
 
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -177,6 +189,268 @@ Verb add_render(CLI::App& app) {
           }};
 }
 
+// "128x128x120" -> {128, 128, 120}, each within the api's limits.
+std::optional<std::array<int, 3>> parse_grid(const std::string& text) {
+  std::array<int, 3> cells{};
+  std::size_t at = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    std::size_t end = k < 2 ? text.find('x', at) : text.size();
+    if (end == std::string::npos || end == at || end - at > 4) return std::nullopt;
+    const std::string part = text.substr(at, end - at);
+    if (!std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      return std::nullopt;
+    cells[k] = std::stoi(part);
+    at = end + 1;
+  }
+  return cells;
+}
+
+CLI::Validator grid_validator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const auto cells = parse_grid(text);
+        if (!cells) return "must be NXxNYxNTHETA, such as 128x128x120 (got " + text + ")";
+        const bool ok = (*cells)[0] >= api::kMinGridCells && (*cells)[0] <= api::kMaxGridCells &&
+                        (*cells)[1] >= api::kMinGridCells && (*cells)[1] <= api::kMaxGridCells &&
+                        (*cells)[2] >= api::kMinThetaCells && (*cells)[2] <= api::kMaxThetaCells;
+        if (ok) return "";
+        std::string rule = "NX and NY must be ";
+        rule += std::to_string(api::kMinGridCells);
+        rule += " to ";
+        rule += std::to_string(api::kMaxGridCells);
+        rule += ", NTHETA ";
+        rule += std::to_string(api::kMinThetaCells);
+        rule += " to ";
+        rule += std::to_string(api::kMaxThetaCells);
+        rule += " (got " + text + ")";
+        return rule;
+      },
+      "NXxNYxNTHETA");
+}
+
+CLI::Validator planner_validator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        for (const int p : api::kPlanners) {
+          if (text == std::to_string(p)) return "";
+        }
+        std::string names;
+        for (const int p : api::kPlanners) {
+          if (!names.empty()) names += ", ";
+          names += std::to_string(p);
+        }
+        return "unknown planner " + text + " (available: " + names + ")";
+      },
+      "PLANNER");
+}
+
+// CLI11 would read "-1" as 2^64 - 1 into an unsigned seed; from_chars refuses it and overflow.
+CLI::Validator seed_validator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t seed = 0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
+        const bool whole = error == std::errc() && end == text.data() + text.size();
+        return whole ? "" : "must be an unsigned 64-bit integer (got " + text + ")";
+      },
+      "UINT64");
+}
+
+CLI::Validator positive_validator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double x = 0.0;
+        const bool number = CLI::detail::lexical_cast(text, x);
+        return number && x > 0.0 && std::isfinite(x) ? "" : "must be > 0 (got " + text + ")";
+      },
+      "SECONDS");
+}
+
+// "8.2 ms", "31 ms", "12.5 s": enough digits to compare runs at a glance.
+std::string duration_text(double ms) {
+  char text[32];
+  if (ms < 10.0) {
+    std::snprintf(text, sizeof text, "%.1f ms", ms);
+  } else if (ms < 10000.0) {
+    std::snprintf(text, sizeof text, "%.0f ms", ms);
+  } else {
+    std::snprintf(text, sizeof text, "%.1f s", ms / 1000.0);
+  }
+  return text;
+}
+
+std::string count_text(double n, const char* noun) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.0f %s%s", n, noun, n == 1.0 ? "" : "s");
+  return text;
+}
+
+// "solved in 8.2 ms: 2 regrasps, 5 segments" or "failed in 31 ms: <message>".
+std::string plan_summary(const Plan& plan, double measured_ms) {
+  const auto time = plan.stats.find("time_ms");
+  std::string line = to_string(plan.status);
+  line += " in ";
+  line += duration_text(time != plan.stats.end() ? time->second : measured_ms);
+  line += ": ";
+  if (plan.status != PlanStatus::Solved) return line + plan.message;
+  const auto regrasps = plan.stats.find("regrasps");
+  line += count_text(regrasps != plan.stats.end() ? regrasps->second : 0.0, "regrasp");
+  line += ", ";
+  line += count_text(static_cast<double>(plan.segments.size()), "segment");
+  return line;
+}
+
+Verb add_plan(CLI::App& app) {
+  struct Options {
+    std::string scene;
+    std::string output = "-";
+    std::string options_file;
+    int planner = 1;
+    std::string grid;
+    double time_limit_s = 0.0;
+    std::uint64_t seed = 0;
+    bool no_regrasps = false;
+    bool json = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand("plan", "Plan a scene and write the plan document");
+  command->add_option("SCENE", options->scene, "Scene file (dualarm-scene/1)")->required();
+  CLI::Option* planner =
+      command->add_option("--planner", options->planner, "Planner to run (1: the paper's first)")
+          ->check(planner_validator());
+  CLI::Option* grid =
+      command->add_option("--grid", options->grid, "Bar grid NXxNYxNTHETA (default 128x128x120)")
+          ->check(grid_validator());
+  CLI::Option* time_limit =
+      command->add_option("--time-limit", options->time_limit_s, "Seconds before status timeout")
+          ->check(positive_validator());
+  CLI::Option* seed = command->add_option("--seed", options->seed, "Random seed (default 1)")
+                          ->check(seed_validator());
+  command->add_flag("--no-regrasps", options->no_regrasps,
+                    "Keep one grasp type along the whole bar path");
+  command->add_option("--options", options->options_file,
+                      "Options file (JSON object, see docs/api.md); the flags above override it");
+  command->add_option("-o,--output", options->output, "Plan file to write ('-' for stdout)")
+      ->capture_default_str();
+  command->add_flag("--json", options->json,
+                    "Write the api's compact one-line JSON instead of the indented document");
+  command->footer(
+      "Writes the plan whatever its status, then prints one line on stderr: 'solved in 8.2 ms:\n"
+      "2 regrasps, 5 segments' or 'failed in 31 ms: <why>'. On a terminal a progress bar shows\n"
+      "the phase; Ctrl-C cancels (status cancelled, the plan is still written).\n"
+      "Exit 0 solved, 1 not solved (failed, timeout, cancelled, invalid_scene), 2 unusable input\n"
+      "(unreadable file, invalid scene or options) or bad usage.");
+  return {command, [options, planner, grid, time_limit, seed] {
+            const std::string scene = read_document(options->scene);
+            const std::string option_text =
+                options->options_file.empty() ? "" : read_document(options->options_file);
+            // the flags given override the options file, key by key
+            const auto adjust = [&](api::PlanOptions& o) {
+              if (planner->count() > 0) o.planner = options->planner;
+              if (grid->count() > 0) {
+                const auto cells = parse_grid(options->grid).value();
+                o.planner1.grid_x = cells[0];
+                o.planner1.grid_y = cells[1];
+                o.planner1.grid_theta = cells[2];
+              }
+              if (time_limit->count() > 0) o.time_limit_s = options->time_limit_s;
+              if (seed->count() > 0) o.seed = options->seed;
+              if (options->no_regrasps) o.planner1.allow_regrasps = false;
+            };
+            ProgressBar bar;
+            const auto progress = [&bar](double fraction, std::string_view phase) {
+              if (InterruptGuard::interrupted()) return false;
+              bar.update(fraction, phase);
+              return true;
+            };
+            const auto started = std::chrono::steady_clock::now();
+            Plan plan;
+            {
+              const InterruptGuard guard;
+              plan = api::plan_result(scene, option_text, adjust, progress);
+            }
+            bar.clear();
+            const double measured_ms = std::chrono::duration<double, std::milli>(
+                                           std::chrono::steady_clock::now() - started)
+                                           .count();
+            const std::string text = options->json ? api::plan_json(plan) : write_plan(plan, 2);
+            write_text_file(options->output, text + "\n");
+            std::cerr << plan_summary(plan, measured_ms) << '\n';
+            return plan.status == PlanStatus::Solved ? kExitOk : kExitRejected;
+          }};
+}
+
+// The bundled scenes, when the binary runs where it was built from.
+std::vector<std::string> bundled_scenes() {
+  const std::filesystem::path folder = std::filesystem::path(DUALARM_SOURCE_DIR) / "scenes";
+  std::error_code error;
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+    if (entry.path().extension() == ".json") files.push_back(entry.path().string());
+  }
+  if (error || files.empty()) {
+    throw FileError("no scenes in '" + folder.string() + "': give them with --scene FILE");
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+Verb add_bench(CLI::App& app) {
+  struct Options {
+    int runs = 10;
+    std::vector<std::string> scenes;
+    int planner = 1;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command =
+      app.add_subcommand("bench", "Time a planner on the scenes it applies to, several runs each");
+  command->add_option("--runs", options->runs, "Runs per scene")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  command->add_option("--scene", options->scenes,
+                      "Scene file (repeatable; default: scenes/*.json)");
+  command->add_option("--planner", options->planner, "Planner to time")
+      ->check(planner_validator())
+      ->capture_default_str();
+  command->footer(
+      "Prints the machine and, per scene, status, regrasps and the median, min and max of every\n"
+      "timing stat of the plan (time_ms and each phase's *_ms), in milliseconds. Scenes outside\n"
+      "the planner's assumptions (status invalid_scene) are listed as skipped.\n"
+      "Exit 0 done (whatever the statuses), 2 unusable input or bad usage.");
+  return {command, [options] {
+            const std::vector<std::string> files =
+                options->scenes.empty() ? bundled_scenes() : options->scenes;
+            std::cout << "dualarm bench: planner " << options->planner << ", " << options->runs
+                      << (options->runs == 1 ? " run" : " runs")
+                      << " per scene, default options, times in ms\n"
+                      << machine_line(
+                             cpu_model(),
+                             static_cast<unsigned>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN))),
+                             api::build_info())
+                      << "\n\n"
+                      << std::flush;
+            const auto adjust = [&](api::PlanOptions& o) { o.planner = options->planner; };
+            std::vector<SceneBench> table;
+            for (const std::string& file : files) {
+              const std::string text = read_document(file);
+              SceneBench bench;
+              bench.scene = std::filesystem::path(file).stem().string();
+              for (int r = 0; r < options->runs; ++r) {
+                const Plan plan = api::plan_result(text, "", adjust, {});
+                if (plan.status == PlanStatus::InvalidScene) {
+                  bench.skipped = true;
+                  bench.skip_reason = plan.message;
+                  break;
+                }
+                bench.runs.push_back({plan.status, plan.message, plan.stats, plan_digest(plan)});
+              }
+              table.push_back(std::move(bench));
+            }
+            std::cout << bench_table(table);
+            return kExitOk;
+          }};
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"dualarm: scenes and plans of two planar arms carrying a bar", "dualarm"};
   app.set_version_flag("--version", api::version());
@@ -188,6 +462,8 @@ int run(int argc, char** argv) {
   verbs.push_back(add_validate(app));
   verbs.push_back(add_check(app));
   verbs.push_back(add_render(app));
+  verbs.push_back(add_plan(app));
+  verbs.push_back(add_bench(app));
 
   // A word that is not a verb would otherwise read as "argument was not expected".
   if (argc > 1 && argv[1][0] != '-') {

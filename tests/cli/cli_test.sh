@@ -81,7 +81,7 @@ grep -q -- '-1' "$TMP/bad-scene.json" || { echo "could not make the bad scene" >
 # ---- top level ----
 run "top-level help" 0 --help
 out_has '^Usage: dualarm '
-for verb in validate check render; do out_has "^  $verb "; done
+for verb in validate check render plan bench; do out_has "^  $verb "; done
 run "version" 0 --version
 out_has '^dualarm [0-9]+\.[0-9]+\.[0-9]+$'
 run "no verb" 2
@@ -235,9 +235,95 @@ err_has "^cannot read '$TMP/empty.json': file is empty$"
 run "render into a missing folder" 2 render "$SIMPLE" -o "$TMP/no/such/dir/x.svg"
 err_has "^cannot write '$TMP/no/such/dir/x.svg': No such file or directory$"
 
+# ---- plan ----
+# Coarse grids keep each run to milliseconds.
+FREE="$ROOT/tests/data/scenes/p1-free.json"
+WALL="$ROOT/tests/data/scenes/p1-wall.json"
+COARSE=(--grid 32x32x40)
+SUMMARY_SOLVED='^solved in [0-9.]+ m?s: [0-9]+ regrasps?, [0-9]+ segments?$'
+echo '{"grid": [32, 32, 4]}' >"$TMP/bad-grid.json"
+echo '{"grid": [32, 32, 40], "seed": 7}' >"$TMP/seed7.json"
+echo '{"grid": [32, 32, 40], "gird": 1}' >"$TMP/misspelt.json"
+echo '{"grid": ' >"$TMP/not-json.json"
+
+run "plan help" 0 plan --help
+out_has '^Usage: dualarm plan \[OPTIONS\] SCENE'
+for option in --planner --grid --time-limit --seed --no-regrasps --options --output --json; do
+  out_has "$option"
+done
+run "plan a small scene to a file" 0 plan "$FREE" "${COARSE[@]}" -o "$TMP/free-plan.json"
+err_has "$SUMMARY_SOLVED"
+out_empty
+if grep -q '"status": "solved"' "$TMP/free-plan.json"; then pass; else fail "no solved plan written"; fi
+run "the planned plan passes the checker" 0 check "$FREE" "$TMP/free-plan.json"
+out_has '^valid: plan accepted'
+run "plan to standard output" 0 plan "$FREE" "${COARSE[@]}"
+out_has '^  "format": "dualarm-plan/1",$'
+out_has '^  "seed": 1,$'
+run "plan as the api's JSON" 0 plan "$FREE" "${COARSE[@]}" --json -o -
+out_lines 1
+out_has '^\{"format":"dualarm-plan/1",.*"status":"solved"'
+run "plan with a seed" 0 plan "$FREE" "${COARSE[@]}" --seed 42
+out_has '^  "seed": 42,$'
+run "plan with an options file" 0 plan "$FREE" --options "$TMP/seed7.json"
+out_has '^  "seed": 7,$'
+run "plan with a flag over the options file" 0 plan "$FREE" --options "$TMP/seed7.json" --seed 9
+out_has '^  "seed": 9,$'
+run "plan a scene without a way through" 1 plan "$WALL" "${COARSE[@]}" -o "$TMP/wall-plan.json"
+err_has '^failed in [0-9.]+ m?s: .+'
+if grep -q '"status": "failed"' "$TMP/wall-plan.json"; then pass; else fail "no failed plan written"; fi
+run "plan a scene outside planner 1's assumptions" 1 plan "$ROOT/scenes/figure-1.json"
+err_has '^invalid_scene in [0-9.]+ m?s: .*arms_layer'
+out_has '"status": "invalid_scene"'
+run "plan past its time limit" 1 plan "$ROOT/scenes/figure-2.json" --time-limit 0.000001
+err_has '^timeout in '
+out_has '"status": "timeout"'
+run "plan with options out of range" 2 plan "$FREE" --options "$TMP/bad-grid.json" \
+  -o "$TMP/never.json"
+err_has '^options\.grid\[2\]: must be from 8 to 720 \(got 4\)$'
+out_empty
+if [[ ! -e "$TMP/never.json" ]]; then pass; else fail "a plan was written for bad options"; fi
+run "plan with a misspelt option" 2 plan "$FREE" --options "$TMP/misspelt.json"
+err_has '^options\.gird: unknown key'
+run "plan with an options file that is not JSON" 2 plan "$FREE" --options "$TMP/not-json.json"
+err_has '^options: '
+run "plan with a missing options file" 2 plan "$FREE" --options "$TMP/no-such-options.json"
+err_has "^cannot read '$TMP/no-such-options.json': No such file or directory$"
+run "plan a bad scene" 2 plan "$TMP/bad-scene.json"
+err_has '^scene\.arms\[0\]\.links\[1\]: '
+out_empty
+run "plan a missing scene" 2 plan "$TMP/no-such-scene.json"
+err_has "^cannot read '$TMP/no-such-scene.json'"
+run "plan with a grid too small" 2 plan "$FREE" --grid 2x32x40
+err_has '--grid: NX and NY must be 4 to 1024, NTHETA 8 to 720 \(got 2x32x40\)'
+run "plan with a grid that is not NXxNYxNTHETA" 2 plan "$FREE" --grid 32x32
+err_has '--grid: must be NXxNYxNTHETA'
+run "plan with a negative seed" 2 plan "$FREE" --seed -1
+err_has '--seed: must be an unsigned 64-bit integer \(got -1\)'
+run "plan with a zero time limit" 2 plan "$FREE" --time-limit 0
+err_has '--time-limit: must be > 0'
+run "plan with an unknown planner" 2 plan "$FREE" --planner 2
+err_has '--planner: unknown planner 2 \(available: 1\)'
+
+# ---- bench ----
+run "bench help" 0 bench --help
+out_has '^Usage: dualarm bench \[OPTIONS\]'
+for option in --runs --scene --planner; do out_has "$option"; done
+run "bench one scene once" 0 bench --runs 1 --scene "$FREE" --scene "$ROOT/scenes/figure-1.json"
+out_has '^dualarm bench: planner 1, 1 run per scene'
+out_has '^machine: .+, [0-9]+ cores?; build: [A-Za-z ]+, .+, native$'
+out_has '^scene +status +regrasps +stat +median +min +max$'
+out_has '^p1-free +solved +[0-9]+ +time_ms( +[0-9]+\.[0-9]{3}){3}$'
+out_has '^ +[a-z_]+_ms( +[0-9]+\.[0-9]{3}){3}$'
+out_has '^figure-1 +skipped: .*arms_layer'
+run "bench with no runs" 2 bench --runs 0 --scene "$FREE"
+err_has 'runs'
+run "bench a missing scene" 2 bench --scene "$TMP/no-such-scene.json"
+err_has "^cannot read '$TMP/no-such-scene.json'"
+
 # ---- docs/cli.md stays true to --help ----
 DOC="$ROOT/docs/cli.md"
-for verb in validate check render; do
+for verb in validate check render plan bench; do
   CASE="docs of $verb"
   "$BIN" "$verb" --help >"$OUT" 2>"$ERR"
   if grep -q "^## \`dualarm $verb " "$DOC"; then pass; else fail "no section for $verb"; fi
