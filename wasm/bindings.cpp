@@ -7,6 +7,7 @@
 
 #include <exception>
 #include <string>
+#include <string_view>
 
 namespace {
 
@@ -42,8 +43,30 @@ val render_svg(const std::string& scene, const std::string& plan) {
   return guarded([&] { return dualarm::api::render_svg(scene, plan); });
 }
 
+// `on_progress` is a JS function (fraction, phase) or undefined/null; a falsy return cancels.
+// dualarm_post.js catches what the function throws, so no JS exception unwinds C++ frames.
+val plan(const std::string& scene, const std::string& options, val on_progress) {
+  return guarded([&] {
+    dualarm::ProgressFn progress;
+    if (!on_progress.isUndefined() && !on_progress.isNull()) {
+      progress = [&on_progress](double fraction, std::string_view phase) {
+        return on_progress(fraction, std::string(phase)).as<bool>();
+      };
+    }
+    return dualarm::api::plan(scene, options, progress);
+  });
+}
+
+val plan_digest(const std::string& plan) {
+  return guarded([&] { return dualarm::api::plan_digest(plan); });
+}
+
 val version() {
   return guarded([] { return dualarm::api::version(); });
+}
+
+val build_info() {
+  return guarded([] { return dualarm::api::build_info(); });
 }
 
 }  // namespace
@@ -53,5 +76,8 @@ EMSCRIPTEN_BINDINGS(dualarm) {
   emscripten::function("describeScene", &describe_scene);
   emscripten::function("checkPlan", &check_plan);
   emscripten::function("renderSvg", &render_svg);
+  emscripten::function("plan", &plan);
+  emscripten::function("planDigest", &plan_digest);
   emscripten::function("version", &version);
+  emscripten::function("buildInfo", &build_info);
 }

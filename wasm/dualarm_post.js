@@ -1,7 +1,9 @@
 // Placed inside the module factory (--post-js). The bindings return a JS Error instead of throwing
 // it (see bindings.cpp); once embind has registered them, wrap each so that callers get a throw.
 addOnPostRun(() => {
-  for (const name of ['validateScene', 'describeScene', 'checkPlan', 'renderSvg', 'version']) {
+  const names = ['validateScene', 'describeScene', 'checkPlan', 'renderSvg', 'planDigest',
+    'version', 'buildInfo'];
+  for (const name of names) {
     const binding = Module[name];
     Module[name] = (...args) => {
       const result = binding(...args);
@@ -9,4 +11,35 @@ addOnPostRun(() => {
       return result;
     };
   }
+
+  // plan(sceneText, options, onProgress): options is JSON text, an object (stringified here) or
+  // omitted; onProgress(fraction, phase) must return a truthy value to go on. What onProgress
+  // throws cancels the run and is thrown again once the core has unwound.
+  const planBinding = Module.plan;
+  Module.plan = (sceneText, options, onProgress) => {
+    let optionsText = options;
+    if (options === undefined || options === null) {
+      optionsText = '';
+    } else if (typeof options === 'object') {
+      optionsText = JSON.stringify(options);
+    } else if (typeof options !== 'string') {
+      throw new TypeError('plan: options must be JSON text or an object');
+    }
+    if (onProgress !== undefined && onProgress !== null && typeof onProgress !== 'function') {
+      throw new TypeError('plan: onProgress must be a function');
+    }
+    let thrown = null;
+    const progress = onProgress ? (fraction, phase) => {
+      try {
+        return Boolean(onProgress(fraction, phase));
+      } catch (error) {
+        thrown = error;
+        return false;
+      }
+    } : null;
+    const result = planBinding(sceneText, optionsText, progress);
+    if (thrown !== null) throw thrown;
+    if (result instanceof Error) throw result;
+    return result;
+  };
 });
