@@ -6,6 +6,7 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <span>
 
 namespace dualarm {
@@ -19,8 +20,8 @@ struct Sample {
 };
 
 // The configuration at t of the straight motion a -> b, computed exactly as the path checker
-// interpolates (std::lerp per value), then its joint limits and collisions.
-bool sample_free(const Validity& v, const Config& a, const Config& b, double t, Sample& s) {
+// interpolates (std::lerp per value), with its joint points. False when past a joint limit.
+bool take_sample(const Validity& v, const Config& a, const Config& b, double t, Sample& s) {
   const Scene& scene = *v.scene;
   for (std::size_t i = 0; i < 2; ++i) {
     const Arm& arm = scene.arms[i];
@@ -39,7 +40,66 @@ bool sample_free(const Validity& v, const Config& a, const Config& b, double t, 
   s.object.x = std::lerp(a.object.x, b.object.x, t);
   s.object.y = std::lerp(a.object.y, b.object.y, t);
   s.object.theta = std::lerp(a.object.theta, b.object.theta, t);
-  return check_collision(v.model, s.points, s.object).free;
+  return true;
+}
+
+bool sample_free(const Validity& v, const Config& a, const Config& b, double t, Sample& s) {
+  return take_sample(v, a, b, t, s) && check_collision(v.model, s.points, s.object).free;
+}
+
+// m: a certified motion keeps the arms this far apart beyond their radii, far above rounding
+constexpr double kCertifyMargin = 1e-9;
+
+// Bound on the travel of any point of an arm from joint values a to b, as in motion_steps.
+double arm_travel(const Arm& arm, const std::vector<double>& a, const std::vector<double>& b) {
+  double turn = 0.0;  // rad, bound on the turn of the current link's absolute angle
+  double travel = 0.0;
+  for (std::size_t m = 0; m < arm.links.size(); ++m) {
+    turn += std::abs(b[m] - a[m]);
+    travel += arm.links[m] * turn;
+  }
+  return travel;
+}
+
+// m, distance between the two arms' links less their radii: when > 0, check_collision's capsule
+// test finds them apart too (same distance function; its box culling only skips far pairs).
+double points_clearance(const Scene& scene, const std::array<ArmPoints, 2>& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < p[0].n; ++k) {
+    for (int l = 0; l < p[1].n; ++l) {
+      best = std::min(best, segment_segment_distance(p[0].link(k), p[1].link(l)));
+    }
+  }
+  return best - (scene.arms[0].radius + scene.arms[1].radius);
+}
+
+double arms_clearance(const Scene& scene, const Config& c) {
+  std::array<ArmPoints, 2> p;
+  for (std::size_t i = 0; i < 2; ++i) forward_kinematics(scene.arms[i], c.arms[i], p[i]);
+  return points_clearance(scene, p);
+}
+
+bool fixed_bar(const Config& a, const Config& b) {
+  return a.object.x == b.object.x && a.object.y == b.object.y && a.object.theta == b.object.theta;
+}
+
+// The sampling's verdict on samples k0 < k < k1 of n (k0 and k1 free, with clearances c0 and c1)
+// for arms above and a fixed bar, where only the arms can meet. The clearance changes at most by
+// the arms' travel, `travel` over the whole motion, so when c0 + c1 exceeds the travel between
+// the two samples every sample between is free; otherwise the middle sample is tested (exactly,
+// by check_collision, when its clearance does not already show it free) and both halves recurse.
+// Far fewer samples than the density, and the same verdict.
+bool bisect_free(const Validity& v, const Config& a, const Config& b, long n, double travel,
+                 long k0, double c0, long k1, double c1, Sample& s) {
+  if (k1 - k0 <= 1) return true;
+  const double between = travel * static_cast<double>(k1 - k0) / static_cast<double>(n);
+  if (c0 + c1 - between > 2.0 * kCertifyMargin) return true;
+  const long km = k0 + (k1 - k0) / 2;
+  if (!take_sample(v, a, b, static_cast<double>(km) / static_cast<double>(n), s)) return false;
+  const double cm = points_clearance(*v.scene, s.points);
+  if (!(cm > 0.0) && !check_collision(v.model, s.points, s.object).free) return false;
+  return bisect_free(v, a, b, n, travel, k0, c0, km, cm, s) &&
+         bisect_free(v, a, b, n, travel, km, cm, k1, c1, s);
 }
 
 // Samples k = 1 .. n-1 of n, coarse to fine: every k is h * odd for one power of two h, so the
@@ -111,7 +171,31 @@ bool Validity::is_motion_free(const Config& a, const Config& b) const {
 }
 
 bool Validity::is_interior_free(const Config& a, const Config& b) const {
-  return interior_free(*this, a, b, motion_steps(*scene, a, b, sampling));
+  const long n = motion_steps(*scene, a, b, sampling);
+  if (scene->arms_layer == ArmsLayer::Above && fixed_bar(a, b)) {
+    const double travel = arm_travel(scene->arms[0], a.arms[0], b.arms[0]) +
+                          arm_travel(scene->arms[1], a.arms[1], b.arms[1]);
+    Sample s;
+    return bisect_free(*this, a, b, n, travel, 0, arms_clearance(*scene, a), n,
+                       arms_clearance(*scene, b), s);
+  }
+  return interior_free(*this, a, b, n);
+}
+
+ArmsProbe Validity::probe_arms(const Config& c) const {
+  if (scene->arms_layer != ArmsLayer::Above) return {is_free(c), 0.0};
+  const double clearance = arms_clearance(*scene, c);
+  return {clearance > 0.0 && within_joint_limits(*scene, c), clearance};
+}
+
+// With the arms above the bar and the bar fixed, only the arms can meet; their distance falls at
+// most by their travel, so d(t) >= (d(0) + d(1) - travel) / 2 all along the motion.
+bool Validity::proves_motion_free(const Config& a, double clearance_a, const Config& b,
+                                  double clearance_b) const {
+  if (scene->arms_layer != ArmsLayer::Above || !fixed_bar(a, b)) return false;
+  const double travel = arm_travel(scene->arms[0], a.arms[0], b.arms[0]) +
+                        arm_travel(scene->arms[1], a.arms[1], b.arms[1]);
+  return clearance_a + clearance_b - travel > 2.0 * kCertifyMargin;
 }
 
 }  // namespace dualarm

@@ -215,4 +215,99 @@ TEST_CASE("the seam and the path checker give the same verdict on every motion",
   CHECK(refused > 10);
 }
 
+TEST_CASE("with the bar fixed, the arms' probe agrees with is_free and measures their clearance",
+          "[validity]") {
+  const Scene scene = parse_scene(kAboveScene);
+  const Validity v(scene);
+  SplitMix rng{11};
+  int free = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Config c = scene.start;
+    for (auto& arm : c.arms) {
+      for (double& q : arm) q = rng.uniform(-kPi, kPi);
+    }
+    const ArmsProbe probe = v.probe_arms(c);
+    INFO("trial " << trial << ", clearance " << probe.clearance);
+    CHECK(probe.free == v.is_free(c));
+    // the clearance is positive exactly when free, apart from the right elbow's limit
+    if (c.arms[1][1] >= -2.0 && c.arms[1][1] <= 2.0) CHECK(probe.free == (probe.clearance > 0.0));
+    if (probe.free) ++free;
+  }
+  CHECK(free > 50);
+  CHECK(free < 350);
+
+  // the left arm pointing left along y = 1, the right one pointing up from (6, 1): 2 m apart
+  const Config apart = arms_at(scene, {kPi, 0.0}, {kPi / 2.0, 0.0});
+  CHECK_THAT(v.probe_arms(apart).clearance, Catch::Matchers::WithinAbs(2.0 - 0.2, 1e-12));
+}
+
+TEST_CASE("a motion is proven free when the ends' clearances exceed the arms' travel",
+          "[validity]") {
+  const Scene scene = parse_scene(kAboveScene);
+  const Validity v(scene);
+  const Config a = arms_at(scene, {kPi, 0.0}, {kPi / 2.0, 0.0});
+  const double ca = v.probe_arms(a).clearance;  // 1.8 m
+
+  // the right elbow turns 0.4 rad: its link 2 (2 m) travels at most 0.8 m
+  const Config b = arms_at(scene, {kPi, 0.0}, {kPi / 2.0, 0.4});
+  CHECK(v.proves_motion_free(a, ca, b, v.probe_arms(b).clearance));
+  // claimed clearances below the travel prove nothing
+  CHECK_FALSE(v.proves_motion_free(a, 0.3, b, 0.3));
+  // a moving bar, or arms in the bar's layer, are outside the proof
+  Config moved = b;
+  moved.object.x += 0.1;
+  CHECK_FALSE(v.proves_motion_free(a, ca, moved, 10.0));
+  const Scene same = parse_scene(kSameScene);
+  const Validity vs(same);
+  CHECK_FALSE(vs.proves_motion_free(same.start, 10.0, same.start, 10.0));
+  CHECK(vs.probe_arms(same.start).free);
+
+  // every motion it proves, the checker accepts
+  SplitMix rng{5};
+  int proven = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Config p = scene.start;
+    for (auto& arm : p.arms) {
+      for (double& q : arm) q = rng.uniform(-kPi, kPi);
+    }
+    Config q = p;
+    for (auto& arm : q.arms) {
+      for (double& x : arm) x += rng.uniform(-0.3, 0.3);
+    }
+    const ArmsProbe pp = v.probe_arms(p);
+    const ArmsProbe pq = v.probe_arms(q);
+    if (!pp.free || !pq.free || !v.proves_motion_free(p, pp.clearance, q, pq.clearance)) continue;
+    ++proven;
+    INFO("trial " << trial);
+    CHECK(checker_accepts(scene, p, q));
+  }
+  CHECK(proven > 10);
+}
+
+TEST_CASE("motions that graze the other arm get the checker's verdict on both sides of contact",
+          "[validity]") {
+  const Scene scene = parse_scene(kAboveScene);
+  const Validity v(scene);
+  // the right arm points straight up from (6, 1); the left arm's elbow stands 2.2 m + gap left of
+  // it, and link 2 (2 m) swings from -0.5 to 0.5 rad absolute, its tip passing the right arm at the
+  // gap (radii 0.1 each): free for a positive gap, touching for a negative one
+  int accepted = 0;
+  int refused = 0;
+  for (int k = 0; k <= 40; ++k) {
+    const double gap = 0.0005 * (k - 20);
+    const double q1 = std::acos((-0.2 - gap) / 2.0);
+    const Config a = arms_at(scene, {q1, -0.5 - q1}, {kPi / 2.0, 0.0});
+    const Config b = arms_at(scene, {q1, 0.5 - q1}, {kPi / 2.0, 0.0});
+    INFO("gap " << gap);
+    REQUIRE(v.is_free(a));
+    REQUIRE(v.is_free(b));
+    const bool seam = v.is_motion_free(a, b);
+    CHECK(seam == checker_accepts(scene, a, b));
+    if (std::abs(gap) > 1e-4) CHECK(seam == (gap > 0.0));
+    (seam ? accepted : refused) += 1;
+  }
+  CHECK(accepted > 0);
+  CHECK(refused > 0);
+}
+
 }  // namespace dualarm

@@ -24,17 +24,34 @@ double motion_steps_unbounded(const Scene& scene, const Config& a, const Config&
 
 constexpr long kMaxMotionSteps = 1L << 40;
 
+/// What a search with the bar fixed (a transit) learns of a configuration of the arms.
+struct ArmsProbe {
+  bool free = false;       // is_free's verdict, given that the bar's pose is free
+  double clearance = 0.0;  // m, arms above: their links' distance less their radii; else 0
+};
+
 /// Configuration validity: collision model of the scene plus joint limits.
 struct Validity {
   explicit Validity(const Scene& scene, SamplingSettings sampling = {});
 
   bool is_free(const Config& c) const;
-  /// Samples a -> b at motion_steps density (both ends included), at t = k / n by std::lerp as
-  /// the path checker does, so a motion accepted here is accepted there. The samples are tested
-  /// coarse to fine (n/2 first), which finds a collision early; nothing is allocated.
+  /// Whether every sample of a -> b at motion_steps density (both ends included), taken at
+  /// t = k / n by std::lerp as the path checker takes them, is free: a motion accepted here is
+  /// accepted there. Proven without samples when proves_motion_free can; otherwise sampled
+  /// coarse to fine (n/2 first), which finds a collision early. Nothing is allocated.
   bool is_motion_free(const Config& a, const Config& b) const;
   /// The same without the two ends, for callers that have just tested them.
   bool is_interior_free(const Config& a, const Config& b) const;
+
+  /// is_free for a configuration whose bar pose is known free (the bar's own pairs are skipped):
+  /// with the arms above, only the arms can meet, so their clearance decides; it is returned for
+  /// proves_motion_free. Never free where is_free is not.
+  ArmsProbe probe_arms(const Config& c) const;
+  /// True when the straight motion a -> b between free ends, arms above and the bar fixed, is free
+  /// because the clearances of its ends add up to more than the arms' travel (their distance falls
+  /// at most by that travel); false means not proven. A motion proven free passes the sampling too.
+  bool proves_motion_free(const Config& a, double clearance_a, const Config& b,
+                          double clearance_b) const;
 
   const Scene* scene;
   CollisionModel model;
