@@ -4,11 +4,13 @@
 #include "dualarm/kinematics.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <queue>
+#include <utility>
 #include <vector>
 
 namespace dualarm {
@@ -34,53 +36,64 @@ enum class NodeState : unsigned char {
   Closed,   // reached and expanded
 };
 
-// Open-addressing set of grid nodes keyed by their offsets (reduced modulo a turn on wrapping
-// joints). Only membership is ever asked, so its layout cannot change a result.
+// Open-addressing set of grid nodes keyed by their offsets, reduced modulo `period` on the joints
+// that wrap by whole grid steps. Only membership is ever asked, so its layout cannot change a
+// result.
 class NodeTable {
  public:
-  explicit NodeTable(std::size_t width) : width_(width), slots_(1024) {}
+  NodeTable(std::vector<char> wraps, int period)
+      : width_(wraps.size()), wraps_(std::move(wraps)), period_(period), slots_(1024) {
+    assert(width_ <= kMaxWidth);
+  }
 
-  std::size_t size() const { return parent_.size(); }
+  std::size_t size() const { return nodes_.size(); }
   const int* offsets(std::size_t node) const { return &offsets_[node * width_]; }
-  const int* key(std::size_t node) const { return &keys_[node * width_]; }
-  int parent(std::size_t node) const { return parent_[node]; }
-  NodeState state(std::size_t node) const { return state_[node]; }
+  int parent(std::size_t node) const { return nodes_[node].parent; }
+  NodeState state(std::size_t node) const { return nodes_[node].state; }
+  double clearance(std::size_t node) const { return nodes_[node].clearance; }
+  void set_clearance(std::size_t node, double c) { nodes_[node].clearance = c; }
   void set_offsets(std::size_t node, const int* offsets) {
     std::copy(offsets, offsets + width_, offsets_.begin() + static_cast<long>(node * width_));
   }
   void set(std::size_t node, NodeState state, int parent) {
-    state_[node] = state;
-    parent_[node] = parent;
+    nodes_[node].state = state;
+    nodes_[node].parent = parent;
   }
 
-  // The node with this key, or -1.
-  int find(const int* key) const {
-    const std::uint64_t h = hash(key);
+  // The node at these offsets (or a whole number of turns away on wrapping joints), or -1.
+  int find(const int* offsets) const {
+    std::array<int, kMaxWidth> k;
+    for (std::size_t j = 0; j < width_; ++j) k[j] = key(j, offsets[j]);
+    const std::uint64_t h = hash(k.data());
     const std::uint32_t tag = tag_of(h);
     for (std::size_t s = h & mask(); slots_[s].node != kEmpty; s = (s + 1) & mask()) {
-      if (slots_[s].tag == tag && same_key(static_cast<std::size_t>(slots_[s].node), key)) {
+      if (slots_[s].tag == tag && same_key(static_cast<std::size_t>(slots_[s].node), k.data())) {
         return slots_[s].node;
       }
     }
     return -1;
   }
 
-  // Adds a node known to be absent, pending.
-  int insert(const int* key, const int* offsets, int parent) {
+  // Adds a node known to be absent, pending; nodes are numbered in insertion order.
+  int insert(const int* offsets, int parent) {
     if (2 * (size() + 1) > slots_.size()) grow();
     const int node = static_cast<int>(size());
-    keys_.insert(keys_.end(), key, key + width_);
     offsets_.insert(offsets_.end(), offsets, offsets + width_);
-    parent_.push_back(parent);
-    state_.push_back(NodeState::Pending);
+    nodes_.push_back({parent, NodeState::Pending, 0.0});
     place(node);
     return node;
   }
 
  private:
   static constexpr int kEmpty = -1;
+  static constexpr std::size_t kMaxWidth = 2 * kMaxLinks;
 
-  // The hash's high half, kept in the slot so that most probes need not read the key.
+  struct Node {
+    int parent = -1;
+    NodeState state = NodeState::Pending;
+    double clearance = 0.0;  // m, of a reached node, for the motion proofs of its neighbours
+  };
+  // The hash's high half, kept in the slot so that most probes need not read the offsets.
   struct Slot {
     int node = kEmpty;
     std::uint32_t tag = 0;
@@ -89,10 +102,18 @@ class NodeTable {
 
   std::size_t mask() const { return slots_.size() - 1; }
 
-  std::uint64_t hash(const int* key) const {
+  // Offsets move one step at a time, so they stay within a few turns of 0: a loop beats `%`.
+  int key(std::size_t j, int offset) const {
+    if (!wraps_[j]) return offset;
+    while (offset < 0) offset += period_;
+    while (offset >= period_) offset -= period_;
+    return offset;
+  }
+
+  std::uint64_t hash(const int* keys) const {
     std::uint64_t h = 0x9E3779B97F4A7C15ULL;
     for (std::size_t j = 0; j < width_; ++j) {
-      h ^= static_cast<std::uint32_t>(key[j]);
+      h ^= static_cast<std::uint32_t>(keys[j]);
       h *= 0xBF58476D1CE4E5B9ULL;
       h ^= h >> 29;
     }
@@ -100,16 +121,19 @@ class NodeTable {
     return h ^ (h >> 32);
   }
 
-  bool same_key(std::size_t node, const int* key) const {
-    const int* k = &keys_[node * width_];
+  bool same_key(std::size_t node, const int* keys) const {
+    const int* o = &offsets_[node * width_];
     for (std::size_t j = 0; j < width_; ++j) {
-      if (k[j] != key[j]) return false;
+      if (key(j, o[j]) != keys[j]) return false;
     }
     return true;
   }
 
   void place(int node) {
-    const std::uint64_t h = hash(&keys_[static_cast<std::size_t>(node) * width_]);
+    const int* o = offsets(static_cast<std::size_t>(node));
+    std::array<int, kMaxWidth> k;
+    for (std::size_t j = 0; j < width_; ++j) k[j] = key(j, o[j]);
+    const std::uint64_t h = hash(k.data());
     std::size_t s = h & mask();
     while (slots_[s].node != kEmpty) s = (s + 1) & mask();
     slots_[s] = {node, tag_of(h)};
@@ -121,22 +145,21 @@ class NodeTable {
   }
 
   std::size_t width_;
-  std::vector<int> keys_;     // width_ per node
+  std::vector<char> wraps_;   // per joint
+  int period_;                // grid steps in a turn, on wrapping joints
   std::vector<int> offsets_;  // width_ per node, as reached (not reduced)
-  std::vector<int> parent_;
-  std::vector<NodeState> state_;
+  std::vector<Node> nodes_;
   std::vector<Slot> slots_;  // size a power of two
 };
 
-// Best first: lowest priority, ties to the earlier push.
+// Best first: lowest priority, ties to the node inserted first.
 struct Open {
   double priority = 0.0;
-  long seq = 0;
   int node = 0;
 };
 struct Later {
   bool operator()(const Open& a, const Open& b) const {
-    return a.priority > b.priority || (a.priority == b.priority && a.seq > b.seq);
+    return a.priority > b.priority || (a.priority == b.priority && a.node > b.node);
   }
 };
 
@@ -168,21 +191,20 @@ void set_node(const Search& s, const int* offsets, Config& c) {
   }
 }
 
-// The paper's simple distance function: the sum over joints of the distance to the target, in
-// steps, modulo 2 pi on wrapping joints.
-double priority(const Search& s, const Config& c) {
-  double sum = 0.0;
-  for (const GridJoint& g : s.joints) {
-    const double v = c.arms[g.arm][g.index];
-    sum += std::abs(v - target_from(g, v));
-  }
-  return sum / s.settings.step_rad;
+// rad, a joint's share of the paper's simple distance function: its distance to the target,
+// modulo 2 pi on a wrapping joint. Rounds by truncation, not std::round (a libm call in the
+// hottest loop); the two differ only where both ways round are equally far.
+double distance_term(const GridJoint& g, double v) {
+  const double d = v - g.to;
+  if (g.limited) return std::abs(d);
+  const double turns = d / kTwoPi;
+  const double k = static_cast<double>(static_cast<long>(turns + (turns >= 0.0 ? 0.5 : -0.5)));
+  return std::abs(d - k * kTwoPi);
 }
 
 bool within_one_step(const Search& s, const Config& c) {
   for (const GridJoint& g : s.joints) {
-    const double v = c.arms[g.arm][g.index];
-    if (!(std::abs(v - target_from(g, v)) <= s.settings.step_rad)) return false;
+    if (!(distance_term(g, c.arms[g.arm][g.index]) <= s.settings.step_rad)) return false;
   }
   return true;
 }
@@ -196,20 +218,16 @@ Config goal_near(const Search& s, const Config& near) {
   return goal;
 }
 
-// The key of joint j's offset: itself, or reduced modulo a turn on a wrapping joint when that is
-// exact. False when the offset leaves the grid (past a limit, or over a turn on a wrapping joint).
-bool joint_key(const Search& s, std::size_t j, int offset, int& key) {
+// Whether joint j's offset is on the grid: within the limits of a limited joint, within a turn
+// either way on a wrapping joint whose turn is not a whole number of steps (one that is wraps
+// onto itself in the node table).
+bool on_grid(const Search& s, std::size_t j, int offset) {
   const GridJoint& g = s.joints[j];
-  key = offset;
   if (g.limited) {
     const double v = node_value(g, offset, s.settings.step_rad);
     return g.lo <= v && v <= g.hi;
   }
-  if (s.period_exact) {
-    key = ((offset % s.period) + s.period) % s.period;
-    return true;
-  }
-  return offset >= -s.period && offset <= s.period;
+  return s.period_exact || (offset >= -s.period && offset <= s.period);
 }
 
 std::vector<Config> path_to(const Search& s, const NodeTable& table, int last) {
@@ -294,43 +312,54 @@ TransitResult plan_transit(const Validity& validity, const Config& from, const C
   if (s.joints.empty()) return result;
 
   const std::size_t m = s.joints.size();
-  NodeTable table(m);
+  std::vector<char> wraps(m);
+  for (std::size_t j = 0; j < m; ++j) wraps[j] = !s.joints[j].limited && s.period_exact;
+  NodeTable table(std::move(wraps), s.period);
   std::priority_queue<Open, std::vector<Open>, Later> open;
-  long pushes = 0;
   std::vector<int> zero(m, 0);
-  table.insert(zero.data(), zero.data(), -1);
+  table.insert(zero.data(), -1);
   table.set(0, NodeState::Closed, -1);
-  open.push({priority(s, from), pushes++, 0});
+  table.set_clearance(0, validity.probe_arms(from).clearance);
+  open.push({0.0, 0});
 
   // scratch reused by every expansion
   Config here = from;
   Config other = from;
   std::vector<int> offsets(m);
-  std::vector<int> key(m);
+  std::vector<double> terms(m);
   const double budget = static_cast<double>(std::max(1L, settings.max_expansions));
+
+  // Is the motion from reached node n (its configuration in `other`) to `here` free?
+  auto joined = [&](int n, double here_clearance) {
+    return validity.proves_motion_free(other, table.clearance(static_cast<std::size_t>(n)), here,
+                                       here_clearance) ||
+           validity.is_interior_free(other, here);
+  };
 
   // Makes a pending node `u` (its configuration in `here`) reached or not: free, and joined by a
   // free motion to its parent or, failing that, to another expanded neighbour (first in joint
   // order), as an eager search that tested every motion when it was generated would have it.
+  // The bar's pose is from's, free, so probe_arms decides.
   auto reach = [&](int u) {
     const std::size_t uu = static_cast<std::size_t>(u);
-    if (!validity.is_free(here)) {
+    const ArmsProbe probe = validity.probe_arms(here);
+    if (!probe.free) {
       table.set(uu, NodeState::Blocked, -1);
       return false;
     }
+    table.set_clearance(uu, probe.clearance);
     const int first = table.parent(uu);
     set_node(s, table.offsets(static_cast<std::size_t>(first)), other);
-    if (validity.is_interior_free(other, here)) {
+    if (joined(first, probe.clearance)) {
       table.set(uu, NodeState::Closed, first);
       return true;
     }
     for (std::size_t j = 0; j < m; ++j) {
       for (int dir = -1; dir <= 1; dir += 2) {
         offsets.assign(table.offsets(uu), table.offsets(uu) + m);
-        key.assign(table.key(uu), table.key(uu) + m);
         offsets[j] += dir;
-        if (!joint_key(s, j, offsets[j], key[j])) continue;
-        const int n = table.find(key.data());
+        if (!on_grid(s, j, offsets[j])) continue;
+        const int n = table.find(offsets.data());
         if (n < 0 || n == first || table.state(static_cast<std::size_t>(n)) != NodeState::Closed) {
           continue;
         }
@@ -338,7 +367,7 @@ TransitResult plan_transit(const Validity& validity, const Config& from, const C
         const int* at = table.offsets(static_cast<std::size_t>(n));
         if (!std::equal(at, at + m, offsets.begin())) continue;
         set_node(s, offsets.data(), other);
-        if (validity.is_interior_free(other, here)) {
+        if (joined(n, probe.clearance)) {
           table.set(uu, NodeState::Closed, n);
           return true;
         }
@@ -359,7 +388,11 @@ TransitResult plan_transit(const Validity& validity, const Config& from, const C
     // node 0's goal test is the direct motion, already refused
     if (u != 0 && within_one_step(s, here)) {
       const Config goal = goal_near(s, here);
-      if (validity.is_free(goal) && validity.is_interior_free(here, goal)) {
+      const ArmsProbe at_goal = validity.probe_arms(goal);
+      if (at_goal.free &&
+          (validity.proves_motion_free(here, table.clearance(static_cast<std::size_t>(u)), goal,
+                                       at_goal.clearance) ||
+           validity.is_interior_free(here, goal))) {
         result.waypoints = merge_collinear(s, path_to(s, table, u));
         result.waypoints.push_back(goal);
         result.found = true;
@@ -367,29 +400,33 @@ TransitResult plan_transit(const Validity& validity, const Config& from, const C
       }
     }
 
-    // 2m neighbours, one step either way on each joint, queued untested
+    // 2m neighbours, one step either way on each joint, queued untested by the paper's simple
+    // distance function: the sum of the joints' terms, in steps
+    double total = 0.0;
+    for (std::size_t j = 0; j < m; ++j) {
+      const GridJoint& g = s.joints[j];
+      terms[j] = distance_term(g, here.arms[g.arm][g.index]);
+      total += terms[j];
+    }
     for (std::size_t j = 0; j < m; ++j) {
       const GridJoint& g = s.joints[j];
       for (int dir = -1; dir <= 1; dir += 2) {
         // copied each time: an insertion may move the table's storage
         const std::size_t uu = static_cast<std::size_t>(u);
         offsets.assign(table.offsets(uu), table.offsets(uu) + m);
-        key.assign(table.key(uu), table.key(uu) + m);
         offsets[j] += dir;
-        if (!joint_key(s, j, offsets[j], key[j])) continue;
-        int n = table.find(key.data());
+        if (!on_grid(s, j, offsets[j])) continue;
+        int n = table.find(offsets.data());
         if (n >= 0 && table.state(static_cast<std::size_t>(n)) != NodeState::Refused) continue;
         if (n < 0) {
-          n = table.insert(key.data(), offsets.data(), u);
+          n = table.insert(offsets.data(), u);
         } else {
           // a node refused before may be joined from this one, with the values seen from here
           table.set_offsets(static_cast<std::size_t>(n), offsets.data());
           table.set(static_cast<std::size_t>(n), NodeState::Pending, u);
         }
-        const double v = here.arms[g.arm][g.index];
-        here.arms[g.arm][g.index] = node_value(g, offsets[j], settings.step_rad);
-        open.push({priority(s, here), pushes++, n});
-        here.arms[g.arm][g.index] = v;
+        const double term = distance_term(g, node_value(g, offsets[j], settings.step_rad));
+        open.push({(total - terms[j] + term) / settings.step_rad, n});
       }
     }
   }
