@@ -36,7 +36,8 @@ struct TransitResult {
 /// steps are merged where the merged motion is free too. Joints without stop wrap,
 /// so the path may take either way round; limited joints stay within their limits. Polls
 /// `context` every expansion: found = false when it stops the search (its stop_status says why),
-/// when max_expansions are spent, or when no path exists on the grid.
+/// when max_expansions are spent, when no path exists on the grid, and at once (0 expanded) when
+/// `from` or `to` is not free.
 TransitResult plan_transit(const Validity& validity, const Config& from, const Config& to,
                            const TransitSettings& settings, PlanContext& context);
 
