@@ -198,7 +198,8 @@ double distance_term(const GridJoint& g, double v) {
   const double d = v - g.to;
   if (g.limited) return std::abs(d);
   const double turns = d / kTwoPi;
-  const double k = static_cast<double>(static_cast<long>(turns + (turns >= 0.0 ? 0.5 : -0.5)));
+  const double k =
+      static_cast<double>(static_cast<std::int64_t>(turns + (turns >= 0.0 ? 0.5 : -0.5)));
   return std::abs(d - k * kTwoPi);
 }
 

@@ -5,6 +5,8 @@
 #include "dualarm/collision.h"
 #include "dualarm/scene.h"
 
+#include <limits>
+
 namespace dualarm {
 
 struct SamplingSettings {
@@ -22,7 +24,9 @@ long motion_steps(const Scene& scene, const Config& a, const Config& b,
 double motion_steps_unbounded(const Scene& scene, const Config& a, const Config& b,
                               const SamplingSettings& sampling = {});
 
-constexpr long kMaxMotionSteps = 1L << 40;
+/// A quarter of the largest long (about 2^61, or 2^29 where long has 32 bits, as in wasm), so
+/// that sampling loops over the steps cannot overflow.
+constexpr long kMaxMotionSteps = std::numeric_limits<long>::max() / 4;
 
 /// What a search with the bar fixed (a transit) learns of a configuration of the arms.
 struct ArmsProbe {
