@@ -23,24 +23,37 @@ print_summary() {
   printf '%s\n' "${DUALARM_SUMMARY[@]}"
 }
 
-# run_step NAME COMMAND...: runs the command with errexit on, times it, and on failure prints the
-# summary so far and stops. The subshell keeps errexit working inside shell functions.
+# CPU seconds (user + system) used so far by the script's finished children: fields 16 and 17
+# (cutime, cstime) of /proc/PID/stat, in clock ticks. The command name in field 2 may hold spaces.
+children_cpu_seconds() {
+  local stat
+  stat=$(cat "/proc/$$/stat" 2>/dev/null) || { echo 0; return; }
+  stat=${stat##*) }
+  awk -v ticks="$(getconf CLK_TCK)" '{ printf "%d", ($14 + $15) / ticks }' <<<"$stat"
+}
+
+# run_step NAME COMMAND...: runs the command with errexit on, times it (wall clock and CPU, since a
+# shared machine stretches the first), and on failure prints the summary so far and stops. The
+# subshell keeps errexit working inside shell functions.
 run_step() {
   local name=$1
   shift
   echo "==> $name"
-  local started=$SECONDS rc=0
+  local started=$SECONDS cpu_before rc=0
+  cpu_before=$(children_cpu_seconds)
   set +e
   (set -euo pipefail; "$@")
   rc=$?
   set -e
-  local took=$((SECONDS - started))
+  local times
+  times=$(printf '%5ds wall %5ds cpu' "$((SECONDS - started))" \
+    "$(($(children_cpu_seconds) - cpu_before))")
   if [ "$rc" -ne 0 ]; then
-    DUALARM_SUMMARY+=("FAIL $(printf '%4ds' "$took")  $name")
+    DUALARM_SUMMARY+=("FAIL $times  $name")
     print_summary
     die "step '$name' failed (exit status $rc)"
   fi
-  DUALARM_SUMMARY+=("ok   $(printf '%4ds' "$took")  $name")
+  DUALARM_SUMMARY+=("ok   $times  $name")
 }
 
 package_installed() {

@@ -32,9 +32,11 @@ run_ctest() {
   ctest --test-dir "$DUALARM_ROOT/$1" --output-on-failure -j"$DUALARM_JOBS"
 }
 
+# clang, -O1 and line tables only: the shortest build that gives readable traces. Warnings are not
+# errors here, since flow warnings misfire under the sanitizers (the native build holds -Werror).
 sanitizer_tests() {
-  configure_native build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDUALARM_SANITIZE=ON \
-    -DDUALARM_WERROR=ON
+  configure_native build-asan -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DDUALARM_SANITIZE=ON -DDUALARM_WERROR=OFF
   build build-asan --target dualarm_tests
   (cd "$DUALARM_ROOT" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -42,7 +44,7 @@ sanitizer_tests() {
 }
 
 fuzz_scene_reader() {
-  CXX=clang++ configure_native build-fuzz -DDUALARM_FUZZ=ON -DDUALARM_TESTS=ON
+  configure_native build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DDUALARM_FUZZ=ON -DDUALARM_TESTS=ON
   build build-fuzz --target scene_reader_fuzz
   [ -d "$DUALARM_ROOT/tests/fuzz/corpus" ] || die "tests/fuzz/corpus is missing"
   # A copy, since libFuzzer adds what it finds to the corpus folder.
