@@ -184,9 +184,12 @@ ArmsModel make_arms_model(const Scene& scene, const Planner1Settings& settings,
 }
 
 // The grasp configurations at one bar pose, by elbow points: enough for the type tests, and the
-// joint values follow from them (grasp_joints). Computed with +, *, / and sqrt only.
+// joint values follow from them (grasp_joints). Computed with +, *, / and sqrt only. The arms'
+// clearance of a type is computed when a test first needs it (present_types).
 struct GraspSet {
-  TypeMask present = 0;                                       // types whose arms keep apart here
+  TypeMask reach = 0;    // types whose grasp points both arms reach
+  TypeMask known = 0;    // types whose clearance is computed
+  TypeMask present = 0;  // known types whose arms keep apart: grasp configurations of the paper
   std::array<Vec2, 2> grasp{};                                // m, world grasp points G1, G2
   std::array<std::array<bool, 2>, 2> reachable{};             // [arm][grasp point]
   std::array<std::array<std::array<Vec2, 2>, 2>, 2> elbow{};  // m, [arm][grasp point][elbow bit]
@@ -276,19 +279,34 @@ void compute_grasp_set(const ArmsModel& m, const Vec2& mid, double c, double s, 
       out.elbow[i][j][1] = m.base[i] + a * u + h * n;
     }
   }
+  out.reach = 0;
+  out.known = 0;
   out.present = 0;
   for (int t = 0; t < kTypes; ++t) {
-    const std::size_t j0 = static_cast<std::size_t>(held_point(t, 0));
-    const std::size_t j1 = static_cast<std::size_t>(held_point(t, 1));
-    if (!out.reachable[0][j0] || !out.reachable[1][j1]) continue;
-    const Vec2& e0 = out.elbow[0][j0][static_cast<std::size_t>(elbow_bit(t, 0))];
-    const Vec2& e1 = out.elbow[1][j1][static_cast<std::size_t>(elbow_bit(t, 1))];
-    const double clearance = chains_clearance(m, e0, out.grasp[j0], e1, out.grasp[j1]);
-    if (clearance > m.min_clearance) {
-      out.present = static_cast<TypeMask>(out.present | (1u << t));
-      out.clearance[static_cast<std::size_t>(t)] = clearance;
+    if (out.reachable[0][static_cast<std::size_t>(held_point(t, 0))] &&
+        out.reachable[1][static_cast<std::size_t>(held_point(t, 1))]) {
+      out.reach = static_cast<TypeMask>(out.reach | (1u << t));
     }
   }
+}
+
+// The types of `wanted` that are grasp configurations of the set (reached, arms apart).
+TypeMask present_types(const ArmsModel& m, GraspSet& set, TypeMask wanted) {
+  const TypeMask todo = static_cast<TypeMask>(wanted & set.reach & ~set.known);
+  for (int t = 0; t < kTypes; ++t) {
+    if (!has_type(todo, t)) continue;
+    const std::size_t j0 = static_cast<std::size_t>(held_point(t, 0));
+    const std::size_t j1 = static_cast<std::size_t>(held_point(t, 1));
+    const Vec2& e0 = set.elbow[0][j0][static_cast<std::size_t>(elbow_bit(t, 0))];
+    const Vec2& e1 = set.elbow[1][j1][static_cast<std::size_t>(elbow_bit(t, 1))];
+    const double clearance = chains_clearance(m, e0, set.grasp[j0], e1, set.grasp[j1]);
+    if (clearance > m.min_clearance) {
+      set.present = static_cast<TypeMask>(set.present | (1u << t));
+      set.clearance[static_cast<std::size_t>(t)] = clearance;
+    }
+  }
+  set.known = static_cast<TypeMask>(set.known | todo);
+  return static_cast<TypeMask>(wanted & set.present);
 }
 
 void compute_grasp_set(const ArmsModel& m, const Pose& pose, GraspSet& out) {
@@ -298,18 +316,69 @@ void compute_grasp_set(const ArmsModel& m, const Pose& pose, GraspSet& out) {
   compute_grasp_set(m, Vec2{pose.x, pose.y}, c, s, out);
 }
 
+// Both arms' link directions at one configuration of a straight joint motion: unit vectors of
+// link 1 and of link 2 (absolute) per arm.
+struct ChainDirections {
+  std::array<Vec2, 2> link1{};
+  std::array<Vec2, 2> link2{};
+};
+
+ChainDirections directions_of(const ArmsModel& m, const GraspSet& set, int type) {
+  ChainDirections d;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::size_t j = static_cast<std::size_t>(held_point(type, static_cast<int>(i)));
+    const Vec2& e = set.elbow[i][j][static_cast<std::size_t>(elbow_bit(type, static_cast<int>(i)))];
+    d.link1[i] = (e - m.base[i]) / m.l1[i];
+    d.link2[i] = (set.grasp[j] - e) / m.l2[i];
+  }
+  return d;
+}
+
+// Halfway through a straight joint motion every link direction is the bisector of its two ends
+// (each link turns by less than half a turn), so the middle needs no trigonometry.
+ChainDirections halfway(const ChainDirections& a, const ChainDirections& b) {
+  ChainDirections h;
+  for (std::size_t i = 0; i < 2; ++i) {
+    h.link1[i] = (a.link1[i] + b.link1[i]).normalized();
+    h.link2[i] = (a.link2[i] + b.link2[i]).normalized();
+  }
+  return h;
+}
+
+double chains_clearance(const ArmsModel& m, const ChainDirections& d) {
+  const Vec2 e0 = m.base[0] + m.l1[0] * d.link1[0];
+  const Vec2 e1 = m.base[1] + m.l1[1] * d.link1[1];
+  return chains_clearance(m, e0, e0 + m.l2[0] * d.link2[0], e1, e1 + m.l2[1] * d.link2[1]);
+}
+
+// Is the straight joint motion between two configurations with clearances ca and cb free, both
+// arms' link points travelling at most `travel` (m, summed over the arms) along it? In the first
+// part t of it every point travels at most t * travel, so it is free when ca + cb > travel;
+// otherwise its two halves are tested the same way, from the clearance halfway, `depth` times.
+bool motion_clear(const ArmsModel& m, const ChainDirections& a, double ca, const ChainDirections& b,
+                  double cb, double travel, int depth) {
+  if (ca + cb > travel) return true;
+  if (depth == 0) return false;
+  const ChainDirections h = halfway(a, b);
+  const double ch = chains_clearance(m, h);
+  if (ch <= m.min_clearance) return false;
+  return motion_clear(m, a, ca, h, ch, 0.5 * travel, depth - 1) &&
+         motion_clear(m, h, ch, b, cb, 0.5 * travel, depth - 1);
+}
+
+// Halvings of a step's motion when its end clearances alone do not prove it free.
+constexpr int kMotionDepth = 3;
+
 // The types among `candidates` present at a and b whose grasp configurations are close (the
 // paper: each elbow moves about one translational increment or less; here also each link turns
-// at most closeness_max_turn_rad) and whose straight joint motion a -> b is free: every link point
-// travels at most t * travel in the first part t of it, so the arms stay apart when the
-// clearances at both ends add up to more than their travels.
-TypeMask continuing_types(const ArmsModel& m, const GraspSet& a, const GraspSet& b,
-                          TypeMask candidates) {
-  const TypeMask both = static_cast<TypeMask>(a.present & b.present & candidates);
+// at most closeness_max_turn_rad) and whose straight joint motion a -> b is free of collision
+// between the arms (motion_clear).
+TypeMask continuing_types(const ArmsModel& m, GraspSet& a, GraspSet& b, TypeMask candidates) {
+  const TypeMask both = static_cast<TypeMask>(a.reach & b.reach & candidates);
   TypeMask out = 0;
   for (int t = 0; t < kTypes; ++t) {
     if (!has_type(both, t)) continue;
-    double travel = 0.0;  // m, both arms
+    double travel = 0.0;  // m, both arms: a bound on the travel of any point of their links
     bool close = true;
     for (std::size_t i = 0; i < 2 && close; ++i) {
       const std::size_t j = static_cast<std::size_t>(held_point(t, static_cast<int>(i)));
@@ -331,8 +400,15 @@ TypeMask continuing_types(const ArmsModel& m, const GraspSet& a, const GraspSet&
     }
     // clearances are clipped at the cap, which no step's travel reaches
     if (!close || travel >= m.clearance_cap) continue;
+    const TypeMask bit = static_cast<TypeMask>(1u << t);
+    if (present_types(m, a, bit) == 0 || present_types(m, b, bit) == 0) continue;
     const std::size_t ti = static_cast<std::size_t>(t);
-    if (a.clearance[ti] + b.clearance[ti] > travel) out = static_cast<TypeMask>(out | (1u << t));
+    const double ca = a.clearance[ti];
+    const double cb = b.clearance[ti];
+    if (ca + cb > travel || motion_clear(m, directions_of(m, a, t), ca, directions_of(m, b, t), cb,
+                                         travel, kMotionDepth)) {
+      out = static_cast<TypeMask>(out | bit);
+    }
   }
   return out;
 }
@@ -373,8 +449,8 @@ Config make_config(const ArmJoints& q, const Pose& pose) {
 // The types of `candidates` continuing from exact-pose set a to set b (a join between an off-grid
 // pose and a cell, longer than a grid step and not along one axis, so not covered by the grid's
 // margin): close as above, and the whole straight motion sampled by the validity seam.
-TypeMask joining_types(const ArmsModel& m, const Validity& validity, const GraspSet& a,
-                       const Pose& pa, const GraspSet& b, const Pose& pb, TypeMask candidates) {
+TypeMask joining_types(const ArmsModel& m, const Validity& validity, GraspSet& a, const Pose& pa,
+                       GraspSet& b, const Pose& pb, TypeMask candidates) {
   const TypeMask close = continuing_types(m, a, b, candidates);
   TypeMask out = 0;
   for (int t = 0; t < kTypes; ++t) {
@@ -435,43 +511,85 @@ struct Later {
   }
 };
 
-// The accepted cells, by grid index: open addressing with linear probing, so a run touches memory
-// in proportion to the cells it reaches, not to the grid (fresh pages are costly). Never iterated.
-class CellSet {
+// The types with which each reached cell was accepted, by grid index: open addressing with
+// linear probing, so a run touches memory in proportion to the cells it reaches, not to the grid
+// (fresh pages are costly). Never iterated.
+class CellTypes {
  public:
-  CellSet() : slots_(1u << 12, kEmpty) {}
+  CellTypes() : slots_(1u << 12) {}
 
-  bool contains(std::int64_t cell) const {
+  TypeMask get(std::int64_t cell) const {
     for (std::size_t at = slot(cell);; at = (at + 1) & (slots_.size() - 1)) {
-      if (slots_[at] == cell) return true;
-      if (slots_[at] == kEmpty) return false;
+      if (slots_[at].cell == cell) return slots_[at].types;
+      if (slots_[at].cell == kEmpty) return 0;
     }
   }
-  void insert(std::int64_t cell) {
+  void add(std::int64_t cell, TypeMask types) {
     if (2 * (size_ + 1) > slots_.size()) grow();
     std::size_t at = slot(cell);
-    while (slots_[at] != kEmpty && slots_[at] != cell) at = (at + 1) & (slots_.size() - 1);
-    if (slots_[at] == kEmpty) ++size_;
-    slots_[at] = cell;
+    while (slots_[at].cell != kEmpty && slots_[at].cell != cell) {
+      at = (at + 1) & (slots_.size() - 1);
+    }
+    if (slots_[at].cell == kEmpty) ++size_;
+    slots_[at].cell = cell;
+    slots_[at].types = static_cast<TypeMask>(slots_[at].types | types);
   }
+  std::size_t size() const { return size_; }
 
  private:
   static constexpr std::int64_t kEmpty = -1;
+  struct Slot {
+    std::int64_t cell = kEmpty;
+    TypeMask types = 0;
+  };
   std::size_t slot(std::int64_t cell) const {
     // Fibonacci hashing: the top bits of the product spread neighbouring cells apart
     const std::uint64_t h = static_cast<std::uint64_t>(cell) * 0x9E3779B97F4A7C15ull;
     return static_cast<std::size_t>(h >> 20) & (slots_.size() - 1);
   }
   void grow() {
-    std::vector<std::int64_t> old(slots_.size() * 2, kEmpty);
+    std::vector<Slot> old(slots_.size() * 2);
     old.swap(slots_);
     size_ = 0;
-    for (std::int64_t c : old) {
-      if (c != kEmpty) insert(c);
+    for (const Slot& s : old) {
+      if (s.cell != kEmpty) add(s.cell, s.types);
     }
   }
-  std::vector<std::int64_t> slots_;
+  std::vector<Slot> slots_;
   std::size_t size_ = 0;
+};
+
+// Recently computed grasp sets by cell, direct-mapped: a cell is tested from several neighbours
+// and expanded later, and its arms' clearances are the costly part. A slot holds one cell; a
+// miss recomputes, so the cache changes no result.
+class GraspCache {
+ public:
+  static constexpr std::size_t kSlots = 2048;
+  GraspCache() : cells_(kSlots, -1), sets_(kSlots) {}
+
+  // The slot of `cell`, filled by `compute` on a miss. Valid until the next call.
+  template <class Compute>
+  GraspSet& get(std::int64_t cell, Compute&& compute) {
+    const std::size_t at = slot(cell);
+    if (cells_[at] != cell) {
+      cells_[at] = cell;
+      compute(sets_[at]);
+    }
+    return sets_[at];
+  }
+  void put(std::int64_t cell, const GraspSet& set) {
+    const std::size_t at = slot(cell);
+    cells_[at] = cell;
+    sets_[at] = set;
+  }
+
+ private:
+  static std::size_t slot(std::int64_t cell) {
+    const std::uint64_t h = static_cast<std::uint64_t>(cell) * 0x9E3779B97F4A7C15ull;
+    return static_cast<std::size_t>(h >> 40) & (kSlots - 1);
+  }
+  std::vector<std::int64_t> cells_;
+  std::vector<GraspSet> sets_;
 };
 
 struct CellRef {
@@ -588,7 +706,10 @@ SearchEnd search_bar_path(const Search& s, BarPath& out) {
   GraspSet goal_set;
   compute_grasp_set(s.arms, goal, goal_set);
 
-  CellSet visited;
+  // With regrasps a cell is accepted once, with all its types; without, once per type, since
+  // each type reaching it continues differently.
+  CellTypes visited;
+  const bool regrasps = s.settings.allow_regrasps;
   std::vector<std::int64_t> goal_cells;  // the cells that may join the goal
   for (const CellRef& c : surrounding_cells(g, goal)) goal_cells.push_back(g.index(c.i, c.j, c.k));
 
@@ -601,11 +722,12 @@ SearchEnd search_bar_path(const Search& s, BarPath& out) {
   TypeMask goal_join = 0;
   GraspSet current;
   GraspSet next;
+  GraspCache cache;
 
   // Accepts a cell: marks it, queues it, and tells whether it ends the search at the goal.
-  auto accept = [&](const Node& n, const GraspSet& set) {
+  auto accept = [&](const Node& n, GraspSet& set) {
     const std::int64_t cell = g.index(n.i, n.j, n.k);
-    visited.insert(cell);
+    visited.add(cell, regrasps ? TypeMask{0xFF} : n.types);
     const std::int32_t id = static_cast<std::int32_t>(nodes.size());
     nodes.push_back(n);
     open.push({cell_u(n), order++, id});
@@ -619,18 +741,20 @@ SearchEnd search_bar_path(const Search& s, BarPath& out) {
     return true;
   };
 
-  if (start_set.present == 0 || goal_set.present == 0) return SearchEnd::Exhausted;
+  if (present_types(s.arms, start_set, 0xFF) == 0 || present_types(s.arms, goal_set, 0xFF) == 0) {
+    return SearchEnd::Exhausted;
+  }
 
   // roots: the free cells around the start that the start joins
   for (const CellRef& c : surrounding_cells(g, start)) {
-    if (!g.is_free(c.i, c.j, c.k) || visited.contains(g.index(c.i, c.j, c.k))) continue;
+    if (!g.is_free(c.i, c.j, c.k)) continue;
     Node n{c.i, c.j, c.k, -1, 0};
     cell_set(n, next);
     const Pose pc = cell_pose(g, c, start.theta);
     const TypeMask join =
         joining_types(s.arms, s.validity, start_set, start, next, pc, start_set.present);
     if (join == 0) continue;
-    n.types = s.settings.allow_regrasps ? next.present : join;
+    n.types = regrasps ? next.reach : join;
     root_joins.push_back(join);
     if (accept(n, next)) break;
   }
@@ -653,7 +777,8 @@ SearchEnd search_bar_path(const Search& s, BarPath& out) {
     }
     ++out.expanded;
     const Node cur = nodes[static_cast<std::size_t>(top.node)];
-    cell_set(cur, current);
+    const std::int64_t cur_cell = g.index(cur.i, cur.j, cur.k);
+    current = cache.get(cur_cell, [&](GraspSet& set) { cell_set(cur, set); });
     // the 6 neighbours, in a fixed order: +x, -x, +y, -y, +theta, -theta (theta wraps)
     const std::array<std::array<int, 3>, 6> steps{
         {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}};
@@ -665,19 +790,24 @@ SearchEnd search_bar_path(const Search& s, BarPath& out) {
       if (k < 0) k += nt;
       if (k >= nt) k -= nt;
       const std::int64_t at = g.index(i, j, k);
-      if (g.free[static_cast<std::size_t>(at)] == 0 || visited.contains(at)) continue;
+      if (g.free[static_cast<std::size_t>(at)] == 0) continue;
+      const TypeMask seen = visited.get(at);
+      if (seen == 0xFF) continue;
       Node n{i, j, k, top.node, 0};
-      cell_set(n, next);
-      const TypeMask cont = continuing_types(s.arms, current, next, cur.types);
+      GraspSet& near = cache.get(at, [&](GraspSet& set) { cell_set(n, set); });
+      const TypeMask cont =
+          continuing_types(s.arms, current, near, static_cast<TypeMask>(cur.types & ~seen));
       if (cont == 0) continue;
-      n.types = s.settings.allow_regrasps ? next.present : cont;
-      if (accept(n, next)) {
+      // with regrasps: all the types the arms reach; presence is settled when tested
+      n.types = regrasps ? near.reach : cont;
+      if (accept(n, near)) {
         end = SearchEnd::Found;
         break;
       }
     }
+    cache.put(cur_cell, current);  // with the clearances its tests computed
   }
-  out.accepted = static_cast<long>(nodes.size());
+  out.accepted = static_cast<long>(visited.size());
   if (end != SearchEnd::Found) return end;
 
   // the path by parents, from the start
@@ -716,7 +846,7 @@ struct Run {
 // The paper's post-processing: from the first configuration, the type with the longest run of
 // continuation (ties: lowest type); at its end, the longest run among the types continuing from
 // there, and so on. Greedy farthest reach, which minimises the number of regrasps.
-std::vector<Run> choose_runs(const std::vector<TypeMask>& continues) {
+std::vector<Run> runs_to_ends(const std::vector<TypeMask>& continues) {
   const int steps = static_cast<int>(continues.size());
   // reach[i][t]: how many steps from pose i type t continues
   std::vector<std::array<int, kTypes>> reach(static_cast<std::size_t>(steps) + 1);
@@ -744,6 +874,88 @@ std::vector<Run> choose_runs(const std::vector<TypeMask>& continues) {
     runs.push_back({best, at, at + best_len});
     at += best_len;
   }
+  return runs;
+}
+
+// How far apart the grasp configurations of types a and b of a set are: the sum over the links of
+// the chords their directions move on the unit circle (about the joint travel, in rad).
+double types_apart(const ArmsModel& m, const GraspSet& set, int a, int b) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const int arm = static_cast<int>(i);
+    const std::size_t ja = static_cast<std::size_t>(held_point(a, arm));
+    const std::size_t jb = static_cast<std::size_t>(held_point(b, arm));
+    const Vec2& ea = set.elbow[i][ja][static_cast<std::size_t>(elbow_bit(a, arm))];
+    const Vec2& eb = set.elbow[i][jb][static_cast<std::size_t>(elbow_bit(b, arm))];
+    sum +=
+        (eb - ea).norm() / m.l1[i] + ((set.grasp[jb] - eb) - (set.grasp[ja] - ea)).norm() / m.l2[i];
+  }
+  return sum;
+}
+
+// The same fewest regrasps, each placed where its transit is easy: a regrasp from type a to b at
+// a pose costs (1 + how far apart they are) / (the smaller of their clearances), and dynamic
+// programming over (step, type) minimises (regrasps, total cost). Long, narrow transits are the
+// slow ones to search.
+std::vector<Run> runs_with_room(const ArmsModel& m, const std::vector<TypeMask>& continues,
+                                const std::vector<GraspSet>& sets) {
+  const std::size_t steps = continues.size();
+  struct Cost {
+    int regrasps = 0;
+    double narrowness = 0.0;  // summed over the regrasps
+    int previous = -1;        // the type on the step before, -1 for the first step
+    bool reached = false;
+  };
+  auto better = [](const Cost& a, const Cost& b) {
+    if (!b.reached) return a.reached;
+    if (!a.reached) return false;
+    if (a.regrasps != b.regrasps) return a.regrasps < b.regrasps;
+    return a.narrowness < b.narrowness;
+  };
+  // best[i][t]: steps 0..i, with step i held by type t
+  std::vector<std::array<Cost, kTypes>> best(steps);
+  for (int t = 0; t < kTypes; ++t) {
+    if (has_type(continues[0], t)) best[0][static_cast<std::size_t>(t)] = {0, 0.0, -1, true};
+  }
+  for (std::size_t i = 1; i < steps; ++i) {
+    const GraspSet& at = sets[i];  // the pose between steps i-1 and i
+    for (int t = 0; t < kTypes; ++t) {
+      if (!has_type(continues[i], t)) continue;
+      const std::size_t ti = static_cast<std::size_t>(t);
+      Cost& cell = best[i][ti];
+      // keeping the type first, so that a tie keeps it; then the others in type order
+      if (best[i - 1][ti].reached)
+        cell = {best[i - 1][ti].regrasps, best[i - 1][ti].narrowness, t, true};
+      for (int u = 0; u < kTypes; ++u) {
+        const std::size_t ui = static_cast<std::size_t>(u);
+        if (u == t || !best[i - 1][ui].reached) continue;
+        const double room = std::max(std::min(at.clearance[ti], at.clearance[ui]), 1e-3);
+        const double cost = (1.0 + types_apart(m, at, u, t)) / room;
+        const Cost c{best[i - 1][ui].regrasps + 1, best[i - 1][ui].narrowness + cost, u, true};
+        if (better(c, cell)) cell = c;
+      }
+    }
+  }
+  int type = -1;
+  for (int t = 0; t < kTypes; ++t) {
+    const Cost& c = best[steps - 1][static_cast<std::size_t>(t)];
+    if (c.reached && (type < 0 || better(c, best[steps - 1][static_cast<std::size_t>(type)]))) {
+      type = t;
+    }
+  }
+  if (type < 0) return {};
+  // back from the last step, one run per stretch of one type
+  std::vector<Run> runs;
+  int end = static_cast<int>(steps);
+  for (int i = static_cast<int>(steps) - 1; i >= 0; --i) {
+    const int previous = best[static_cast<std::size_t>(i)][static_cast<std::size_t>(type)].previous;
+    if (previous != type) {
+      runs.push_back({type, i, end});
+      end = i;
+      type = previous;
+    }
+  }
+  std::reverse(runs.begin(), runs.end());
   return runs;
 }
 
@@ -888,12 +1100,12 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
   if (end != SearchEnd::Found) {
     GraspSet set;
     compute_grasp_set(arms, scene.start.object, set);
-    if (set.present == 0) {
+    if (present_types(arms, set, 0xFF) == 0) {
       return finish(PlanStatus::Failed,
                     "the arms cannot grasp the bar at its start pose without touching each other");
     }
     compute_grasp_set(arms, scene.goal.object, set);
-    if (set.present == 0) {
+    if (present_types(arms, set, 0xFF) == 0) {
       return finish(PlanStatus::Failed,
                     "the arms cannot grasp the bar at its goal pose without touching each other");
     }
@@ -919,7 +1131,8 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
 
   // grasp sets along the path and the types continuing over each step
   const std::size_t n = path.poses.size();
-  const std::vector<GraspSet>& sets = path.sets;
+  std::vector<GraspSet>& sets = path.sets;
+  for (GraspSet& set : sets) present_types(arms, set, 0xFF);
   std::vector<TypeMask> continues(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) {
     if (i == 0) {
@@ -930,7 +1143,9 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
       continues[i] = continuing_types(arms, sets[i], sets[i + 1], 0xFF);
     }
   }
-  const std::vector<Run> runs = choose_runs(continues);
+  const std::vector<Run> runs = settings.regrasp_placement == RegraspPlacement::RunEnds
+                                    ? runs_to_ends(continues)
+                                    : runs_with_room(arms, continues, sets);
   if (runs.empty()) return finish(PlanStatus::Failed, "internal: the bar path has a broken step");
 
   // transfers along the runs, transits between them

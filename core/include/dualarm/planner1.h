@@ -10,6 +10,12 @@
 
 namespace dualarm {
 
+/// Where the fewest regrasps go along the bar path (their number is the same).
+enum class RegraspPlacement {
+  RunEnds,   // the paper: each run of one type as long as it goes, the regrasp at its end
+  Roomiest,  // each regrasp where the arms have the most clearance, so its transit is easy
+};
+
 struct Planner1Settings {
   int grid_x = 128;      // cells over the workspace width (paper: 128)
   int grid_y = 128;      // cells over the workspace height (paper: 128)
@@ -32,6 +38,7 @@ struct Planner1Settings {
   // bounds the elbow, this bounds link 2 too, so that joints unwrap unambiguously.
   double closeness_max_turn_rad = 0.35;
   long transit_max_expansions = 2'000'000;  // bound of each transit search, work done
+  RegraspPlacement regrasp_placement = RegraspPlacement::Roomiest;
 };
 
 /// Plans the scene; the result is checked by the path checker and is `solved` only if accepted.
