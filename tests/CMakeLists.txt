@@ -9,6 +9,7 @@ set(DUALARM_TEST_SOURCES
   core/geometry_test.cpp
   core/kinematics_test.cpp
   core/plan_io_test.cpp
+  core/planner1_test.cpp
   core/render_svg_test.cpp
   core/scene_io_test.cpp
   core/scenes_test.cpp

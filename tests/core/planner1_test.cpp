@@ -1,0 +1,249 @@
+// Planner 1: plans the checker accepts, regrasps where the scene needs them (a change of pairing,
+// an end passing under a base), failure on a scene without a path, invalid_scene outside the
+// paper's assumptions, timeout and cancellation, and the same plan on every run.
+
+#include "dualarm/planner1.h"
+
+#include "dualarm/check.h"
+#include "dualarm/kinematics.h"
+#include "dualarm/plan_io.h"
+#include "dualarm/scene_io.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+
+namespace dualarm {
+namespace {
+
+std::string read_repo_file(const std::string& relative) {
+  const std::string path = std::string(DUALARM_SOURCE_DIR) + "/" + relative;
+  std::ifstream in(path, std::ios::binary);
+  INFO("reading " << path);
+  REQUIRE(in.good());
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Scene test_scene(const std::string& name) {
+  return parse_scene(read_repo_file("tests/data/scenes/" + name + ".json"));
+}
+
+Plan run(const Scene& scene, const Planner1Settings& settings = {}) {
+  PlanContext context(7, 60.0);
+  return plan_planner1(scene, settings, context);
+}
+
+std::string first_violation(const CheckReport& r) {
+  return r.violations.empty() ? std::string() : r.violations.front().message;
+}
+
+int transfers(const Plan& p) {
+  return static_cast<int>(
+      std::count_if(p.segments.begin(), p.segments.end(),
+                    [](const PlanSegment& s) { return s.kind == SegmentKind::Transfer; }));
+}
+
+// The pairings of the transfers, in order.
+std::vector<std::array<int, 2>> transfer_pairings(const Plan& p) {
+  std::vector<std::array<int, 2>> out;
+  for (const PlanSegment& s : p.segments) {
+    if (s.kind == SegmentKind::Transfer) out.push_back(s.pairing);
+  }
+  return out;
+}
+
+// Every solved plan must pass the checker; the planner ran it, this runs it again.
+void require_accepted(const Scene& scene, const Plan& plan) {
+  INFO(plan.message);
+  REQUIRE(plan.status == PlanStatus::Solved);
+  const CheckReport report = check_plan(scene, plan);
+  INFO(first_violation(report));
+  REQUIRE(report.valid);
+}
+
+}  // namespace
+
+TEST_CASE("planner 1 carries the bar across a free scene without regrasp", "[planner1]") {
+  const Scene scene = test_scene("p1-free");
+  const Plan plan = run(scene);
+  require_accepted(scene, plan);
+  CHECK(plan.planner == "planner1");
+  CHECK(plan.seed == 7);
+  CHECK(plan.stats.at("regrasps") == 0.0);
+  CHECK(transfers(plan) == 1);
+  for (const char* key : {"time_ms", "grid_ms", "potential_ms", "bar_search_ms", "transit_ms",
+                          "check_ms", "cells_expanded", "bar_path_cells", "transit_expansions"}) {
+    INFO(key);
+    CHECK(plan.stats.count(key) == 1);
+  }
+  CHECK(plan.stats.at("bar_path_cells") >= 2.0);
+  // the first segment brings the arms from the scene's start to their first grasp
+  REQUIRE(!plan.segments.empty());
+  CHECK(plan.segments.front().kind == SegmentKind::TwoArmTransit);
+}
+
+TEST_CASE("planner 1 changes the pairing when the bar turns by half a turn between the arms",
+          "[planner1]") {
+  const Scene scene = test_scene("p1-half-turn");
+  const Plan plan = run(scene);
+  require_accepted(scene, plan);
+  CHECK(plan.stats.at("regrasps") >= 1.0);
+  const auto pairings = transfer_pairings(plan);
+  REQUIRE(pairings.size() >= 2);
+  // each arm reaches only the end near it at the start and at the goal
+  CHECK(pairings.front() == std::array<int, 2>{0, 1});
+  CHECK(pairings.back() == std::array<int, 2>{1, 0});
+}
+
+TEST_CASE("planner 1 fails on the half turn when regrasps are forbidden", "[planner1]") {
+  const Scene scene = test_scene("p1-half-turn");
+  Planner1Settings settings;
+  settings.allow_regrasps = false;
+  const Plan plan = run(scene, settings);
+  CHECK(plan.status == PlanStatus::Failed);
+  CHECK(plan.segments.empty());
+  CHECK_THAT(plan.message, Catch::Contains("no bar path at 128x128x120"));
+}
+
+TEST_CASE("planner 1 changes the grasp type where an arm comes near its folded configuration",
+          "[planner1]") {
+  // Each bar end passes right under each base, where the arm holding it would have its links
+  // superposed (elbow angle pi): its grasp configurations stop being close from one cell to the
+  // next, so the type must change before.
+  const Scene scene = test_scene("p1-corridor");
+  Planner1Settings settings;
+  settings.regrasp_placement = RegraspPlacement::RunEnds;
+  const Plan at_ends = run(scene, settings);
+  require_accepted(scene, at_ends);
+  CHECK(at_ends.stats.at("regrasps") >= 1.0);
+  const auto pairings = transfer_pairings(at_ends);
+  CHECK(std::adjacent_find(pairings.begin(), pairings.end(), std::not_equal_to<>()) !=
+        pairings.end());
+  // the paper's placement: a run goes on until an arm is nearly folded, and a regrasp follows
+  int folded_ends = 0;
+  for (std::size_t s = 0; s + 1 < at_ends.segments.size(); ++s) {
+    const PlanSegment& seg = at_ends.segments[s];
+    if (seg.kind != SegmentKind::Transfer) continue;
+    const Config& last = seg.waypoints.back();
+    bool folded = false;
+    for (std::size_t i = 0; i < 2; ++i) {
+      folded = folded || std::abs(wrap_angle(last.arms[i][1])) > kPi - 0.3;
+    }
+    if (folded) {
+      ++folded_ends;
+      CHECK(at_ends.segments[s + 1].kind != SegmentKind::Transfer);
+    }
+  }
+  CHECK(folded_ends >= 1);
+
+  // the roomiest placement moves the regrasps away from the fold, keeping their number
+  settings.regrasp_placement = RegraspPlacement::Roomiest;
+  const Plan roomy = run(scene, settings);
+  require_accepted(scene, roomy);
+  CHECK(roomy.stats.at("regrasps") == at_ends.stats.at("regrasps"));
+}
+
+TEST_CASE("planner 1 fails quickly when a wall separates start and goal", "[planner1]") {
+  const Scene scene = test_scene("p1-wall");
+  const Plan plan = run(scene);
+  CHECK(plan.status == PlanStatus::Failed);
+  CHECK(plan.segments.empty());
+  INFO(plan.message);
+  CHECK_THAT(plan.message, Catch::StartsWith("no bar path at 128x128x120: the search reached "));
+  CHECK_THAT(plan.message, Catch::EndsWith(" free cells without reaching the goal"));
+  CHECK(plan.stats.at("cells_expanded") > 0.0);
+}
+
+TEST_CASE("planner 1 refuses scenes outside the paper's assumptions", "[planner1]") {
+  Scene scene = test_scene("p1-free");
+  std::string expected;
+  SECTION("arms in the bar's plane") {
+    scene.arms_layer = ArmsLayer::Same;
+    expected =
+        "planner 1 needs arms_layer \"above\" (the arms move above the bar's plane); this scene "
+        "has \"same\"";
+  }
+  SECTION("an arm with three links") {
+    Arm& arm = scene.arms[1];
+    arm.links = {2.0, 2.0, 1.0};
+    arm.limits.assign(3, JointLimit{});
+    arm.max_velocity.assign(3, 1.0);
+    arm.max_acceleration.assign(3, 2.0);
+    scene.start.arms[1] = {1.0, 0.5, 0.2};
+    scene.goal.arms[1] = {1.0, 0.5, 0.2};
+    expected = "planner 1 needs two 2-link arms; arm 'right' has 3 links";
+  }
+  SECTION("a joint with stops") {
+    scene.arms[0].limits[1] = JointLimit{true, -2.8, 2.8};
+    expected = "planner 1 needs joints without stops; arm 'left' joint 2 is limited to [-2.8, 2.8]";
+  }
+  const Plan plan = run(scene);
+  CHECK(plan.status == PlanStatus::InvalidScene);
+  CHECK(plan.message == expected);
+  CHECK(plan.segments.empty());
+  CHECK(plan.stats.count("time_ms") == 1);
+  CHECK(plan.stats.at("regrasps") == 0.0);
+}
+
+TEST_CASE("planner 1 stops with status timeout at its time limit", "[planner1]") {
+  const Scene scene = parse_scene(read_repo_file("scenes/figure-2.json"));
+  PlanContext context(1, 0.0005);
+  const Plan plan = plan_planner1(scene, {}, context);
+  CHECK(plan.status == PlanStatus::Timeout);
+  CHECK(plan.segments.empty());
+  CHECK_THAT(plan.message, Catch::StartsWith("the time limit of 0.0005 s was reached during the "));
+}
+
+TEST_CASE("planner 1 stops with status cancelled when the progress callback says so",
+          "[planner1]") {
+  const Scene scene = test_scene("p1-half-turn");
+  int calls = 0;
+  std::vector<std::string> phases;
+  PlanContext context(1, 60.0, [&](double fraction, std::string_view phase) {
+    CHECK(fraction >= 0.0);
+    CHECK(fraction <= 1.0);
+    phases.emplace_back(phase);
+    return ++calls < 3;
+  });
+  context.report_interval_s = 0.0;
+  const Plan plan = plan_planner1(scene, {}, context);
+  CHECK(plan.status == PlanStatus::Cancelled);
+  CHECK(calls == 3);
+  CHECK(plan.segments.empty());
+  CHECK_THAT(plan.message, Catch::StartsWith("cancelled during the "));
+  REQUIRE(phases.size() == 3);
+  CHECK(phases.front() == "grid");
+}
+
+TEST_CASE("planner 1 gives the same plan on every run", "[planner1]") {
+  const Scene scene = test_scene("p1-half-turn");
+  const Plan a = run(scene);
+  const Plan b = run(scene);
+  REQUIRE(a.status == PlanStatus::Solved);
+  CHECK(plan_digest(a) == plan_digest(b));
+  CHECK(a.segments.size() == b.segments.size());
+}
+
+TEST_CASE("planner 1's plans of the bundled Planner 1 scenes pass the checker", "[planner1]") {
+  const std::string name = GENERATE(std::string("figure-2"), std::string("figure-3"));
+  INFO(name);
+  const Scene scene = parse_scene(read_repo_file("scenes/" + name + ".json"));
+  const Plan plan = run(scene);
+  INFO(plan.message);
+  // the scenes are tuned elsewhere; whatever the planner returns, solved means accepted
+  if (plan.status == PlanStatus::Solved) {
+    require_accepted(scene, plan);
+  } else {
+    CHECK(plan.status == PlanStatus::Failed);
+    CHECK(!plan.message.empty());
+  }
+}
+
+}  // namespace dualarm
