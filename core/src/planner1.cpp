@@ -60,7 +60,15 @@ std::string num(double v) {
 
 std::string arm_label(const Scene& scene, int i) {
   const std::string& name = scene.arms[static_cast<std::size_t>(i)].name;
-  return name.empty() ? "arm " + std::to_string(i + 1) : "arm '" + name + "'";
+  std::string label = "arm ";
+  if (name.empty()) {
+    label += std::to_string(i + 1);
+  } else {
+    label += "'";
+    label += name;
+    label += "'";
+  }
+  return label;
 }
 
 std::string pose_text(const Pose& p) {
@@ -111,12 +119,21 @@ std::optional<std::string> broken_assumption(const Scene& scene) {
   return std::nullopt;
 }
 
+std::string grid_text(const Planner1Settings& s) {
+  std::string t = std::to_string(s.grid_x);
+  t += "x";
+  t += std::to_string(s.grid_y);
+  t += "x";
+  t += std::to_string(s.grid_theta);
+  return t;
+}
+
 std::optional<std::string> bad_settings(const Planner1Settings& s) {
   const double cells = static_cast<double>(s.grid_x) * s.grid_y * s.grid_theta;
   if (s.grid_x < 1 || s.grid_y < 1 || s.grid_theta < 3 || cells > 2.0e8) {
-    return "planner 1 needs a grid of at least 1 x 1 x 3 and at most 2e8 cells; got " +
-           std::to_string(s.grid_x) + "x" + std::to_string(s.grid_y) + "x" +
-           std::to_string(s.grid_theta);
+    std::string m = "planner 1 needs a grid of at least 1x1x3 and at most 2e8 cells; got ";
+    m += grid_text(s);
+    return m;
   }
   if (!(s.closeness_cells > 0.0) || !(s.closeness_max_turn_rad > 0.0) ||
       !(s.transit_step_rad > 0.0) || !(s.arm_clearance_m >= 0.0) || s.max_bar_expansions < 1) {
@@ -132,13 +149,15 @@ struct ArmsModel {
   std::array<Vec2, 2> base{};
   std::array<double, 2> l1{};
   std::array<double, 2> l2{};
-  std::array<double, 2> inner2{};  // m^2, squared inner radius of the reachable annulus
-  std::array<double, 2> outer2{};  // m^2, squared outer radius
-  double radii = 0.0;              // m, sum of the two arms' radii
-  double min_clearance = 0.0;      // m, kept between the arms at a grasp configuration
-  double close2 = 0.0;             // m^2, squared largest elbow motion of one step
-  double max_chord = 0.0;          // chord on the unit circle of the largest link turn of one step
-  double clearance_cap = 0.0;      // m, more than both arms' largest travel in one step
+  std::array<double, 2> inv_l1sq{};  // 1/m^2
+  std::array<double, 2> inv_l2sq{};  // 1/m^2
+  std::array<double, 2> inner2{};    // m^2, squared inner radius of the reachable annulus
+  std::array<double, 2> outer2{};    // m^2, squared outer radius
+  double radii = 0.0;                // m, sum of the two arms' radii
+  double min_clearance = 0.0;        // m, kept between the arms at a grasp configuration
+  double close2 = 0.0;               // m^2, squared largest elbow motion of one step
+  double max_chord = 0.0;      // chord on the unit circle of the largest link turn of one step
+  double clearance_cap = 0.0;  // m, more than both arms' largest travel in one step
   std::array<Vec2, 2> grasp_local{};  // m, grasp points in the bar frame
 };
 
@@ -158,6 +177,8 @@ ArmsModel make_arms_model(const Scene& scene, const Planner1Settings& settings,
     m.base[i] = arm.base;
     m.l1[i] = arm.links[0];
     m.l2[i] = arm.links[1];
+    m.inv_l1sq[i] = 1.0 / (m.l1[i] * m.l1[i]);
+    m.inv_l2sq[i] = 1.0 / (m.l2[i] * m.l2[i]);
     const double inner = std::abs(m.l1[i] - m.l2[i]);
     const double outer = m.l1[i] + m.l2[i];
     m.inner2[i] = inner * inner;
@@ -200,54 +221,63 @@ double cross2(const Vec2& a, const Vec2& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 
-double point_segment_sq(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const Vec2 ap = p - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp(ap.dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (ap - t * ab).squaredNorm();
+// A link as a segment from `a` along `d`, with 1 / |d|^2 known from the arm's link length.
+struct LinkSegment {
+  Vec2 a{};
+  Vec2 d{};
+  double inv_len2 = 0.0;  // 1/m^2
+};
+
+double point_link_sq(const Vec2& p, const LinkSegment& s) {
+  const Vec2 ap = p - s.a;
+  const double t = std::clamp(ap.dot(s.d) * s.inv_len2, 0.0, 1.0);
+  return (ap - t * s.d).squaredNorm();
 }
 
 // Squared distance of two closed segments: 0 when they cross, else the nearest end point.
-double segment_segment_sq(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1) {
-  const Vec2 da = a1 - a0;
-  const Vec2 db = b1 - b0;
-  const double o1 = cross2(da, b0 - a0);
-  const double o2 = cross2(da, b1 - a0);
-  const double o3 = cross2(db, a0 - b0);
-  const double o4 = cross2(db, a1 - b0);
+double links_sq(const LinkSegment& s, const LinkSegment& t) {
+  const Vec2 s1 = s.a + s.d;
+  const Vec2 t1 = t.a + t.d;
+  const double o1 = cross2(s.d, t.a - s.a);
+  const double o2 = cross2(s.d, t1 - s.a);
+  const double o3 = cross2(t.d, s.a - t.a);
+  const double o4 = cross2(t.d, s1 - t.a);
   if (((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0)) &&
       ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0))) {
     return 0.0;
   }
-  return std::min(std::min(point_segment_sq(a0, b0, b1), point_segment_sq(a1, b0, b1)),
-                  std::min(point_segment_sq(b0, a0, a1), point_segment_sq(b1, a0, a1)));
+  return std::min(std::min(point_link_sq(s.a, t), point_link_sq(s1, t)),
+                  std::min(point_link_sq(t.a, s), point_link_sq(t1, s)));
 }
 
-// Squared gap between the boxes of segments a0a1 and b0b1: a lower bound of their distance.
-double box_gap_sq(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1) {
-  const double gx = std::max({0.0, std::min(b0.x(), b1.x()) - std::max(a0.x(), a1.x()),
-                              std::min(a0.x(), a1.x()) - std::max(b0.x(), b1.x())});
-  const double gy = std::max({0.0, std::min(b0.y(), b1.y()) - std::max(a0.y(), a1.y()),
-                              std::min(a0.y(), a1.y()) - std::max(b0.y(), b1.y())});
+// Squared gap between the boxes of two segments: a lower bound of their squared distance.
+double box_gap_sq(const LinkSegment& s, const LinkSegment& t) {
+  const Vec2 s1 = s.a + s.d;
+  const Vec2 t1 = t.a + t.d;
+  const double gx = std::max({0.0, std::min(t.a.x(), t1.x()) - std::max(s.a.x(), s1.x()),
+                              std::min(s.a.x(), s1.x()) - std::max(t.a.x(), t1.x())});
+  const double gy = std::max({0.0, std::min(t.a.y(), t1.y()) - std::max(s.a.y(), s1.y()),
+                              std::min(s.a.y(), s1.y()) - std::max(t.a.y(), t1.y())});
   return gx * gx + gy * gy;
 }
 
 // Clearance between the two arms' links (base-elbow, elbow-effector): the planner needs its
-// value, not the collision model's yes or no, to certify the steps between cells. Returns a value
-// <= floor when the clearance is at most `floor`, and min(clearance, cap) otherwise: no step
-// needs more than `cap`, so farther link pairs are culled by their boxes.
+// value, not the collision model's yes or no, to certify the steps between cells. Returns at most
+// min_clearance when the arms are that close, and min(clearance, clearance_cap) otherwise: no
+// step needs more than the cap, so farther link pairs are culled by their boxes.
 double chains_clearance(const ArmsModel& m, const Vec2& e0, const Vec2& g0, const Vec2& e1,
                         const Vec2& g1) {
-  const std::array<std::array<Vec2, 2>, 2> arm0{{{m.base[0], e0}, {e0, g0}}};
-  const std::array<std::array<Vec2, 2>, 2> arm1{{{m.base[1], e1}, {e1, g1}}};
+  const std::array<LinkSegment, 2> arm0{LinkSegment{m.base[0], e0 - m.base[0], m.inv_l1sq[0]},
+                                        LinkSegment{e0, g0 - e0, m.inv_l2sq[0]}};
+  const std::array<LinkSegment, 2> arm1{LinkSegment{m.base[1], e1 - m.base[1], m.inv_l1sq[1]},
+                                        LinkSegment{e1, g1 - e1, m.inv_l2sq[1]}};
   const double limit = m.clearance_cap + m.radii;
   const double touch = std::max(0.0, m.min_clearance + m.radii);
   double best2 = limit * limit;
-  for (const auto& s : arm0) {
-    for (const auto& t : arm1) {
-      if (box_gap_sq(s[0], s[1], t[0], t[1]) >= best2) continue;
-      best2 = std::min(best2, segment_segment_sq(s[0], s[1], t[0], t[1]));
+  for (const LinkSegment& s : arm0) {
+    for (const LinkSegment& t : arm1) {
+      if (box_gap_sq(s, t) >= best2) continue;
+      best2 = std::min(best2, links_sq(s, t));
       if (best2 <= touch * touch) return m.min_clearance;
     }
   }
@@ -290,22 +320,29 @@ void compute_grasp_set(const ArmsModel& m, const Vec2& mid, double c, double s, 
   }
 }
 
-// The types of `wanted` that are grasp configurations of the set (reached, arms apart).
-TypeMask present_types(const ArmsModel& m, GraspSet& set, TypeMask wanted) {
-  const TypeMask todo = static_cast<TypeMask>(wanted & set.reach & ~set.known);
-  for (int t = 0; t < kTypes; ++t) {
-    if (!has_type(todo, t)) continue;
+// Is type t, which the arms reach, a grasp configuration of the set (the arms apart)?
+bool is_present(const ArmsModel& m, GraspSet& set, int t) {
+  const TypeMask bit = static_cast<TypeMask>(1u << t);
+  if ((set.known & bit) == 0) {
     const std::size_t j0 = static_cast<std::size_t>(held_point(t, 0));
     const std::size_t j1 = static_cast<std::size_t>(held_point(t, 1));
     const Vec2& e0 = set.elbow[0][j0][static_cast<std::size_t>(elbow_bit(t, 0))];
     const Vec2& e1 = set.elbow[1][j1][static_cast<std::size_t>(elbow_bit(t, 1))];
     const double clearance = chains_clearance(m, e0, set.grasp[j0], e1, set.grasp[j1]);
+    set.known = static_cast<TypeMask>(set.known | bit);
     if (clearance > m.min_clearance) {
-      set.present = static_cast<TypeMask>(set.present | (1u << t));
+      set.present = static_cast<TypeMask>(set.present | bit);
       set.clearance[static_cast<std::size_t>(t)] = clearance;
     }
   }
-  set.known = static_cast<TypeMask>(set.known | todo);
+  return (set.present & bit) != 0;
+}
+
+// The types of `wanted` that are grasp configurations of the set (reached, arms apart).
+TypeMask present_types(const ArmsModel& m, GraspSet& set, TypeMask wanted) {
+  for (int t = 0; t < kTypes; ++t) {
+    if (has_type(static_cast<TypeMask>(wanted & set.reach), t)) is_present(m, set, t);
+  }
   return static_cast<TypeMask>(wanted & set.present);
 }
 
@@ -400,14 +437,13 @@ TypeMask continuing_types(const ArmsModel& m, GraspSet& a, GraspSet& b, TypeMask
     }
     // clearances are clipped at the cap, which no step's travel reaches
     if (!close || travel >= m.clearance_cap) continue;
-    const TypeMask bit = static_cast<TypeMask>(1u << t);
-    if (present_types(m, a, bit) == 0 || present_types(m, b, bit) == 0) continue;
+    if (!is_present(m, a, t) || !is_present(m, b, t)) continue;
     const std::size_t ti = static_cast<std::size_t>(t);
     const double ca = a.clearance[ti];
     const double cb = b.clearance[ti];
     if (ca + cb > travel || motion_clear(m, directions_of(m, a, t), ca, directions_of(m, b, t), cb,
                                          travel, kMotionDepth)) {
-      out = static_cast<TypeMask>(out | bit);
+      out = static_cast<TypeMask>(out | (1u << t));
     }
   }
   return out;
@@ -1009,11 +1045,6 @@ bool same_joints(const Config& a, const Config& b) {
   return true;
 }
 
-std::string grid_text(const Planner1Settings& s) {
-  return std::to_string(s.grid_x) + "x" + std::to_string(s.grid_y) + "x" +
-         std::to_string(s.grid_theta);
-}
-
 std::string stop_message(PlanStatus status, const PlanContext& context, const char* phase) {
   std::string m;
   if (status == PlanStatus::Cancelled) {
@@ -1109,23 +1140,24 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
       return finish(PlanStatus::Failed,
                     "the arms cannot grasp the bar at its goal pose without touching each other");
     }
+    std::string m = "no bar path at ";
+    m += grid_text(settings);
     if (end == SearchEnd::Bounded) {
-      return finish(PlanStatus::Failed, "no bar path at " + grid_text(settings) +
-                                            ": the search stopped at max_bar_expansions (" +
-                                            std::to_string(settings.max_bar_expansions) +
-                                            ") without reaching the goal");
+      m += ": the search stopped at max_bar_expansions (";
+      m += std::to_string(settings.max_bar_expansions);
+      m += ") without reaching the goal";
+    } else if (path.accepted == 0) {
+      m += ": no free grid cell next to the start pose ";
+      m += pose_text(scene.start.object);
+      m += " keeps a grasp of the arms";
+    } else {
+      m += ": the search reached ";
+      m += std::to_string(path.accepted);
+      m += " of ";
+      m += std::to_string(std::count(grid.free.begin(), grid.free.end(), 1));
+      m += " free cells without reaching the goal";
     }
-    const long free_cells = static_cast<long>(std::count(grid.free.begin(), grid.free.end(), 1));
-    if (path.accepted == 0) {
-      return finish(PlanStatus::Failed, "no bar path at " + grid_text(settings) +
-                                            ": no free grid cell next to the start pose " +
-                                            pose_text(scene.start.object) +
-                                            " keeps a grasp of the arms");
-    }
-    return finish(PlanStatus::Failed, "no bar path at " + grid_text(settings) +
-                                          ": the search reached " + std::to_string(path.accepted) +
-                                          " of " + std::to_string(free_cells) +
-                                          " free cells without reaching the goal");
+    return finish(PlanStatus::Failed, m);
   }
   plan.stats["bar_path_cells"] = static_cast<double>(path.poses.size() - 2);
 
@@ -1174,8 +1206,11 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
       if (context.stop_status() != PlanStatus::Solved) {
         transit_stop = context.stop_status();
       } else {
-        transit_failure = "no transit path of the arms at bar pose " + pose_text(to.object) +
-                          " after " + std::to_string(r.expanded) + " expansions";
+        transit_failure = "no transit path of the arms at bar pose ";
+        transit_failure += pose_text(to.object);
+        transit_failure += " after ";
+        transit_failure += std::to_string(r.expanded);
+        transit_failure += " expansions";
       }
       return false;
     }
@@ -1252,6 +1287,7 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
   plan.status = PlanStatus::Solved;
   const CheckReport report = check_plan(scene, plan);
   plan.stats["check_ms"] = context.elapsed_ms() - t_check;
+  plan.stats["check_samples"] = static_cast<double>(report.samples);
   if (!report.valid) {
     std::string m = "the checker rejected the plan: ";
     m += report.violations.empty() ? std::string("no reason given")
