@@ -929,13 +929,26 @@ double types_apart(const ArmsModel& m, const GraspSet& set, int a, int b) {
   return sum;
 }
 
+// A change of grasp at path pose `pose` from type `from` to type `to`; -1 stands for the scene's
+// start arms (as `from`, at pose 0) and for its goal arms (as `to`, at the last pose).
+struct Switch {
+  int pose = 0;
+  int from = -1;
+  int to = -1;
+  bool operator==(const Switch&) const = default;
+};
+
 // The same fewest regrasps, each placed where its transit is easy: a regrasp from type a to b at
 // a pose costs (1 + how far apart they are) / (the smaller of their clearances), and dynamic
 // programming over (step, type) minimises (regrasps, total cost). Long, narrow transits are the
-// slow ones to search.
+// slow ones to search. `forbidden` switches (transits found impossible) are never chosen.
 std::vector<Run> runs_with_room(const ArmsModel& m, const std::vector<TypeMask>& continues,
-                                const std::vector<GraspSet>& sets) {
+                                const std::vector<GraspSet>& sets,
+                                const std::vector<Switch>& forbidden) {
   const std::size_t steps = continues.size();
+  auto allowed = [&](int pose, int from, int to) {
+    return std::find(forbidden.begin(), forbidden.end(), Switch{pose, from, to}) == forbidden.end();
+  };
   struct Cost {
     int regrasps = 0;
     double narrowness = 0.0;  // summed over the regrasps
@@ -951,7 +964,9 @@ std::vector<Run> runs_with_room(const ArmsModel& m, const std::vector<TypeMask>&
   // best[i][t]: steps 0..i, with step i held by type t
   std::vector<std::array<Cost, kTypes>> best(steps);
   for (int t = 0; t < kTypes; ++t) {
-    if (has_type(continues[0], t)) best[0][static_cast<std::size_t>(t)] = {0, 0.0, -1, true};
+    if (has_type(continues[0], t) && allowed(0, -1, t)) {
+      best[0][static_cast<std::size_t>(t)] = {0, 0.0, -1, true};
+    }
   }
   for (std::size_t i = 1; i < steps; ++i) {
     const GraspSet& at = sets[i];  // the pose between steps i-1 and i
@@ -964,7 +979,7 @@ std::vector<Run> runs_with_room(const ArmsModel& m, const std::vector<TypeMask>&
         cell = {best[i - 1][ti].regrasps, best[i - 1][ti].narrowness, t, true};
       for (int u = 0; u < kTypes; ++u) {
         const std::size_t ui = static_cast<std::size_t>(u);
-        if (u == t || !best[i - 1][ui].reached) continue;
+        if (u == t || !best[i - 1][ui].reached || !allowed(static_cast<int>(i), u, t)) continue;
         const double room = std::max(std::min(at.clearance[ti], at.clearance[ui]), 1e-3);
         const double cost = (1.0 + types_apart(m, at, u, t)) / room;
         const Cost c{best[i - 1][ui].regrasps + 1, best[i - 1][ui].narrowness + cost, u, true};
@@ -975,6 +990,7 @@ std::vector<Run> runs_with_room(const ArmsModel& m, const std::vector<TypeMask>&
   int type = -1;
   for (int t = 0; t < kTypes; ++t) {
     const Cost& c = best[steps - 1][static_cast<std::size_t>(t)];
+    if (!allowed(static_cast<int>(steps), t, -1)) continue;
     if (c.reached && (type < 0 || better(c, best[steps - 1][static_cast<std::size_t>(type)]))) {
       type = t;
     }
@@ -1043,6 +1059,103 @@ bool same_joints(const Config& a, const Config& b) {
     }
   }
   return true;
+}
+
+// What building the segments along the runs found.
+struct Assembly {
+  bool ok = false;
+  Switch failed{};      // the change of grasp whose transit was not found
+  std::string failure;  // why, for a person
+  long expansions = 0;  // transit nodes expanded
+};
+
+// The plan's segments: a two-arm transit from the start arms to the first run's grasp, a
+// transfer along each run with transits between them (one arm when only its elbow changes), and
+// a last transit to the goal arms. Each segment starts where the one before ended.
+Assembly assemble(const Scene& scene, const ArmsModel& arms, const Validity& validity,
+                  const std::vector<Pose>& poses, const std::vector<GraspSet>& sets,
+                  const std::vector<Run>& runs, const Planner1Settings& settings,
+                  PlanContext& context, std::vector<PlanSegment>& segments) {
+  Assembly result;
+  TransitSettings transit;
+  transit.step_rad = settings.transit_step_rad;
+  transit.max_expansions = settings.transit_max_expansions;
+  Config arms_now = scene.start;  // where the arms are, joint values as reached
+
+  // Moves the arms from arms_now to `to` (bar fixed), appending a transit segment.
+  auto add_transit = [&](Config to, std::array<bool, 2> moving, int held_type, const Switch& what,
+                         const char* purpose) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      for (std::size_t k = 0; k < 2; ++k) {
+        to.arms[i][k] = moving[i] ? nearest_equivalent(to.arms[i][k], arms_now.arms[i][k])
+                                  : arms_now.arms[i][k];
+      }
+    }
+    to.object = arms_now.object;
+    if (same_joints(arms_now, to)) return true;
+    transit.moving = moving;
+    const TransitResult r = plan_transit(validity, arms_now, to, transit, context);
+    result.expansions += r.expanded;
+    if (!r.found) {
+      result.failed = what;
+      result.failure = "no transit path of the arms ";
+      result.failure += purpose;
+      result.failure += " at bar pose ";
+      result.failure += pose_text(to.object);
+      result.failure += " after ";
+      result.failure += std::to_string(r.expanded);
+      result.failure += " expansions";
+      return false;
+    }
+    PlanSegment seg;
+    seg.kind = moving[0] && moving[1] ? SegmentKind::TwoArmTransit : SegmentKind::OneArmTransit;
+    if (seg.kind == SegmentKind::OneArmTransit) {
+      seg.arm = moving[0] ? 0 : 1;
+      seg.pairing = pairing_of(held_type);
+    }
+    seg.waypoints = r.waypoints;
+    seg.waypoints.front() = arms_now;
+    arms_now = seg.waypoints.back();
+    segments.push_back(std::move(seg));
+    return true;
+  };
+
+  int previous_type = -1;
+  for (const Run& run : runs) {
+    const std::size_t from = static_cast<std::size_t>(run.from);
+    const ArmJoints here = joints_of(arms_now);
+    const Config grasp = make_config(grasp_joints(arms, sets[from], run.type, &here), poses[from]);
+    std::array<bool, 2> moving{true, true};
+    if (previous_type >= 0 && pairing_bit(previous_type) == pairing_bit(run.type)) {
+      for (int i = 0; i < 2; ++i) {
+        moving[static_cast<std::size_t>(i)] = elbow_bit(previous_type, i) != elbow_bit(run.type, i);
+      }
+    }
+    const bool one_arm = moving[0] != moving[1];
+    const Switch what{run.from, previous_type, run.type};
+    if (!add_transit(grasp, one_arm ? moving : std::array<bool, 2>{true, true}, run.type, what,
+                     previous_type < 0 ? "to the first grasp" : "for a regrasp")) {
+      return result;
+    }
+    // the transfer, joints unwrapped along it
+    PlanSegment seg;
+    seg.kind = SegmentKind::Transfer;
+    seg.pairing = pairing_of(run.type);
+    seg.waypoints.push_back(arms_now);
+    for (int i = run.from + 1; i <= run.to; ++i) {
+      const Config& prev = seg.waypoints.back();
+      const ArmJoints ref = joints_of(prev);
+      const std::size_t ii = static_cast<std::size_t>(i);
+      const Config c = make_config(grasp_joints(arms, sets[ii], run.type, &ref), poses[ii]);
+      append_transfer_motion(scene, arms, prev, c, run.type, 0, seg.waypoints);
+    }
+    arms_now = seg.waypoints.back();
+    segments.push_back(std::move(seg));
+    previous_type = run.type;
+  }
+  const Switch last{runs.back().to, previous_type, -1};
+  result.ok = add_transit(scene.goal, {true, true}, 0, last, "to the goal configuration");
+  return result;
 }
 
 std::string stop_message(PlanStatus status, const PlanContext& context, const char* phase) {
@@ -1175,97 +1288,47 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
       continues[i] = continuing_types(arms, sets[i], sets[i + 1], 0xFF);
     }
   }
-  const std::vector<Run> runs = settings.regrasp_placement == RegraspPlacement::RunEnds
-                                    ? runs_to_ends(continues)
-                                    : runs_with_room(arms, continues, sets);
-  if (runs.empty()) return finish(PlanStatus::Failed, "internal: the bar path has a broken step");
-
-  // transfers along the runs, transits between them
+  // transfers along the runs, transits between them; a transit not found rules its regrasp out
   const double t_transit = context.elapsed_ms();
   long transit_expansions = 0;
-  TransitSettings transit;
-  transit.step_rad = settings.transit_step_rad;
-  transit.max_expansions = settings.transit_max_expansions;
-  Config arms_now = scene.start;  // where the arms are, joint values as reached
-  std::optional<PlanStatus> transit_stop;
-  std::string transit_failure;
-  // Moves the arms from arms_now to `to` (bar fixed), appending a transit segment.
-  auto add_transit = [&](Config to, std::array<bool, 2> moving, int fixed_pairing_type) {
-    for (std::size_t i = 0; i < 2; ++i) {
-      for (std::size_t k = 0; k < 2; ++k) {
-        to.arms[i][k] = moving[i] ? nearest_equivalent(to.arms[i][k], arms_now.arms[i][k])
-                                  : arms_now.arms[i][k];
+  std::vector<Switch> forbidden;
+  Assembly built;
+  int tried = 0;  // placements of the grasps assembled
+  for (int attempt = 0;; ++attempt) {
+    const std::vector<Run> runs =
+        forbidden.empty() && settings.regrasp_placement == RegraspPlacement::RunEnds
+            ? runs_to_ends(continues)
+            : runs_with_room(arms, continues, sets, forbidden);
+    if (runs.empty()) {
+      if (forbidden.empty()) {
+        return finish(PlanStatus::Failed, "internal: the bar path has a step no type continues");
       }
+      break;  // no other placement: the last failure stands
     }
-    to.object = arms_now.object;
-    if (same_joints(arms_now, to)) return true;
-    transit.moving = moving;
-    const TransitResult r = plan_transit(validity, arms_now, to, transit, context);
-    transit_expansions += r.expanded;
-    if (!r.found) {
-      if (context.stop_status() != PlanStatus::Solved) {
-        transit_stop = context.stop_status();
-      } else {
-        transit_failure = "no transit path of the arms at bar pose ";
-        transit_failure += pose_text(to.object);
-        transit_failure += " after ";
-        transit_failure += std::to_string(r.expanded);
-        transit_failure += " expansions";
-      }
-      return false;
-    }
-    PlanSegment seg;
-    seg.kind = moving[0] && moving[1] ? SegmentKind::TwoArmTransit : SegmentKind::OneArmTransit;
-    if (seg.kind == SegmentKind::OneArmTransit) {
-      seg.arm = moving[0] ? 0 : 1;
-      seg.pairing = pairing_of(fixed_pairing_type);
-    }
-    seg.waypoints = r.waypoints;
-    seg.waypoints.front() = arms_now;
-    arms_now = seg.waypoints.back();
-    plan.segments.push_back(std::move(seg));
-    return true;
-  };
-
-  bool transits_ok = true;
-  int previous_type = -1;
-  for (const Run& run : runs) {
-    const std::size_t from = static_cast<std::size_t>(run.from);
-    const ArmJoints here = joints_of(arms_now);
-    const Config grasp =
-        make_config(grasp_joints(arms, sets[from], run.type, &here), path.poses[from]);
-    std::array<bool, 2> moving{true, true};
-    if (previous_type >= 0 && pairing_bit(previous_type) == pairing_bit(run.type)) {
-      for (int i = 0; i < 2; ++i) {
-        moving[static_cast<std::size_t>(i)] = elbow_bit(previous_type, i) != elbow_bit(run.type, i);
-      }
-    }
-    const bool one_arm = moving[0] != moving[1];
-    if (!add_transit(grasp, one_arm ? moving : std::array<bool, 2>{true, true}, run.type)) {
-      transits_ok = false;
+    plan.segments.clear();
+    ++tried;
+    built =
+        assemble(scene, arms, validity, path.poses, sets, runs, settings, context, plan.segments);
+    transit_expansions += built.expansions;
+    if (built.ok || context.stop_status() != PlanStatus::Solved ||
+        attempt >= settings.transit_retries) {
       break;
     }
-    // the transfer, joints unwrapped along it
-    PlanSegment seg;
-    seg.kind = SegmentKind::Transfer;
-    seg.pairing = pairing_of(run.type);
-    seg.waypoints.push_back(arms_now);
-    for (int i = run.from + 1; i <= run.to; ++i) {
-      const Config& prev = seg.waypoints.back();
-      const ArmJoints ref = joints_of(prev);
-      const std::size_t ii = static_cast<std::size_t>(i);
-      const Config c = make_config(grasp_joints(arms, sets[ii], run.type, &ref), path.poses[ii]);
-      append_transfer_motion(scene, arms, prev, c, run.type, 0, seg.waypoints);
-    }
-    arms_now = seg.waypoints.back();
-    plan.segments.push_back(std::move(seg));
-    previous_type = run.type;
+    forbidden.push_back(built.failed);
   }
-  if (transits_ok) transits_ok = add_transit(scene.goal, {true, true}, 0);
   plan.stats["transit_ms"] = context.elapsed_ms() - t_transit;
   plan.stats["transit_expansions"] = static_cast<double>(transit_expansions);
-  if (transit_stop) return stopped("transit search");
-  if (!transits_ok) return finish(PlanStatus::Failed, transit_failure);
+  plan.stats["grasp_placements"] = tried;
+  if (context.stop_status() != PlanStatus::Solved) return stopped("transit search");
+  if (!built.ok) {
+    std::string m = built.failure;
+    if (tried > 1) {
+      m += " (";
+      m += std::to_string(tried);
+      m += " placements of the grasps tried)";
+    }
+    return finish(PlanStatus::Failed, m);
+  }
 
   int transfers_seen = 0;
   int regrasps = 0;

@@ -150,6 +150,26 @@ TEST_CASE("planner 1 changes the grasp type where an arm comes near its folded c
   CHECK(roomy.stats.at("regrasps") == at_ends.stats.at("regrasps"));
 }
 
+TEST_CASE("planner 1 places the grasps otherwise when a transit is not found", "[planner1]") {
+  // With no transit search, only straight transits are found, and no straight motion swaps the
+  // ends the arms hold on the half turn: every placement fails, and each failed one is ruled out.
+  const Scene scene = test_scene("p1-half-turn");
+  Planner1Settings settings;
+  settings.transit_max_expansions = 0;
+  settings.transit_retries = 0;
+  const Plan once = run(scene, settings);
+  CHECK(once.status == PlanStatus::Failed);
+  CHECK_THAT(once.message, Catch::StartsWith("no transit path of the arms "));
+  CHECK_THAT(once.message, !Catch::Contains("placements"));
+  CHECK(once.stats.at("grasp_placements") == 1.0);
+
+  settings.transit_retries = 3;
+  const Plan retried = run(scene, settings);
+  CHECK(retried.status == PlanStatus::Failed);
+  CHECK_THAT(retried.message, Catch::EndsWith(" (4 placements of the grasps tried)"));
+  CHECK(retried.stats.at("grasp_placements") == 4.0);
+}
+
 TEST_CASE("planner 1 fails quickly when a wall separates start and goal", "[planner1]") {
   const Scene scene = test_scene("p1-wall");
   const Plan plan = run(scene);

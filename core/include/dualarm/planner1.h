@@ -39,6 +39,7 @@ struct Planner1Settings {
   double closeness_max_turn_rad = 0.35;
   long transit_max_expansions = 2'000'000;  // bound of each transit search, work done
   RegraspPlacement regrasp_placement = RegraspPlacement::Roomiest;
+  int transit_retries = 8;  // other placements of the grasps tried when a transit is not found
 };
 
 /// Plans the scene; the result is checked by the path checker and is `solved` only if accepted.
