@@ -26,18 +26,19 @@ struct Planner1Settings {
   bool allow_regrasps = true;        // false: the whole bar path keeps one grasp type
   double transit_step_rad = 3.0 * kPi / 180.0;  // 4-D transit grid increment (paper: 3 degrees)
   long max_bar_expansions = 10'000'000;         // search bound, work done
-  // The paper is silent on the following; each is chosen so that the plan passes the checker.
+  // The paper is silent on what follows; each choice is explained beside it.
   // m, added to the bar's radius in the C_obj grid; negative: half the largest travel of a bar
   // point in one grid step, so that two adjacent free cells have a free straight motion between.
   double bar_margin_m = -1.0;
   // m, clearance kept between the arms at every grasp configuration (0: they merely do not touch,
-  // as in the paper). Whatever its value, a step keeps a type only when the clearances at its two
-  // ends exceed the arms' travel between them, which proves the closed chain's motion free.
+  // as in the paper). A step keeps a type only when the arms' clearances at its ends (and, where
+  // needed, halfway) exceed their travel, which proves the closed chain's straight motion free.
   double arm_clearance_m = 0.0;
   // rad, largest turn of either link of an arm in one step of a type: the paper's closeness
   // bounds the elbow, this bounds link 2 too, so that joints unwrap unambiguously.
   double closeness_max_turn_rad = 0.35;
   long transit_max_expansions = 2'000'000;  // bound of each transit search, work done
+  // Roomiest: the paper's number of regrasps, at the places that make their transits easy.
   RegraspPlacement regrasp_placement = RegraspPlacement::Roomiest;
   int transit_retries = 8;  // other placements of the grasps tried when a transit is not found
 };
