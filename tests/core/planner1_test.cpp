@@ -242,13 +242,15 @@ TEST_CASE("planner 1 stops with status cancelled when the progress callback says
   CHECK(phases.front() == "grid");
 }
 
-TEST_CASE("planner 1 gives the same plan on every run", "[planner1]") {
+TEST_CASE("planner 1 gives the same plan on every run, natively and in wasm", "[planner1]") {
   const Scene scene = test_scene("p1-half-turn");
   const Plan a = run(scene);
   const Plan b = run(scene);
   REQUIRE(a.status == PlanStatus::Solved);
   CHECK(plan_digest(a) == plan_digest(b));
-  CHECK(a.segments.size() == b.segments.size());
+  // Golden: these tests run natively and under Node, so both builds must give this plan. A change
+  // to the planner, the grid, the transits or the trigonometry that moves it updates this value.
+  CHECK(plan_digest(a) == "5a5c44d5a846acf8");
 }
 
 TEST_CASE("planner 1's plans of the bundled Planner 1 scenes pass the checker", "[planner1]") {
