@@ -60,14 +60,15 @@ function polyline(ctx, view, points) {
   });
 }
 
-function label(ctx, text, [x, y], color, align = 'center') {
+// A halo of the background's colour keeps a label legible over lines of any colour.
+function label(ctx, text, [x, y], color, halo = 'rgba(255, 255, 255, 0.85)') {
   ctx.save();
   ctx.font = '12px system-ui, sans-serif';
-  ctx.textAlign = align;
+  ctx.textAlign = 'center';
   ctx.textBaseline = 'middle';
   ctx.lineWidth = 3;
   ctx.lineJoin = 'round';
-  ctx.strokeStyle = 'rgba(255, 255, 255, 0.85)';
+  ctx.strokeStyle = halo;
   ctx.strokeText(text, x, y);
   ctx.fillStyle = color;
   ctx.fillText(text, x, y);
@@ -175,7 +176,7 @@ export function drawScene(canvas, described) {
   // Names last, so that no arm hides them.
   scene.obstacles.forEach((obstacle, i) => {
     const name = obstacle.name || `obstacle ${i + 1}`;
-    label(ctx, name, view.toCanvas(centroid(obstacle.polygon)), colors.ink);
+    label(ctx, name, view.toCanvas(centroid(obstacle.polygon)), '#ffffff', colors.ink);
   });
   scene.arms.forEach((arm, i) => {
     const [x, y] = view.toCanvas(arm.base);
