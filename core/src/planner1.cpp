@@ -1191,10 +1191,48 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
   auto stopped = [&](const char* phase) {
     return finish(context.stop_status(), stop_message(context.stop_status(), context, phase));
   };
+  // The checker certifies the plan: solved only if it accepts it.
+  auto certify = [&]() {
+    const double t_check = context.elapsed_ms();
+    plan.status = PlanStatus::Solved;
+    const CheckReport report = check_plan(scene, plan);
+    plan.stats["check_ms"] = context.elapsed_ms() - t_check;
+    plan.stats["check_samples"] = static_cast<double>(report.samples);
+    if (report.valid) return finish(PlanStatus::Solved, "");
+    std::string m = "the checker rejected the plan: ";
+    m += report.violations.empty() ? std::string("no reason given")
+                                   : report.violations.front().message;
+    return finish(PlanStatus::Failed, m);
+  };
 
   if (const auto why = broken_assumption(scene)) return finish(PlanStatus::InvalidScene, *why);
   if (const auto why = bad_settings(settings)) return finish(PlanStatus::Failed, *why);
   if (!context.keep_going(0.0, "grid")) return stopped("grid");
+
+  // A bar that ends where it starts needs no grasp: one transit takes the arms to their goal.
+  const Pose& p0 = scene.start.object;
+  const Pose& p1 = scene.goal.object;
+  if (p0.x == p1.x && p0.y == p1.y && std::abs(wrap_angle(p1.theta - p0.theta)) <= 1e-12) {
+    const Validity validity(scene);
+    Config to = scene.goal;
+    to.object = p0;
+    TransitSettings transit;
+    transit.step_rad = settings.transit_step_rad;
+    transit.max_expansions = settings.transit_max_expansions;
+    const TransitResult r = plan_transit(validity, scene.start, to, transit, context);
+    plan.stats["transit_expansions"] = static_cast<double>(r.expanded);
+    if (context.stop_status() != PlanStatus::Solved) return stopped("transit search");
+    if (!r.found) {
+      return finish(PlanStatus::Failed, "no transit path of the arms to the goal configuration");
+    }
+    PlanSegment seg;
+    seg.kind = SegmentKind::TwoArmTransit;
+    seg.waypoints = r.waypoints;
+    if (seg.waypoints.empty()) seg.waypoints.push_back(scene.start);
+    if (seg.waypoints.size() < 2) seg.waypoints.push_back(seg.waypoints.back());
+    plan.segments.push_back(std::move(seg));
+    return certify();
+  }
 
   // C_obj grid, its margin making every step between adjacent free cells free
   const Vec2 size = scene.workspace.hi - scene.workspace.lo;
@@ -1344,20 +1382,8 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
   }
   plan.stats["regrasps"] = regrasps;
 
-  // the checker certifies the plan
   if (!context.keep_going(0.95, "check")) return stopped("check");
-  const double t_check = context.elapsed_ms();
-  plan.status = PlanStatus::Solved;
-  const CheckReport report = check_plan(scene, plan);
-  plan.stats["check_ms"] = context.elapsed_ms() - t_check;
-  plan.stats["check_samples"] = static_cast<double>(report.samples);
-  if (!report.valid) {
-    std::string m = "the checker rejected the plan: ";
-    m += report.violations.empty() ? std::string("no reason given")
-                                   : report.violations.front().message;
-    return finish(PlanStatus::Failed, m);
-  }
-  return finish(PlanStatus::Solved, "");
+  return certify();
 }
 
 }  // namespace dualarm

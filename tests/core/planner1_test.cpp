@@ -89,6 +89,18 @@ TEST_CASE("planner 1 carries the bar across a free scene without regrasp", "[pla
   CHECK(plan.segments.front().kind == SegmentKind::TwoArmTransit);
 }
 
+TEST_CASE("planner 1 moves only the arms when the bar ends where it starts", "[planner1]") {
+  Scene scene = test_scene("p1-free");
+  scene.goal.object = scene.start.object;
+  scene.goal.object.theta += 2.0 * kPi;  // the same pose
+  scene.goal.arms = {std::vector<double>{1.2, 2.0}, std::vector<double>{1.9, -2.0}};
+  const Plan plan = run(scene);
+  require_accepted(scene, plan);
+  REQUIRE(plan.segments.size() == 1);
+  CHECK(plan.segments[0].kind == SegmentKind::TwoArmTransit);
+  CHECK(plan.stats.at("regrasps") == 0.0);
+}
+
 TEST_CASE("planner 1 changes the pairing when the bar turns by half a turn between the arms",
           "[planner1]") {
   const Scene scene = test_scene("p1-half-turn");
