@@ -23,33 +23,6 @@ bool is_word(std::string_view key) {
   return std::all_of(key.begin() + 1, key.end(), [&](char c) { return word_char(c, false); });
 }
 
-// Length of the UTF-8 sequence starting at s[i], or 0 when it is not a valid one.
-std::size_t utf8_sequence_length(std::string_view s, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char c = byte(i);
-  std::size_t n = 0;
-  if (c < 0x80) return 1;
-  if (c >= 0xC2 && c <= 0xDF)
-    n = 2;
-  else if (c >= 0xE0 && c <= 0xEF)
-    n = 3;
-  else if (c >= 0xF0 && c <= 0xF4)
-    n = 4;
-  else
-    return 0;
-  if (i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k) {
-    if ((byte(i + k) & 0xC0) != 0x80) return 0;
-  }
-  // Overlong forms, surrogates and code points past U+10FFFF.
-  const unsigned char c1 = byte(i + 1);
-  if (c == 0xE0 && c1 < 0xA0) return 0;
-  if (c == 0xED && c1 >= 0xA0) return 0;
-  if (c == 0xF0 && c1 < 0x90) return 0;
-  if (c == 0xF4 && c1 >= 0x90) return 0;
-  return n;
-}
-
 // Messages end up in JSON answers, so they must be valid UTF-8 even when the input was not.
 std::string valid_utf8(std::string_view s, std::size_t max_bytes) {
   std::string out;
@@ -277,6 +250,32 @@ void write_pretty(const OrderedJson& value, std::size_t indent, std::size_t colu
 }
 
 }  // namespace
+
+std::size_t utf8_sequence_length(std::string_view s, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = byte(i);
+  std::size_t n = 0;
+  if (c < 0x80) return 1;
+  if (c >= 0xC2 && c <= 0xDF)
+    n = 2;
+  else if (c >= 0xE0 && c <= 0xEF)
+    n = 3;
+  else if (c >= 0xF0 && c <= 0xF4)
+    n = 4;
+  else
+    return 0;
+  if (i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+  }
+  // Overlong forms, surrogates and code points past U+10FFFF.
+  const unsigned char c1 = byte(i + 1);
+  if (c == 0xE0 && c1 < 0xA0) return 0;
+  if (c == 0xED && c1 >= 0xA0) return 0;
+  if (c == 0xF0 && c1 < 0x90) return 0;
+  if (c == 0xF4 && c1 >= 0x90) return 0;
+  return n;
+}
 
 void add_error(Issues& issues, std::string path, std::string message) {
   if (issues.errors.size() >= kMaxIssues) {

@@ -49,6 +49,9 @@ std::string format_number(double x);
 std::string format_value(const Json& value);
 // JSON type names for messages: "object", "array", "string", "number", "boolean", "null".
 const char* type_name(const Json& value);
+// Length of the valid UTF-8 sequence starting at s[i] (overlong forms, surrogates and code points
+// past U+10FFFF are invalid), or 0 when there is none.
+std::size_t utf8_sequence_length(std::string_view s, std::size_t i);
 // Number of Unicode code points of a UTF-8 string (the parser has checked the encoding).
 std::size_t utf8_length(std::string_view s);
 // `s` in double quotes, JSON-escaped, cut after `max_chars` code points.

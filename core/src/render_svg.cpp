@@ -2,6 +2,8 @@
 
 #include "dualarm/kinematics.h"
 
+#include "json_util.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -45,32 +47,6 @@ std::string metres(double v) {
   return buf;
 }
 
-// Length of a valid UTF-8 sequence starting at s[i], or 0.
-std::size_t utf8_sequence(std::string_view s, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char c = byte(i);
-  std::size_t n = 0;
-  if (c < 0x80) return 1;
-  if (c >= 0xC2 && c <= 0xDF)
-    n = 2;
-  else if (c >= 0xE0 && c <= 0xEF)
-    n = 3;
-  else if (c >= 0xF0 && c <= 0xF4)
-    n = 4;
-  else
-    return 0;
-  if (i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k) {
-    if ((byte(i + k) & 0xC0) != 0x80) return 0;
-  }
-  // overlong forms, surrogates and code points past U+10FFFF
-  if (c == 0xE0 && byte(i + 1) < 0xA0) return 0;
-  if (c == 0xED && byte(i + 1) > 0x9F) return 0;
-  if (c == 0xF0 && byte(i + 1) < 0x90) return 0;
-  if (c == 0xF4 && byte(i + 1) > 0x8F) return 0;
-  return n;
-}
-
 // Names are untrusted: escape markup (attributes are double-quoted) and drop what XML 1.0 cannot
 // hold.
 std::string xml_text(std::string_view s, std::size_t max_bytes = std::string_view::npos) {
@@ -81,7 +57,7 @@ std::string xml_text(std::string_view s, std::size_t max_bytes = std::string_vie
       out += "\u2026";
       break;
     }
-    const std::size_t n = utf8_sequence(s, i);
+    const std::size_t n = json_util::utf8_sequence_length(s, i);
     if (n == 0) {
       out += '?';
       ++i;
