@@ -93,15 +93,25 @@ const std::initializer_list<std::string_view> kOptionKeys = {"planner",
                                                              "arbitration_epsilon",
                                                              "closeness_cells",
                                                              "transit_step_deg",
+                                                             "bar_margin_m",
+                                                             "arm_clearance_m",
+                                                             "closeness_max_turn_deg",
+                                                             "regrasp_placement",
+                                                             "transit_retries",
                                                              "progress_interval_s"};
 // In the order of the enum, so that read_choice's index casts to it.
 const std::initializer_list<std::string_view> kArbitrationNames = {"min_plus_max", "sum"};
+const std::initializer_list<std::string_view> kPlacementNames = {"run_ends", "roomiest"};
 
 // Bounds past which a setting is surely a mistake; the reasons are in docs/api.md.
 constexpr double kMaxEpsilon = 1.0;           // the trailing point weighs at most the leading one
 constexpr double kMaxClosenessCells = 100.0;  // beyond, "close" no longer tells postures apart
 constexpr double kMinTransitStepDeg = 0.5;    // finer makes the 4-D grid too large to search
 constexpr double kMaxTransitStepDeg = 30.0;   // coarser misses passages between the arms
+constexpr double kMaxBarMarginM = 1.0e3;      // beyond, no workspace has a free cell
+constexpr double kMaxArmClearanceM = 1.0e3;   // likewise for the arms
+constexpr double kMaxTurnDeg = 180.0;         // a link cannot turn further between two steps
+constexpr std::int64_t kMaxTransitRetries = 64;  // each retry is one more transit search
 
 // A bound as a person writes it: 30, not 30.0.
 std::string bound_text(double x) {
@@ -205,6 +215,32 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
     const auto x = read_bounded(*v, "transit_step_deg", issues, Sign::Any, kMinTransitStepDeg,
                                 kMaxTransitStepDeg);
     if (x) out.planner1.transit_step_rad = *x * kPi / 180.0;
+  }
+  if (const auto* v = optional_member(root, "bar_margin_m")) {
+    // negative asks for the default margin (half a grid step's travel)
+    const auto x = read_bounded(*v, "bar_margin_m", issues, Sign::Any, std::nullopt,
+                                kMaxBarMarginM);
+    if (x) out.planner1.bar_margin_m = *x;
+  }
+  if (const auto* v = optional_member(root, "arm_clearance_m")) {
+    const auto x = read_bounded(*v, "arm_clearance_m", issues, Sign::NonNegative, std::nullopt,
+                                kMaxArmClearanceM);
+    if (x) out.planner1.arm_clearance_m = *x;
+  }
+  if (const auto* v = optional_member(root, "closeness_max_turn_deg")) {
+    const auto x = read_bounded(*v, "closeness_max_turn_deg", issues, Sign::Positive,
+                                std::nullopt, kMaxTurnDeg);
+    if (x) out.planner1.closeness_max_turn_rad = *x * kPi / 180.0;
+  }
+  if (const auto* v = optional_member(root, "regrasp_placement")) {
+    if (const auto k = json_util::read_choice(*v, "regrasp_placement", issues, kPlacementNames)) {
+      out.planner1.regrasp_placement = *k == 0 ? RegraspPlacement::RunEnds
+                                               : RegraspPlacement::Roomiest;
+    }
+  }
+  if (const auto* v = optional_member(root, "transit_retries")) {
+    const auto x = json_util::read_integer(*v, "transit_retries", issues, 0, kMaxTransitRetries);
+    if (x) out.planner1.transit_retries = static_cast<int>(*x);
   }
   if (const auto* v = optional_member(root, "progress_interval_s")) {
     const auto x = json_util::read_number(*v, "progress_interval_s", issues, Sign::NonNegative);

@@ -283,7 +283,9 @@ TEST_CASE("plan options set every key they name", "[api]") {
   const api::PlanOptions options = api::read_plan_options(R"({
     "planner": 1, "grid": [32, 48, 40], "time_limit_s": 2.5, "seed": 18446744073709551615,
     "allow_regrasps": false, "arbitration": "sum", "arbitration_epsilon": 0.25,
-    "closeness_cells": 3, "transit_step_deg": 6, "progress_interval_s": 0})");
+    "closeness_cells": 3, "transit_step_deg": 6, "progress_interval_s": 0, "bar_margin_m": 0.01,
+    "arm_clearance_m": 0.02, "closeness_max_turn_deg": 10, "regrasp_placement": "run_ends",
+    "transit_retries": 3})");
   CHECK(options.planner1.grid_x == 32);
   CHECK(options.planner1.grid_y == 48);
   CHECK(options.planner1.grid_theta == 40);
@@ -295,6 +297,11 @@ TEST_CASE("plan options set every key they name", "[api]") {
   CHECK(options.planner1.closeness_cells == 3.0);
   CHECK_THAT(options.planner1.transit_step_rad, WithinAbs(6.0 * kPi / 180.0, 1e-15));
   CHECK(options.progress_interval_s == 0.0);
+  CHECK(options.planner1.bar_margin_m == 0.01);
+  CHECK(options.planner1.arm_clearance_m == 0.02);
+  CHECK_THAT(options.planner1.closeness_max_turn_rad, WithinAbs(10.0 * kPi / 180.0, 1e-15));
+  CHECK(options.planner1.regrasp_placement == RegraspPlacement::RunEnds);
+  CHECK(options.planner1.transit_retries == 3);
 }
 
 TEST_CASE("bad plan options are refused with the options path and the value written", "[api]") {
@@ -318,6 +325,12 @@ TEST_CASE("bad plan options are refused with the options path and the value writ
       {R"({"closeness_cells": -1})", "options.closeness_cells: must be > 0 (got -1)"},
       {R"({"transit_step_deg": 0.1})",
        "options.transit_step_deg: must be from 0.5 to 30 (got 0.1)"},
+      {R"({"arm_clearance_m": -0.1})", "options.arm_clearance_m: must be >= 0 (got -0.1)"},
+      {R"({"closeness_max_turn_deg": 200})",
+       "options.closeness_max_turn_deg: must be at most 180 (got 200)"},
+      {R"({"regrasp_placement": "middle"})",
+       R"(options.regrasp_placement: must be "run_ends" or "roomiest" (got "middle"))"},
+      {R"({"transit_retries": 65})", "options.transit_retries: must be from 0 to 64 (got 65)"},
       {R"({"progress_interval_s": -0.5})", "options.progress_interval_s: must be >= 0 (got -0.5)"},
       {R"({"gird": [32, 32, 40]})", "options.gird: unknown key (the options are planner, grid, "},
       {R"({"seed": 1, "seed": 2})", "options.seed: "},
@@ -427,7 +440,7 @@ TEST_CASE("plan through the api returns the planner's plan as a compact document
 }
 
 TEST_CASE("plan takes the grid, the seed and the regrasp switch from its options", "[api]") {
-  const std::string scene_text = repo_file("tests/data/scenes/p1-wall.json");
+  const std::string scene_text = repo_file("scenes/p1-wall.json");
   const Plan plan = api::plan_result(scene_text, R"({"grid": [24, 20, 16], "seed": 99})", {}, {});
   CHECK(plan.seed == 99);
   CHECK(plan.status == PlanStatus::Failed);
@@ -463,7 +476,7 @@ TEST_CASE("plan refuses a bad scene and bad options together, each path naming i
 }
 
 TEST_CASE("plan reports progress that never goes back, and cancels when told to", "[api]") {
-  const std::string scene_text = repo_file("tests/data/scenes/p1-half-turn.json");
+  const std::string scene_text = repo_file("scenes/p1-half-turn.json");
   const std::string options = R"({"grid": [32, 32, 40], "progress_interval_s": 0})";
   std::vector<std::pair<double, std::string>> calls;
   const Plan plan = api::plan_result(scene_text, options, {}, [&](double f, std::string_view p) {
