@@ -310,6 +310,20 @@ TransitResult plan_transit(const Validity& validity, const Config& from, const C
     result.waypoints = {from, direct};
     return result;
   }
+  // one arm after the other, each the short way round: where the arms are in each other's way
+  // together, one often passes while the other waits
+  if (settings.moving[0] && settings.moving[1]) {
+    for (const std::size_t first : {std::size_t{0}, std::size_t{1}}) {
+      Config mid = from;
+      mid.arms[first] = direct.arms[first];
+      if (validity.is_free(mid) && validity.is_motion_free(from, mid) &&
+          validity.is_motion_free(mid, direct)) {
+        result.found = true;
+        result.waypoints = {from, mid, direct};
+        return result;
+      }
+    }
+  }
   if (s.joints.empty()) return result;
 
   const std::size_t m = s.joints.size();

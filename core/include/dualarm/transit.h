@@ -29,7 +29,8 @@ struct TransitResult {
 
 /// Searches a collision-free motion of the arms from `from` to `to` (same bar pose, and the same
 /// values on an arm that does not move) with `validity` deciding every configuration and motion.
-/// First the straight motion (the short way round), then best-first search on the grid from +
+/// First the straight motion (the short way round), then the same with one arm after the other
+/// (either first), then best-first search on the grid from +
 /// n * step_rad of the moving joints, by the sum of the joints' distances to `to`, ties to the
 /// earlier node; a node is tested (free, and a free motion from an expanded neighbour) when it
 /// is first popped, and the goal is joined from a node within one step of it. Collinear grid
