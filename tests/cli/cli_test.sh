@@ -238,7 +238,7 @@ err_has "^cannot write '$TMP/no/such/dir/x.svg': No such file or directory$"
 # ---- plan ----
 # Coarse grids keep each run to milliseconds.
 FREE="$ROOT/tests/data/scenes/p1-free.json"
-WALL="$ROOT/tests/data/scenes/p1-wall.json"
+WALL="$ROOT/scenes/p1-wall.json"
 COARSE=(--grid 32x32x40)
 SUMMARY_SOLVED='^solved in [0-9.]+ m?s: [0-9]+ regrasps?, [0-9]+ segments?$'
 echo '{"grid": [32, 32, 4]}' >"$TMP/bad-grid.json"

@@ -31,8 +31,10 @@ std::string read_repo_file(const std::string& relative) {
   return text.str();
 }
 
+// The small test scenes, and the bundled ones in scenes/ by their path.
 Scene test_scene(const std::string& name) {
-  return parse_scene(read_repo_file("tests/data/scenes/" + name + ".json"));
+  const bool bundled = name.find('/') != std::string::npos;
+  return parse_scene(read_repo_file(bundled ? name + ".json" : "tests/data/scenes/" + name + ".json"));
 }
 
 Plan run(const Scene& scene, const Planner1Settings& settings = {}) {
@@ -103,7 +105,7 @@ TEST_CASE("planner 1 moves only the arms when the bar ends where it starts", "[p
 
 TEST_CASE("planner 1 changes the pairing when the bar turns by half a turn between the arms",
           "[planner1]") {
-  const Scene scene = test_scene("p1-half-turn");
+  const Scene scene = test_scene("scenes/p1-half-turn");
   const Plan plan = run(scene);
   require_accepted(scene, plan);
   CHECK(plan.stats.at("regrasps") >= 1.0);
@@ -115,7 +117,7 @@ TEST_CASE("planner 1 changes the pairing when the bar turns by half a turn betwe
 }
 
 TEST_CASE("planner 1 fails on the half turn when regrasps are forbidden", "[planner1]") {
-  const Scene scene = test_scene("p1-half-turn");
+  const Scene scene = test_scene("scenes/p1-half-turn");
   Planner1Settings settings;
   settings.allow_regrasps = false;
   const Plan plan = run(scene, settings);
@@ -165,7 +167,7 @@ TEST_CASE("planner 1 changes the grasp type where an arm comes near its folded c
 TEST_CASE("planner 1 places the grasps otherwise when a transit is not found", "[planner1]") {
   // With no transit search, only straight transits are found, and no straight motion swaps the
   // ends the arms hold on the half turn: every placement fails, and each failed one is ruled out.
-  const Scene scene = test_scene("p1-half-turn");
+  const Scene scene = test_scene("scenes/p1-half-turn");
   Planner1Settings settings;
   settings.transit_max_expansions = 0;
   settings.transit_retries = 0;
@@ -183,7 +185,7 @@ TEST_CASE("planner 1 places the grasps otherwise when a transit is not found", "
 }
 
 TEST_CASE("planner 1 fails quickly when a wall separates start and goal", "[planner1]") {
-  const Scene scene = test_scene("p1-wall");
+  const Scene scene = test_scene("scenes/p1-wall");
   const Plan plan = run(scene);
   CHECK(plan.status == PlanStatus::Failed);
   CHECK(plan.segments.empty());
@@ -235,7 +237,7 @@ TEST_CASE("planner 1 stops with status timeout at its time limit", "[planner1]")
 
 TEST_CASE("planner 1 stops with status cancelled when the progress callback says so",
           "[planner1]") {
-  const Scene scene = test_scene("p1-half-turn");
+  const Scene scene = test_scene("scenes/p1-half-turn");
   int calls = 0;
   std::vector<std::string> phases;
   PlanContext context(1, 60.0, [&](double fraction, std::string_view phase) {
@@ -255,7 +257,7 @@ TEST_CASE("planner 1 stops with status cancelled when the progress callback says
 }
 
 TEST_CASE("planner 1 gives the same plan on every run, natively and in wasm", "[planner1]") {
-  const Scene scene = test_scene("p1-half-turn");
+  const Scene scene = test_scene("scenes/p1-half-turn");
   const Plan a = run(scene);
   const Plan b = run(scene);
   REQUIRE(a.status == PlanStatus::Solved);
@@ -265,19 +267,33 @@ TEST_CASE("planner 1 gives the same plan on every run, natively and in wasm", "[
   CHECK(plan_digest(a) == "5a5c44d5a846acf8");
 }
 
-TEST_CASE("planner 1's plans of the bundled Planner 1 scenes pass the checker", "[planner1]") {
-  const std::string name = GENERATE(std::string("figure-2"), std::string("figure-3"));
+TEST_CASE("planner 1 solves figures 2 and 3 with two regrasps, as in the paper", "[planner1]") {
+  // Golden digests too: a change to the planner, the grid, the transits or the trigonometry that
+  // moves these plans updates them (the wasm build runs this test as well).
+  const auto [name, digest] = GENERATE(table<std::string, std::string>({
+      {"figure-2", "2458c7fbe9160276"},
+      {"figure-3", "56d0d206fc382f6b"},
+  }));
   INFO(name);
-  const Scene scene = parse_scene(read_repo_file("scenes/" + name + ".json"));
+  const Scene scene = test_scene("scenes/" + name);
   const Plan plan = run(scene);
   INFO(plan.message);
-  // the scenes are tuned elsewhere; whatever the planner returns, solved means accepted
-  if (plan.status == PlanStatus::Solved) {
-    require_accepted(scene, plan);
-  } else {
-    CHECK(plan.status == PlanStatus::Failed);
-    CHECK(!plan.message.empty());
-  }
+  require_accepted(scene, plan);
+  CHECK(plan.stats.at("regrasps") == 2.0);
+  CHECK(transfer_pairings(plan).size() == 3);
+  CHECK(plan_digest(plan) == digest);
+}
+
+TEST_CASE("planner 1 fails on figures 2 and 3 when regrasps are forbidden", "[planner1]") {
+  const std::string name = GENERATE(std::string("figure-2"), std::string("figure-3"));
+  INFO(name);
+  const Scene scene = test_scene("scenes/" + name);
+  Planner1Settings settings;
+  settings.allow_regrasps = false;
+  const Plan plan = run(scene, settings);
+  CHECK(plan.status == PlanStatus::Failed);
+  CHECK(plan.segments.empty());
+  CHECK_THAT(plan.message, Catch::StartsWith("no bar path at 128x128x120: the search reached "));
 }
 
 }  // namespace dualarm

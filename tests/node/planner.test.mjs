@@ -12,11 +12,13 @@ import {
 
 const api = await loadModule();
 
-// Coarse grids keep each run to milliseconds; the scenes need transits, a regrasp, or fail.
+// Coarse grids keep most runs to milliseconds; the scenes need transits, a regrasp, or fail.
+// Figure 2 at the paper's grid holds both builds to its two regrasps.
 const cases = [
-  { scene: 'tests/data/scenes/p1-half-turn.json', options: { grid: [32, 32, 40] } },
+  { scene: 'scenes/p1-half-turn.json', options: { grid: [32, 32, 40] } },
   { scene: 'scenes/figure-3.json', options: { grid: [32, 32, 40] } },
-  { scene: 'tests/data/scenes/p1-wall.json', options: { grid: [32, 32, 40], seed: 7 } },
+  { scene: 'scenes/p1-wall.json', options: { grid: [32, 32, 40], seed: 7 } },
+  { scene: 'scenes/figure-2.json', options: { grid: [128, 128, 120] } },
 ];
 const fastOptions = cases[0].options;
 const fastScene = readRepoFile(cases[0].scene);
