@@ -251,7 +251,8 @@ void BarGrid::cell_of(const Pose& p, int& i, int& j, int& k) const {
   k = ((static_cast<int>(t) % n) + n) % n;
 }
 
-BarGrid build_bar_grid(const Scene& scene, const BarGridSpec& spec) {
+BarGrid build_bar_grid(const Scene& scene, const BarGridSpec& spec,
+                       const std::function<bool()>& keep_going) {
   assert(spec.nx > 0 && spec.ny > 0 && spec.ntheta > 0);
   const Aabb& ws = scene.workspace;
   BarGrid g;
@@ -284,6 +285,10 @@ BarGrid build_bar_grid(const Scene& scene, const BarGridSpec& spec) {
   std::vector<std::uint8_t> wall_row(static_cast<std::size_t>(nx));
 
   for (int k = 0; k < spec.ntheta; ++k) {
+    if (keep_going && !keep_going()) {
+      g.stopped = true;
+      break;
+    }
     double sn = 0.0;
     double cs = 0.0;
     dm::sincos(g.pose(0, 0, k).theta, sn, cs);

@@ -471,6 +471,10 @@ void check_path(CheckRun& run) {
           w == 0 &&
           (s == 0 || !same_config(seg.waypoints[0],
                                   plan.segments[static_cast<std::size_t>(s) - 1].waypoints.back()));
+      if (run.settings.keep_going && !run.settings.keep_going()) {
+        run.report.stopped = true;
+        return;
+      }
       check_motion(run, s, w, test_first);
       if (full(run)) return;
     }
@@ -503,7 +507,7 @@ CheckReport check_plan(const Scene& scene, const Plan& plan, const CheckSettings
     run.points[i].n = static_cast<int>(scene.arms[i].links.size());
   }
   check_path(run);
-  run.report.valid = run.report.violations.empty();
+  run.report.valid = run.report.violations.empty() && !run.report.stopped;
   return run.report;
 }
 

@@ -1195,9 +1195,12 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
   auto certify = [&]() {
     const double t_check = context.elapsed_ms();
     plan.status = PlanStatus::Solved;
-    const CheckReport report = check_plan(scene, plan);
+    CheckSettings check_settings;
+    check_settings.keep_going = [&] { return context.keep_going(0.95, "check"); };
+    const CheckReport report = check_plan(scene, plan, check_settings);
     plan.stats["check_ms"] = context.elapsed_ms() - t_check;
     plan.stats["check_samples"] = static_cast<double>(report.samples);
+    if (report.stopped) return stopped("check");
     if (report.valid) return finish(PlanStatus::Solved, "");
     std::string m = "the checker rejected the plan: ";
     m += report.violations.empty() ? std::string("no reason given")
@@ -1248,8 +1251,10 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
                       ? settings.bar_margin_m
                       : 0.5 * std::max({dx, dy, 0.5 * scene.object.length * dtheta});
   const double t_grid = context.elapsed_ms();
-  const BarGrid grid = build_bar_grid(scene, spec);
+  const BarGrid grid =
+      build_bar_grid(scene, spec, [&] { return context.keep_going(0.0, "grid"); });
   plan.stats["grid_ms"] = context.elapsed_ms() - t_grid;
+  if (grid.stopped) return stopped("grid construction");
   if (!context.keep_going(0.2, "potential")) return stopped("grid construction");
 
   // NF1 of the control points A and B towards their goal positions

@@ -256,6 +256,28 @@ TEST_CASE("planner 1 stops with status cancelled when the progress callback says
   CHECK(phases.front() == "grid");
 }
 
+TEST_CASE("planner 1 honours a cancel in every phase, the grid and the checker included",
+          "[planner1]") {
+  // Every phase polls the context (grid: each orientation slice; check: each motion), so a stop
+  // comes back within one slice or one motion of work, not at the phase's end.
+  const std::string phase = GENERATE(std::string("grid"), std::string("potential"),
+                                     std::string("bar search"), std::string("transit"),
+                                     std::string("check"));
+  INFO(phase);
+  const Scene scene = test_scene("scenes/figure-2");
+  int calls_in_phase = 0;
+  PlanContext context(1, 60.0, [&](double, std::string_view at) {
+    if (at == phase) ++calls_in_phase;
+    return at != phase;
+  });
+  context.report_interval_s = 0.0;
+  const Plan plan = plan_planner1(scene, {}, context);
+  CHECK(calls_in_phase == 1);
+  CHECK(plan.status == PlanStatus::Cancelled);
+  CHECK(plan.segments.empty());
+  CHECK_THAT(plan.message, Catch::StartsWith("cancelled during the "));
+}
+
 TEST_CASE("planner 1 gives the same plan on every run, natively and in wasm", "[planner1]") {
   const Scene scene = test_scene("scenes/p1-half-turn");
   const Plan a = run(scene);

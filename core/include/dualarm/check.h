@@ -4,6 +4,7 @@
 #include "dualarm/plan.h"
 #include "dualarm/scene.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,12 +27,15 @@ struct CheckSettings {
   double joint_step_rad = 0.5 * kPi / 180.0;  // spec: sample at least every 0.5 degrees
   double travel_step_fraction = 0.001;        // spec: and every 0.1 % of the workspace diagonal
   long max_samples_per_motion = 10'000'000;   // a longer motion is refused as "structure"
+  // Asked before each motion between two waypoints; false stops the check (CheckReport::stopped).
+  std::function<bool()> keep_going;
 };
 
 struct CheckReport {
   bool valid = false;
   std::vector<Violation> violations;  // in path order, at most max_violations
   long samples = 0;                   // configurations tested for collision
+  bool stopped = false;               // keep_going said stop: not valid, the rest is unchecked
 };
 
 /// Certifies `plan` against every rule of `dualarm-plan/1` for `scene` (a scene as the reader
