@@ -98,6 +98,7 @@ const std::initializer_list<std::string_view> kOptionKeys = {"planner",
                                                              "closeness_max_turn_deg",
                                                              "regrasp_placement",
                                                              "transit_retries",
+                                                             "transit_shortcuts",
                                                              "progress_interval_s"};
 // In the order of the enum, so that read_choice's index casts to it.
 const std::initializer_list<std::string_view> kArbitrationNames = {"min_plus_max", "sum"};
@@ -241,6 +242,14 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
   if (const auto* v = optional_member(root, "transit_retries")) {
     const auto x = json_util::read_integer(*v, "transit_retries", issues, 0, kMaxTransitRetries);
     if (x) out.planner1.transit_retries = static_cast<int>(*x);
+  }
+  if (const auto* v = optional_member(root, "transit_shortcuts")) {
+    if (v->is_boolean()) {
+      out.planner1.transit_shortcuts = v->get<bool>();
+    } else {
+      add_error(issues, "transit_shortcuts",
+                std::string("must be true or false, got ") + json_util::type_name(*v));
+    }
   }
   if (const auto* v = optional_member(root, "progress_interval_s")) {
     const auto x = json_util::read_number(*v, "progress_interval_s", issues, Sign::NonNegative);

@@ -310,17 +310,40 @@ TransitResult plan_transit(const Validity& validity, const Config& from, const C
     result.waypoints = {from, direct};
     return result;
   }
-  // one arm after the other, each the short way round: where the arms are in each other's way
-  // together, one often passes while the other waits
-  if (settings.moving[0] && settings.moving[1]) {
-    for (const std::size_t first : {std::size_t{0}, std::size_t{1}}) {
-      Config mid = from;
-      mid.arms[first] = direct.arms[first];
-      if (validity.is_free(mid) && validity.is_motion_free(from, mid) &&
-          validity.is_motion_free(mid, direct)) {
+  // Straight motions again, each wrapping joint either way round, both arms together or one
+  // after the other: where the arms are in each other's way, one often passes while the other
+  // waits or goes round the other way. At most 3 x 2^4 motions, far cheaper than a grid search.
+  if (settings.shortcuts) {
+    std::vector<std::size_t> wrapping;
+    for (std::size_t j = 0; j < s.joints.size(); ++j) {
+      const GridJoint& g = s.joints[j];
+      if (!g.limited && direct.arms[g.arm][g.index] != g.from) wrapping.push_back(j);
+    }
+    const bool both = settings.moving[0] && settings.moving[1];
+    const std::size_t ways = std::size_t{1} << std::min<std::size_t>(wrapping.size(), 4);
+    for (std::size_t way = 0; way < ways; ++way) {
+      Config goal = direct;
+      for (std::size_t w = 0; w < wrapping.size() && w < 4; ++w) {
+        if ((way >> w & 1u) == 0) continue;
+        const GridJoint& g = s.joints[wrapping[w]];
+        double& q = goal.arms[g.arm][g.index];
+        q += q > g.from ? -kTwoPi : kTwoPi;  // the long way round
+      }
+      if (way != 0 && validity.is_motion_free(from, goal)) {
         result.found = true;
-        result.waypoints = {from, mid, direct};
+        result.waypoints = {from, goal};
         return result;
+      }
+      if (!both) continue;
+      for (const std::size_t first : {std::size_t{0}, std::size_t{1}}) {
+        Config mid = from;
+        mid.arms[first] = goal.arms[first];
+        if (validity.is_free(mid) && validity.is_motion_free(from, mid) &&
+            validity.is_motion_free(mid, goal)) {
+          result.found = true;
+          result.waypoints = {from, mid, goal};
+          return result;
+        }
       }
     }
   }

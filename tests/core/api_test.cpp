@@ -285,7 +285,7 @@ TEST_CASE("plan options set every key they name", "[api]") {
     "allow_regrasps": false, "arbitration": "sum", "arbitration_epsilon": 0.25,
     "closeness_cells": 3, "transit_step_deg": 6, "progress_interval_s": 0, "bar_margin_m": 0.01,
     "arm_clearance_m": 0.02, "closeness_max_turn_deg": 10, "regrasp_placement": "run_ends",
-    "transit_retries": 3})");
+    "transit_retries": 3, "transit_shortcuts": false})");
   CHECK(options.planner1.grid_x == 32);
   CHECK(options.planner1.grid_y == 48);
   CHECK(options.planner1.grid_theta == 40);
@@ -302,6 +302,7 @@ TEST_CASE("plan options set every key they name", "[api]") {
   CHECK_THAT(options.planner1.closeness_max_turn_rad, WithinAbs(10.0 * kPi / 180.0, 1e-15));
   CHECK(options.planner1.regrasp_placement == RegraspPlacement::RunEnds);
   CHECK(options.planner1.transit_retries == 3);
+  CHECK_FALSE(options.planner1.transit_shortcuts);
 }
 
 TEST_CASE("bad plan options are refused with the options path and the value written", "[api]") {

@@ -165,11 +165,12 @@ TEST_CASE("planner 1 changes the grasp type where an arm comes near its folded c
 }
 
 TEST_CASE("planner 1 places the grasps otherwise when a transit is not found", "[planner1]") {
-  // With no transit search, only straight transits are found, and no straight motion swaps the
+  // With no transit search and no shortcuts, only the straight transit is tried; none swaps the
   // ends the arms hold on the half turn: every placement fails, and each failed one is ruled out.
   const Scene scene = test_scene("scenes/p1-half-turn");
   Planner1Settings settings;
   settings.transit_max_expansions = 0;
+  settings.transit_shortcuts = false;
   settings.transit_retries = 0;
   const Plan once = run(scene, settings);
   CHECK(once.status == PlanStatus::Failed);
@@ -271,7 +272,9 @@ TEST_CASE("planner 1 honours a cancel in every phase, the grid and the checker i
     return at != phase;
   });
   context.report_interval_s = 0.0;
-  const Plan plan = plan_planner1(scene, {}, context);
+  Planner1Settings settings;
+  settings.transit_shortcuts = false;  // so that a transit searches its grid
+  const Plan plan = plan_planner1(scene, settings, context);
   CHECK(calls_in_phase == 1);
   CHECK(plan.status == PlanStatus::Cancelled);
   CHECK(plan.segments.empty());
@@ -286,15 +289,15 @@ TEST_CASE("planner 1 gives the same plan on every run, natively and in wasm", "[
   CHECK(plan_digest(a) == plan_digest(b));
   // Golden: these tests run natively and under Node, so both builds must give this plan. A change
   // to the planner, the grid, the transits or the trigonometry that moves it updates this value.
-  CHECK(plan_digest(a) == "5a5c44d5a846acf8");
+  CHECK(plan_digest(a) == "b7cf20cde7a487eb");
 }
 
 TEST_CASE("planner 1 solves figures 2 and 3 with two regrasps, as in the paper", "[planner1]") {
   // Golden digests too: a change to the planner, the grid, the transits or the trigonometry that
   // moves these plans updates them (the wasm build runs this test as well).
   const auto [name, digest] = GENERATE(table<std::string, std::string>({
-      {"figure-2", "2458c7fbe9160276"},
-      {"figure-3", "56d0d206fc382f6b"},
+      {"figure-2", "de42ce4c885ee568"},
+      {"figure-3", "ba8de2c7499d6fb2"},
   }));
   INFO(name);
   const Scene scene = test_scene("scenes/" + name);

@@ -111,8 +111,15 @@ CheckReport check_path(Scene scene, const std::vector<Config>& waypoints) {
   return check_plan(scene, plan);
 }
 
+// The grid search, which most tests here are about: no straight shortcuts first.
+TransitSettings grid_only() {
+  TransitSettings settings;
+  settings.shortcuts = false;
+  return settings;
+}
+
 TransitResult transit(const Validity& v, const Config& from, const Config& to,
-                      const TransitSettings& settings = {}) {
+                      const TransitSettings& settings = grid_only()) {
   PlanContext context;
   TransitResult r = plan_transit(v, from, to, settings, context);
   CHECK(context.stop_status() == PlanStatus::Solved);
@@ -177,6 +184,18 @@ TEST_CASE("arms whose straight motions sweep through each other fold past one an
     bend = std::max({bend, std::abs(c.arms[0][1]), std::abs(c.arms[1][1])});
   }
   CHECK(bend > 0.5);
+}
+
+TEST_CASE("where the short straight motion is blocked, a shortcut passes without search",
+          "[transit]") {
+  // the other way round on some joint, or one arm after the other
+  const Scene scene = parse_scene(kCrossing);
+  const Validity v(scene);
+  REQUIRE_FALSE(v.is_motion_free(scene.start, scene.goal));
+  const TransitResult r = transit(v, scene.start, scene.goal, TransitSettings{});
+  require_path(scene, r, scene.start, scene.goal);
+  CHECK(r.expanded == 0);
+  CHECK(r.waypoints.size() <= 3);
 }
 
 TEST_CASE("collinear grid steps are merged into one straight motion", "[transit]") {
@@ -274,7 +293,7 @@ TEST_CASE("a limited joint goes the long way when the short way crosses its stop
 TEST_CASE("a one-arm transit keeps the other arm exactly where it is", "[transit]") {
   const Scene scene = parse_scene(kWrap);
   const Validity v(scene);
-  TransitSettings settings;
+  TransitSettings settings = grid_only();
   settings.moving = {true, false};
   const TransitResult r = transit(v, scene.start, scene.goal, settings);
   require_path(scene, r, scene.start, scene.goal);
@@ -286,7 +305,7 @@ TEST_CASE("a goal the moving arm cannot reach is not found once the grid is exha
           "[transit]") {
   const Scene scene = parse_scene(kPocket);
   const Validity v(scene);
-  TransitSettings one_arm;
+  TransitSettings one_arm = grid_only();
   one_arm.moving = {true, false};
   const TransitResult r = transit(v, scene.start, scene.goal, one_arm);
   CHECK_FALSE(r.found);
@@ -314,7 +333,7 @@ TEST_CASE("a goal in collision is refused without search", "[transit]") {
 TEST_CASE("the search stops at its expansion bound", "[transit]") {
   const Scene scene = parse_scene(kCrossing);
   const Validity v(scene);
-  TransitSettings settings;
+  TransitSettings settings = grid_only();
   settings.max_expansions = 5;
   const TransitResult r = transit(v, scene.start, scene.goal, settings);
   CHECK_FALSE(r.found);
@@ -333,7 +352,7 @@ TEST_CASE("a cancelled transit stops and the context reports it", "[transit]") {
     return false;
   });
   context.report_interval_s = 0.0;
-  const TransitResult r = plan_transit(v, scene.start, scene.goal, TransitSettings{}, context);
+  const TransitResult r = plan_transit(v, scene.start, scene.goal, grid_only(), context);
   CHECK_FALSE(r.found);
   CHECK(r.expanded == 0);
   CHECK(calls == 1);

@@ -41,6 +41,9 @@ struct Planner1Settings {
   // Roomiest: the paper's number of regrasps, at the places that make their transits easy.
   RegraspPlacement regrasp_placement = RegraspPlacement::Roomiest;
   int transit_retries = 8;  // other placements of the grasps tried when a transit is not found
+  // Straight transit motions tried before the 4-D grid search (TransitSettings::shortcuts); the
+  // paper searches the grid only. Off, the planner is the paper's and slower.
+  bool transit_shortcuts = true;
 };
 
 /// Plans the scene; the result is checked by the path checker and is `solved` only if accepted.

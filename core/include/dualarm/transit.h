@@ -15,6 +15,9 @@ struct TransitSettings {
   double step_rad = 3.0 * kPi / 180.0;     // grid increment of every joint (paper: 3 degrees)
   std::array<bool, 2> moving{true, true};  // which arms move (a one-arm transit moves one)
   long max_expansions = 2'000'000;         // search bound (work done, not time, for determinism)
+  // Before the grid, straight motions with joints either way round and the arms together or in
+  // turn (the paper: the grid search alone; these cost a few motion checks and often suffice).
+  bool shortcuts = true;
 };
 
 /// The waypoints begin with `from` exactly and end with the configuration reached: `to` on every
@@ -29,8 +32,9 @@ struct TransitResult {
 
 /// Searches a collision-free motion of the arms from `from` to `to` (same bar pose, and the same
 /// values on an arm that does not move) with `validity` deciding every configuration and motion.
-/// First the straight motion (the short way round), then the same with one arm after the other
-/// (either first), then best-first search on the grid from +
+/// First the straight motion (the short way round), then (with `shortcuts`) straight motions with
+/// the wrapping joints either way round, both arms together or one after the other, then
+/// best-first search on the grid from +
 /// n * step_rad of the moving joints, by the sum of the joints' distances to `to`, ties to the
 /// earlier node; a node is tested (free, and a free motion from an expanded neighbour) when it
 /// is first popped, and the goal is joined from a node within one step of it. Collinear grid
