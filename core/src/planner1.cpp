@@ -929,27 +929,6 @@ double types_apart(const ArmsModel& m, const GraspSet& set, int a, int b) {
   return sum;
 }
 
-// How far type t's grasp configuration in `set` is from arm joints q, in the same measure as
-// types_apart: the chords each link turns through, in link lengths.
-double joints_apart(const ArmsModel& m, const GraspSet& set, int t, const ArmJoints& q) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < 2; ++i) {
-    const int arm = static_cast<int>(i);
-    const std::size_t j = static_cast<std::size_t>(held_point(t, arm));
-    const Vec2& e = set.elbow[i][j][static_cast<std::size_t>(elbow_bit(t, arm))];
-    double s1 = 0.0;
-    double c1 = 0.0;
-    double s12 = 0.0;
-    double c12 = 0.0;
-    dm::sincos(q[i][0], s1, c1);
-    dm::sincos(q[i][0] + q[i][1], s12, c12);
-    const Vec2 link1 = m.l1[i] * Vec2{c1, s1};
-    const Vec2 link2 = m.l2[i] * Vec2{c12, s12};
-    sum += ((e - m.base[i]) - link1).norm() / m.l1[i] + ((set.grasp[j] - e) - link2).norm() / m.l2[i];
-  }
-  return sum;
-}
-
 // A change of grasp at path pose `pose` from type `from` to type `to`; -1 stands for the scene's
 // start arms (as `from`, at pose 0) and for its goal arms (as `to`, at the last pose).
 struct Switch {
@@ -961,13 +940,11 @@ struct Switch {
 
 // The same fewest regrasps, each placed where its transit is easy: a regrasp from type a to b at
 // a pose costs (1 + how far apart they are) / (the smaller of their clearances), and dynamic
-// programming over (step, type) minimises (regrasps, total cost). The first and last transits,
-// from the start arms and to the goal arms, cost the same way (by the grasp's clearance). Long,
-// narrow transits are the slow ones to search. `forbidden` switches (transits found impossible)
-// are never chosen.
+// programming over (step, type) minimises (regrasps, total cost). Long, narrow transits are the
+// slow ones to search. `forbidden` switches (transits found impossible) are never chosen.
 std::vector<Run> runs_with_room(const ArmsModel& m, const std::vector<TypeMask>& continues,
-                                const std::vector<GraspSet>& sets, const ArmJoints& start_arms,
-                                const ArmJoints& goal_arms, const std::vector<Switch>& forbidden) {
+                                const std::vector<GraspSet>& sets,
+                                const std::vector<Switch>& forbidden) {
   const std::size_t steps = continues.size();
   auto allowed = [&](int pose, int from, int to) {
     return std::find(forbidden.begin(), forbidden.end(), Switch{pose, from, to}) == forbidden.end();
@@ -986,13 +963,9 @@ std::vector<Run> runs_with_room(const ArmsModel& m, const std::vector<TypeMask>&
   };
   // best[i][t]: steps 0..i, with step i held by type t
   std::vector<std::array<Cost, kTypes>> best(steps);
-  auto end_cost = [&](const GraspSet& at, int t, const ArmJoints& q) {
-    const double room = std::max(at.clearance[static_cast<std::size_t>(t)], 1e-3);
-    return (1.0 + joints_apart(m, at, t, q)) / room;
-  };
   for (int t = 0; t < kTypes; ++t) {
     if (has_type(continues[0], t) && allowed(0, -1, t)) {
-      best[0][static_cast<std::size_t>(t)] = {0, end_cost(sets[0], t, start_arms), -1, true};
+      best[0][static_cast<std::size_t>(t)] = {0, 0.0, -1, true};
     }
   }
   for (std::size_t i = 1; i < steps; ++i) {
@@ -1014,16 +987,12 @@ std::vector<Run> runs_with_room(const ArmsModel& m, const std::vector<TypeMask>&
       }
     }
   }
-  // the last step ends at the goal pose, sets[steps]
   int type = -1;
-  Cost last;
   for (int t = 0; t < kTypes; ++t) {
-    Cost c = best[steps - 1][static_cast<std::size_t>(t)];
-    if (!c.reached || !allowed(static_cast<int>(steps), t, -1)) continue;
-    c.narrowness += end_cost(sets[steps], t, goal_arms);
-    if (type < 0 || better(c, last)) {
+    const Cost& c = best[steps - 1][static_cast<std::size_t>(t)];
+    if (!allowed(static_cast<int>(steps), t, -1)) continue;
+    if (c.reached && (type < 0 || better(c, best[steps - 1][static_cast<std::size_t>(type)]))) {
       type = t;
-      last = c;
     }
   }
   if (type < 0) return {};
@@ -1364,8 +1333,6 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
       continues[i] = continuing_types(arms, sets[i], sets[i + 1], 0xFF);
     }
   }
-  const ArmJoints start_arms = joints_of(scene.start);
-  const ArmJoints goal_arms = joints_of(scene.goal);
   // transfers along the runs, transits between them; a transit not found rules its regrasp out
   const double t_transit = context.elapsed_ms();
   long transit_expansions = 0;
@@ -1376,7 +1343,7 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
     const std::vector<Run> runs =
         forbidden.empty() && settings.regrasp_placement == RegraspPlacement::RunEnds
             ? runs_to_ends(continues)
-            : runs_with_room(arms, continues, sets, start_arms, goal_arms, forbidden);
+            : runs_with_room(arms, continues, sets, forbidden);
     if (runs.empty()) {
       if (forbidden.empty()) {
         return finish(PlanStatus::Failed, "internal: the bar path has a step no type continues");
