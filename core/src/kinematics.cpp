@@ -30,7 +30,10 @@ void forward_kinematics(const Arm& arm, std::span<const double> q, ArmPoints& ou
   double phi = 0.0;
   for (std::size_t k = 0; k < arm.links.size(); ++k) {
     phi += q[k];
-    out.p[k + 1] = out.p[k] + arm.links[k] * Vec2{dm::cos(phi), dm::sin(phi)};
+    double s = 0.0;
+    double c = 0.0;
+    dm::sincos(phi, s, c);  // one range reduction for both, the same bits as dm::sin and dm::cos
+    out.p[k + 1] = out.p[k] + arm.links[k] * Vec2{c, s};
   }
 }
 

@@ -18,15 +18,19 @@ double Scene::diagonal() const {
 
 Segment bar_segment(const Bar& bar, const Pose& pose) {
   const Vec2 mid{pose.x, pose.y};
-  const Vec2 half = 0.5 * bar.length * Vec2{dm::cos(pose.theta), dm::sin(pose.theta)};
+  double s = 0.0;
+  double c = 0.0;
+  dm::sincos(pose.theta, s, c);
+  const Vec2 half = 0.5 * bar.length * Vec2{c, s};
   return {mid - half, mid + half};
 }
 
 Vec2 grasp_point(const Bar& bar, const Pose& pose, int j) {
   assert(j == 0 || j == 1);
   const Vec2& g = bar.grasp_points[static_cast<std::size_t>(j)];
-  const double c = dm::cos(pose.theta);
-  const double s = dm::sin(pose.theta);
+  double s = 0.0;
+  double c = 0.0;
+  dm::sincos(pose.theta, s, c);
   return {pose.x + c * g.x() - s * g.y(), pose.y + s * g.x() + c * g.y()};
 }
 
