@@ -1,3 +1,5 @@
+#include "support.h"
+
 #include "dualarm/api.h"
 
 #include "dualarm/check.h"
@@ -63,14 +65,6 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   const auto at = text.find(from);
   REQUIRE(at != std::string::npos);
   return text.replace(at, from.size(), to);
-}
-
-std::string repo_file(const std::string& relative) {
-  std::ifstream in(std::string(DUALARM_SOURCE_DIR) + "/" + relative, std::ios::binary);
-  REQUIRE(in);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // A coarse grid keeps a Planner-1 run of the small scenes to milliseconds.
@@ -426,7 +420,7 @@ TEST_CASE("build info names the build type, the compiler and the target", "[api]
 }
 
 TEST_CASE("plan through the api returns the planner's plan as a compact document", "[api]") {
-  const std::string scene_text = repo_file("tests/data/scenes/p1-free.json");
+  const std::string scene_text = test::read_repo_file("tests/data/scenes/p1-free.json");
   const std::string text = api::plan(scene_text, kCoarse);
   CHECK(text.find('\n') == std::string::npos);
   const Scene scene = parse_scene(scene_text);
@@ -441,7 +435,7 @@ TEST_CASE("plan through the api returns the planner's plan as a compact document
 }
 
 TEST_CASE("plan takes the grid, the seed and the regrasp switch from its options", "[api]") {
-  const std::string scene_text = repo_file("scenes/p1-wall.json");
+  const std::string scene_text = test::read_repo_file("scenes/p1-wall.json");
   const Plan plan = api::plan_result(scene_text, R"({"grid": [24, 20, 16], "seed": 99})", {}, {});
   CHECK(plan.seed == 99);
   CHECK(plan.status == PlanStatus::Failed);
@@ -454,7 +448,7 @@ TEST_CASE("plan takes the grid, the seed and the regrasp switch from its options
 
 TEST_CASE("plan gives a valid scene outside the planner's assumptions status invalid_scene",
           "[api]") {
-  const Plan plan = api::plan_result(repo_file("scenes/figure-1.json"), "", {}, {});
+  const Plan plan = api::plan_result(test::read_repo_file("scenes/figure-1.json"), "", {}, {});
   CHECK(plan.status == PlanStatus::InvalidScene);
   CHECK_FALSE(plan.message.empty());
   CHECK(plan.segments.empty());
@@ -477,7 +471,7 @@ TEST_CASE("plan refuses a bad scene and bad options together, each path naming i
 }
 
 TEST_CASE("plan reports progress that never goes back, and cancels when told to", "[api]") {
-  const std::string scene_text = repo_file("scenes/p1-half-turn.json");
+  const std::string scene_text = test::read_repo_file("scenes/p1-half-turn.json");
   const std::string options = R"({"grid": [32, 32, 40], "progress_interval_s": 0})";
   std::vector<std::pair<double, std::string>> calls;
   const Plan plan = api::plan_result(scene_text, options, {}, [&](double f, std::string_view p) {

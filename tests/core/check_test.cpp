@@ -2,6 +2,8 @@
 // states, and small hand-built plans pin the sampling density, the tolerances at their edges and
 // the reporting of stretches.
 
+#include "support.h"
+
 #include "dualarm/check.h"
 
 #include "dualarm/collision.h"
@@ -25,15 +27,7 @@
 namespace dualarm {
 namespace {
 
-std::string read_repo_file(const std::string& relative) {
-  const std::string path = std::string(DUALARM_SOURCE_DIR) + "/" + relative;
-  std::ifstream in(path, std::ios::binary);
-  INFO("reading " << path);
-  REQUIRE(in.good());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::read_repo_file;
 
 // 10 m x 10 m, no obstacle, two stretched-out 2-link arms of radius 0 and a bar of length 2 far
 // above them: every body is free unless a test adds something.

@@ -1,5 +1,7 @@
 // Forward and inverse kinematics, grasp configurations and angle equivalence.
 
+#include "support.h"
+
 #include "dualarm/kinematics.h"
 
 #include <catch2/catch.hpp>
@@ -13,20 +15,7 @@ namespace {
 
 using namespace dualarm;
 using Catch::Matchers::WithinAbs;
-
-// splitmix64: a small seeded generator so that the random cases are the same everywhere.
-struct TestRandom {
-  std::uint64_t state = 0;
-
-  double uniform(double lo, double hi) {
-    state += 0x9e3779b97f4a7c15ull;
-    std::uint64_t z = state;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    z ^= z >> 31;
-    return lo + (hi - lo) * static_cast<double>(z >> 11) * 0x1.0p-53;
-  }
-};
+using test::TestRandom;
 
 Arm make_arm(Vec2 base, std::vector<double> links) {
   Arm arm;

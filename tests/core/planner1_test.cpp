@@ -2,6 +2,8 @@
 // an end passing under a base), failure on a scene without a path, invalid_scene outside the
 // paper's assumptions, timeout and cancellation, and the same plan on every run.
 
+#include "support.h"
+
 #include "dualarm/planner1.h"
 
 #include "dualarm/check.h"
@@ -21,20 +23,13 @@
 namespace dualarm {
 namespace {
 
-std::string read_repo_file(const std::string& relative) {
-  const std::string path = std::string(DUALARM_SOURCE_DIR) + "/" + relative;
-  std::ifstream in(path, std::ios::binary);
-  INFO("reading " << path);
-  REQUIRE(in.good());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::read_repo_file;
 
 // The small test scenes, and the bundled ones in scenes/ by their path.
 Scene test_scene(const std::string& name) {
   const bool bundled = name.find('/') != std::string::npos;
-  return parse_scene(read_repo_file(bundled ? name + ".json" : "tests/data/scenes/" + name + ".json"));
+  return parse_scene(
+      read_repo_file(bundled ? name + ".json" : "tests/data/scenes/" + name + ".json"));
 }
 
 Plan run(const Scene& scene, const Planner1Settings& settings = {}) {
@@ -261,9 +256,9 @@ TEST_CASE("planner 1 honours a cancel in every phase, the grid and the checker i
           "[planner1]") {
   // Every phase polls the context (grid: each orientation slice; check: each motion), so a stop
   // comes back within one slice or one motion of work, not at the phase's end.
-  const std::string phase = GENERATE(std::string("grid"), std::string("potential"),
-                                     std::string("bar search"), std::string("transit"),
-                                     std::string("check"));
+  const std::string phase =
+      GENERATE(std::string("grid"), std::string("potential"), std::string("bar search"),
+               std::string("transit"), std::string("check"));
   INFO(phase);
   const Scene scene = test_scene("scenes/figure-2");
   int calls_in_phase = 0;
