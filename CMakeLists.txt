@@ -12,6 +12,11 @@ option(DUALARM_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(DUALARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DUALARM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(DUALARM_TESTS "Build the tests" ON)
+if(EMSCRIPTEN)
+  set(DUALARM_LINK_DECODER OFF)  # no zlib in the wasm sysroot
+else()
+  option(DUALARM_LINK_DECODER "Decode share links with zlib (zlib1g-dev; native builds only)" ON)
+endif()
 
 if(EMSCRIPTEN)
   # Host header-only packages would add -isystem /usr/include, which breaks the wasm sysroot:

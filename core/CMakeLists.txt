@@ -1,5 +1,6 @@
 add_library(dualarm_core STATIC
   src/api.cpp
+  src/api_link.cpp
   src/api_plan.cpp
   src/bar_grid.cpp
   src/check.cpp
@@ -8,6 +9,7 @@ add_library(dualarm_core STATIC
   src/geometry.cpp
   src/json_util.cpp
   src/kinematics.cpp
+  src/link.cpp
   src/plan.cpp
   src/plan_context.cpp
   src/plan_io.cpp
@@ -22,3 +24,11 @@ add_library(dualarm_core STATIC
 target_include_directories(dualarm_core PUBLIC include PRIVATE src)
 target_link_libraries(dualarm_core PUBLIC dualarm_deps PRIVATE dualarm_warnings)
 target_compile_definitions(dualarm_core PRIVATE DUALARM_VERSION="${PROJECT_VERSION}")
+
+# Share links are decoded with zlib's raw inflate natively; the wasm build only encodes (the page
+# inflates with the browser's DecompressionStream).
+if(DUALARM_LINK_DECODER)
+  find_package(ZLIB REQUIRED)
+  target_link_libraries(dualarm_core PRIVATE ZLIB::ZLIB)
+  target_compile_definitions(dualarm_core PUBLIC DUALARM_LINK_DECODER=1)
+endif()

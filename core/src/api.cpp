@@ -219,8 +219,8 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
   }
   if (const auto* v = optional_member(root, "bar_margin_m")) {
     // negative asks for the default margin (half a grid step's travel)
-    const auto x = read_bounded(*v, "bar_margin_m", issues, Sign::Any, std::nullopt,
-                                kMaxBarMarginM);
+    const auto x =
+        read_bounded(*v, "bar_margin_m", issues, Sign::Any, std::nullopt, kMaxBarMarginM);
     if (x) out.planner1.bar_margin_m = *x;
   }
   if (const auto* v = optional_member(root, "arm_clearance_m")) {
@@ -229,14 +229,14 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
     if (x) out.planner1.arm_clearance_m = *x;
   }
   if (const auto* v = optional_member(root, "closeness_max_turn_deg")) {
-    const auto x = read_bounded(*v, "closeness_max_turn_deg", issues, Sign::Positive,
-                                std::nullopt, kMaxTurnDeg);
+    const auto x = read_bounded(*v, "closeness_max_turn_deg", issues, Sign::Positive, std::nullopt,
+                                kMaxTurnDeg);
     if (x) out.planner1.closeness_max_turn_rad = *x * kPi / 180.0;
   }
   if (const auto* v = optional_member(root, "regrasp_placement")) {
     if (const auto k = json_util::read_choice(*v, "regrasp_placement", issues, kPlacementNames)) {
-      out.planner1.regrasp_placement = *k == 0 ? RegraspPlacement::RunEnds
-                                               : RegraspPlacement::Roomiest;
+      out.planner1.regrasp_placement =
+          *k == 0 ? RegraspPlacement::RunEnds : RegraspPlacement::Roomiest;
     }
   }
   if (const auto* v = optional_member(root, "transit_retries")) {
@@ -402,6 +402,36 @@ PlanOptions read_plan_options(std::string_view options_text) {
     throw in_document(InputError(std::move(issues.errors)), "options");
   }
   return options;
+}
+
+std::string normalized_plan_options(std::string_view options_text) {
+  read_plan_options(options_text);  // refuses what cannot be read, with its paths
+  const PlanOptions defaults;
+  const Planner1Settings& p = defaults.planner1;
+  json_util::OrderedJson out;
+  out["planner"] = defaults.planner;
+  out["grid"] = {p.grid_x, p.grid_y, p.grid_theta};
+  out["time_limit_s"] = defaults.time_limit_s;
+  out["seed"] = defaults.seed;
+  out["allow_regrasps"] = p.allow_regrasps;
+  out["arbitration"] = p.arbitration == Arbitration::Sum ? "sum" : "min_plus_max";
+  out["arbitration_epsilon"] = p.arbitration_epsilon;
+  out["closeness_cells"] = p.closeness_cells;
+  out["transit_step_deg"] = p.transit_step_rad * 180.0 / kPi;
+  out["bar_margin_m"] = p.bar_margin_m;
+  out["arm_clearance_m"] = p.arm_clearance_m;
+  out["closeness_max_turn_deg"] = p.closeness_max_turn_rad * 180.0 / kPi;
+  out["regrasp_placement"] =
+      p.regrasp_placement == RegraspPlacement::RunEnds ? "run_ends" : "roomiest";
+  out["transit_retries"] = p.transit_retries;
+  out["transit_shortcuts"] = p.transit_shortcuts;
+  out["progress_interval_s"] = defaults.progress_interval_s;
+  // the document's values as it wrote them: degrees converted twice might not come back exactly
+  if (!options_text.empty()) {
+    const auto doc = json_util::OrderedJson::parse(options_text.begin(), options_text.end());
+    for (auto it = doc.begin(); it != doc.end(); ++it) out[it.key()] = it.value();
+  }
+  return out.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 std::string plan_json(const Plan& plan) {

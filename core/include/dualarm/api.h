@@ -4,6 +4,7 @@
 /// rule).
 
 #include "dualarm/check.h"
+#include "dualarm/link.h"
 #include "dualarm/plan.h"
 #include "dualarm/plan_context.h"
 #include "dualarm/planner1.h"
@@ -95,6 +96,25 @@ struct PlanOptions {
 /// start with "options" ("options.grid[2]: must be from 8 to 720 (got 4)"); unknown keys are
 /// errors, since a misspelt setting would otherwise be silently ignored.
 PlanOptions read_plan_options(std::string_view options_text);
+
+/// The options document read and written back with every key, in the order of docs/api.md, as
+/// compact JSON: {"planner":1,"grid":[128,128,120],...}. The document's own values are kept as it
+/// wrote them, so that reading the result gives the same options bit for bit. Throws like
+/// read_plan_options.
+std::string normalized_plan_options(std::string_view options_text);
+
+/// A share link (docs/link-format.md): `base + "#scene=" + payload`, carrying the scene and the
+/// options text exactly as given, the same bytes as web/link.js's encodeLink. The texts are not
+/// validated; throws InputError ("link: ...") for a link past the format's limits.
+std::string encode_link(std::string_view scene_text, std::string_view options_text,
+                        std::string_view base);
+
+#if DUALARM_LINK_DECODER
+/// The scene and options texts of a link, not yet validated (give them to the readers, which
+/// prefix their messages "scene" and "options"). Native builds only: it inflates with zlib.
+/// Throws InputError ("link: ...") naming what is wrong with the link.
+LinkTexts decode_link(std::string_view link);
+#endif
 
 /// `plan` with the options read and then changed by `adjust` (the CLI's flags over its --options
 /// file), returning the struct. Scene and options errors are reported together, as by `plan`.
