@@ -6,7 +6,7 @@ DUALARM_JOBS="${DUALARM_JOBS:-2}"
 # shellcheck disable=SC2034 # read by the scripts that source this file
 DUALARM_WASM_MODULE="$DUALARM_ROOT/build-wasm/wasm/dualarm.mjs"
 DUALARM_PACKAGES=(cmake g++ libeigen3-dev nlohmann-json3-dev catch2 libcli11-dev libvalijson-dev
-                  zlib1g-dev emscripten nodejs clang libclang-rt-14-dev clang-format)
+                  zlib1g-dev emscripten nodejs clang libclang-rt-14-dev clang-format chromium)
 # Debian's emcc loads acorn from the system's Node modules.
 export NODE_PATH="${NODE_PATH:+$NODE_PATH:}/usr/share/nodejs"
 
@@ -79,6 +79,22 @@ ensure_packages() {
   fi
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y "${missing[@]}"
+}
+
+# Installs the npm packages of package-lock.json (playwright-core, which drives Debian's Chromium)
+# with `npm ci` when node_modules is missing or older than the lockfile. Never a browser: no install
+# scripts run, and Playwright is told not to download one.
+ensure_node_modules() {
+  command -v npm >/dev/null || die "npm not found: install Node.js 20 or later with its npm"
+  local lock="$DUALARM_ROOT/package-lock.json"
+  local installed="$DUALARM_ROOT/node_modules/.package-lock.json"  # written by every npm install
+  [ -f "$lock" ] || die "package-lock.json is missing"
+  if [ -f "$installed" ] && [ "$installed" -nt "$lock" ]; then
+    echo "node_modules is up to date with package-lock.json"
+    return 0
+  fi
+  (cd "$DUALARM_ROOT" &&
+    PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --ignore-scripts --no-audit --no-fund)
 }
 
 # configure_native DIR [CMAKE ARGS...]: a native build folder under the repo, Release by default.

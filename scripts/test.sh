@@ -77,6 +77,14 @@ fetch_expect() {
   ' "$@"
 }
 
+# playwright-core from the lockfile, then the page end to end in Debian's Chromium (headless).
+# Node keeps its global fetch here, which playwright-core needs; the tests load the wasm module in
+# a child Node without it.
+browser_tests() {
+  ensure_node_modules
+  (cd "$DUALARM_ROOT" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 node --test tests/browser/)
+}
+
 # serve.sh on a free port (it rebuilds nothing after the steps above), then the three kinds of URL.
 serve_smoke() {
   local log pid url="" tries
@@ -117,6 +125,7 @@ run_step "configure wasm (build-wasm/)" configure_wasm build-wasm -DDUALARM_WERR
 run_step "build wasm" build build-wasm
 run_step "native tests (unit, schema, CLI)" run_ctest build
 run_step "wasm tests (unit under Node, node --test)" run_ctest build-wasm
+run_step "browser tests (Chromium, end to end)" browser_tests
 run_step "ASan+UBSan: [scene_io],[plan_io],[check]" sanitizer_tests
 run_step "libFuzzer: scene_reader_fuzz for ${fuzz_seconds}s" fuzz_scene_reader
 run_step "serve.sh smoke test" serve_smoke
