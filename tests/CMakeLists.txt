@@ -8,6 +8,7 @@ set(DUALARM_TEST_SOURCES
   core/collision_test.cpp
   core/geometry_test.cpp
   core/kinematics_test.cpp
+  core/link_test.cpp
   core/plan_io_test.cpp
   core/planner1_test.cpp
   core/render_svg_test.cpp
@@ -35,6 +36,10 @@ if(NOT EMSCRIPTEN)
   # Writes the path checker's plan fixtures: make_plan_fixtures <repo root> (run after changing them).
   add_executable(make_plan_fixtures data/make_plan_fixtures.cpp)
   target_link_libraries(make_plan_fixtures PRIVATE dualarm_core dualarm_warnings)
+
+  # Writes the links of tests/data/links/vectors.json: make_link_vectors <repo root>.
+  add_executable(make_link_vectors data/links/make_link_vectors.cpp)
+  target_link_libraries(make_link_vectors PRIVATE dualarm_core dualarm_warnings)
 
   add_test(NAME core_unit COMMAND dualarm_tests)
   add_test(NAME scene_schema COMMAND dualarm_schema_tests)

@@ -17,7 +17,7 @@ function refuse(message) {
 }
 
 function tooLong(what, limit, unit, got) {
-  return refuse(`${what} is longer than ${limit} ${unit} (got ${got})`);
+  return refuse(`${what} longer than ${limit} ${unit} (got ${got})`);
 }
 
 // ---- LZ77 (docs/link-format.md) ----
@@ -272,16 +272,16 @@ export function encodeLink(sceneText, settingsText, base) {
   }
   const settingsBytes = encoder.encode(settingsText);
   if (settingsBytes.length > MAX_SETTINGS_BYTES) {
-    throw tooLong('the settings', MAX_SETTINGS_BYTES, 'bytes', settingsBytes.length);
+    throw tooLong('the settings are', MAX_SETTINGS_BYTES, 'bytes', settingsBytes.length);
   }
   if (LONE_SURROGATE.test(settingsText) || LONE_SURROGATE.test(sceneText)) {
     throw refuse('the text is not UTF-8');
   }
   const text = encoder.encode(`${LINK_HEADER}\n${settingsText}\n${sceneText}`);
-  if (text.length > MAX_TEXT_BYTES) throw tooLong('the text', MAX_TEXT_BYTES, 'bytes', text.length);
+  if (text.length > MAX_TEXT_BYTES) throw tooLong('the text is', MAX_TEXT_BYTES, 'bytes', text.length);
   const payload = base64urlEncode(deflateFixed(text));
   if (payload.length > MAX_PAYLOAD_CHARS) {
-    throw tooLong('the payload', MAX_PAYLOAD_CHARS, 'characters', payload.length);
+    throw tooLong('the payload is', MAX_PAYLOAD_CHARS, 'characters', payload.length);
   }
   return base + LINK_FRAGMENT + payload;
 }
@@ -338,7 +338,7 @@ export async function decodeLink(linkOrFragment) {
   const payload = linkOrFragment.slice(hash + LINK_FRAGMENT.length);
   if (payload.length === 0) throw refuse('the payload is empty');
   const chars = characterCount(payload);
-  if (chars > MAX_PAYLOAD_CHARS) throw tooLong('the payload', MAX_PAYLOAD_CHARS, 'characters', chars);
+  if (chars > MAX_PAYLOAD_CHARS) throw tooLong('the payload is', MAX_PAYLOAD_CHARS, 'characters', chars);
   const bytes = await inflateCapped(base64urlDecode(payload));
 
   let text;
@@ -355,7 +355,7 @@ export async function decodeLink(linkOrFragment) {
   const settingsText = text.slice(header.length, end);
   const settingsSize = encoder.encode(settingsText).length;
   if (settingsSize > MAX_SETTINGS_BYTES) {
-    throw tooLong('the settings', MAX_SETTINGS_BYTES, 'bytes', settingsSize);
+    throw tooLong('the settings are', MAX_SETTINGS_BYTES, 'bytes', settingsSize);
   }
   const sceneText = text.slice(end + 1);
   return { sceneText, settingsText };

@@ -156,16 +156,10 @@ bool is_utf8(std::string_view s) {
   return true;
 }
 
-// Characters as a person (and JavaScript's code points) count them: bytes that begin one.
-std::size_t character_count(std::string_view s) {
-  return static_cast<std::size_t>(std::count_if(
-      s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0u) != 0x80u; }));
-}
-
 std::string too_long(std::string_view what, std::size_t limit, std::string_view unit,
                      std::size_t got) {
   std::string text(what);
-  text += " is longer than ";
+  text += " longer than ";
   text += std::to_string(limit);
   text += ' ';
   text += unit;
@@ -176,6 +170,12 @@ std::string too_long(std::string_view what, std::size_t limit, std::string_view 
 }
 
 #if DUALARM_LINK_DECODER
+
+// Characters as a person (and JavaScript's code points) count them: bytes that begin one.
+std::size_t character_count(std::string_view s) {
+  return static_cast<std::size_t>(std::count_if(
+      s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0u) != 0x80u; }));
+}
 
 // Raw DEFLATE (windowBits -15), refused once the output passes kMaxLinkTextBytes: a bomb costs at
 // most that much memory and the time to produce it.
@@ -344,7 +344,7 @@ std::string encode_link(std::string_view scene_text, std::string_view settings_t
     refuse("the settings must be one line (they hold a line break)");
   }
   if (settings_text.size() > kMaxLinkSettingsBytes) {
-    refuse(too_long("the settings", kMaxLinkSettingsBytes, "bytes", settings_text.size()));
+    refuse(too_long("the settings are", kMaxLinkSettingsBytes, "bytes", settings_text.size()));
   }
   if (!is_utf8(settings_text) || !is_utf8(scene_text)) refuse("the text is not UTF-8");
   std::string text(kLinkHeader);
@@ -353,11 +353,11 @@ std::string encode_link(std::string_view scene_text, std::string_view settings_t
   text += '\n';
   text += scene_text;
   if (text.size() > kMaxLinkTextBytes) {
-    refuse(too_long("the text", kMaxLinkTextBytes, "bytes", text.size()));
+    refuse(too_long("the text is", kMaxLinkTextBytes, "bytes", text.size()));
   }
   const std::string payload = base64url_encode(deflate_fixed(text));
   if (payload.size() > kMaxLinkPayloadChars) {
-    refuse(too_long("the payload", kMaxLinkPayloadChars, "characters", payload.size()));
+    refuse(too_long("the payload is", kMaxLinkPayloadChars, "characters", payload.size()));
   }
   std::string link(base);
   link += kLinkFragment;
@@ -376,7 +376,7 @@ LinkTexts decode_link(std::string_view link) {
   const std::string_view payload = link.substr(hash + kLinkFragment.size());
   if (payload.empty()) refuse("the payload is empty");
   if (const std::size_t chars = character_count(payload); chars > kMaxLinkPayloadChars) {
-    refuse(too_long("the payload", kMaxLinkPayloadChars, "characters", chars));
+    refuse(too_long("the payload is", kMaxLinkPayloadChars, "characters", chars));
   }
   const std::string text = inflate_capped(base64url_decode(payload));
   if (!is_utf8(text)) refuse("the text is not UTF-8");
@@ -391,7 +391,7 @@ LinkTexts decode_link(std::string_view link) {
   if (end == std::string_view::npos) refuse("the text has no line break after the settings");
   const std::string_view settings = view.substr(header.size(), end - header.size());
   if (settings.size() > kMaxLinkSettingsBytes) {
-    refuse(too_long("the settings", kMaxLinkSettingsBytes, "bytes", settings.size()));
+    refuse(too_long("the settings are", kMaxLinkSettingsBytes, "bytes", settings.size()));
   }
   return {std::string(view.substr(end + 1)), std::string(settings)};
 }
