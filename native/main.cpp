@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
@@ -43,6 +44,22 @@ struct Verb {
 
 std::string read_document(const std::string& path) {
   return read_text_file(path, kMaxDocumentBytes);
+}
+
+// A SCENE argument that holds "#scene=" is a share link (docs/link-format.md), not a file name.
+bool is_link(const std::string& argument) {
+  return argument.find(kLinkFragment) != std::string::npos;
+}
+
+// The scene and settings of SCENE: a link's texts, or the file's text and no settings.
+LinkTexts read_scene_argument(const std::string& argument) {
+  if (!is_link(argument)) return {read_document(argument), ""};
+#if DUALARM_LINK_DECODER
+  return api::decode_link(argument);
+#else
+  throw FileError("this dualarm was built without the link decoder (DUALARM_LINK_DECODER): '" +
+                  argument + "' is a link");
+#endif
 }
 
 // Bad input of every kind ends here with its message on stderr.
@@ -156,7 +173,10 @@ Verb add_render(CLI::App& app) {
   auto options = std::make_shared<Options>();
   CLI::App* command =
       app.add_subcommand("render", "Draw a scene, or a plan as a filmstrip, to an SVG file");
-  command->add_option("SCENE", options->scene, "Scene file (dualarm-scene/1)")->required();
+  command
+      ->add_option("SCENE", options->scene,
+                   "Scene file (dualarm-scene/1), or a share link (...#scene=...)")
+      ->required();
   command->add_option("PLAN", options->plan, "Plan file (dualarm-plan/1); omit to draw the scene");
   command->add_option("-o,--output", options->output, "SVG file to write ('-' for stdout)")
       ->required();
@@ -171,10 +191,10 @@ Verb add_render(CLI::App& app) {
   command->footer(
       "The scene: start solid, goal dashed. A plan: one panel per event (start, grasp, ungrasp,\n"
       "regrasp, swap, goal) and evenly spaced panels between them. A plan that is not solved is\n"
-      "drawn as its scene with the planner's status.\n"
+      "drawn as its scene with the planner's status. A link's settings are not used.\n"
       "Exit 0 written, 2 unreadable or invalid input, unwritable output or bad usage.");
   return {command, [options] {
-            const std::string scene = read_document(options->scene);
+            const std::string scene = read_scene_argument(options->scene).scene_text;
             std::string plan;
             if (!options->plan.empty()) {
               plan = read_document(options->plan);
@@ -314,7 +334,11 @@ Verb add_plan(CLI::App& app) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("plan", "Plan a scene and write the plan document");
-  command->add_option("SCENE", options->scene, "Scene file (dualarm-scene/1)")->required();
+  command
+      ->add_option("SCENE", options->scene,
+                   "Scene file (dualarm-scene/1), or a share link (...#scene=...) whose settings "
+                   "are the base options")
+      ->required();
   CLI::Option* planner =
       command->add_option("--planner", options->planner, "Planner to run (1: the paper's first)")
           ->check(planner_validator());
@@ -329,7 +353,8 @@ Verb add_plan(CLI::App& app) {
   command->add_flag("--no-regrasps", options->no_regrasps,
                     "Keep one grasp type along the whole bar path");
   command->add_option("--options", options->options_file,
-                      "Options file (JSON object, see docs/api.md); the flags above override it");
+                      "Options file (JSON object, see docs/api.md), in place of a link's "
+                      "settings; the flags above override it");
   command->add_option("-o,--output", options->output, "Plan file to write ('-' for stdout)")
       ->capture_default_str();
   command->add_flag("--json", options->json,
@@ -338,12 +363,17 @@ Verb add_plan(CLI::App& app) {
       "Writes the plan whatever its status, then prints one line on stderr: 'solved in 8.2 ms:\n"
       "2 regrasps, 5 segments' or 'failed in 31 ms: <why>'. On a terminal a progress bar shows\n"
       "the phase; Ctrl-C cancels (status cancelled, the plan is still written).\n"
+      "Options: a link's settings, or --options FILE instead when given; the flags override\n"
+      "either, key by key.\n"
       "Exit 0 solved, 1 not solved (failed, timeout, cancelled, invalid_scene), 2 unusable input\n"
       "(unreadable file, invalid scene or options) or bad usage.");
   return {command, [options, planner, grid, time_limit, seed] {
-            const std::string scene = read_document(options->scene);
-            const std::string option_text =
-                options->options_file.empty() ? "" : read_document(options->options_file);
+            const LinkTexts input = read_scene_argument(options->scene);
+            const std::string& scene = input.scene_text;
+            // an options file replaces a link's settings; the flags go over either
+            const std::string option_text = options->options_file.empty()
+                                                ? input.settings_text
+                                                : read_document(options->options_file);
             // the flags given override the options file, key by key
             const auto adjust = [&](api::PlanOptions& o) {
               if (planner->count() > 0) o.planner = options->planner;
@@ -377,6 +407,58 @@ Verb add_plan(CLI::App& app) {
             write_text_file(options->output, text + "\n");
             std::cerr << plan_summary(plan, measured_ms) << '\n';
             return plan.status == PlanStatus::Solved ? kExitOk : kExitRejected;
+          }};
+}
+
+// Issues of an unreadable scene, every path starting with "scene" as in the api's two-document
+// functions.
+std::vector<InputIssue> scene_issues(std::string_view text) {
+  std::vector<InputIssue> issues = api::validate_scene_result(text).errors;
+  for (InputIssue& issue : issues) {
+    const bool index = !issue.path.empty() && issue.path.front() == '[';
+    issue.path = "scene" + std::string(issue.path.empty() || index ? "" : ".") + issue.path;
+  }
+  return issues;
+}
+
+Verb add_link(CLI::App& app) {
+  struct Options {
+    std::string scene;
+    std::string options_file;
+    std::string base = "http://127.0.0.1:8080/";
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "link", "Print a share link that opens the scene and settings in the page");
+  command->add_option("SCENE", options->scene, "Scene file (dualarm-scene/1)")->required();
+  command->add_option("--options", options->options_file,
+                      "Options file (JSON object, see docs/api.md) carried as the link's settings");
+  command->add_option("--base", options->base, "The page's address, before '#scene='")
+      ->capture_default_str();
+  command->footer(
+      "Prints BASE#scene=PAYLOAD (docs/link-format.md), the same link as the page's 'Copy link'.\n"
+      "The scene and the options are validated first; without --options the settings are {}.\n"
+      "Exit 0 printed, 2 unreadable or invalid scene or options, a link past the size limits,\n"
+      "or bad usage.");
+  return {command, [options] {
+            const std::string scene = read_document(options->scene);
+            const std::string option_text =
+                options->options_file.empty() ? "" : read_document(options->options_file);
+            // both documents are read before either is refused, as by `plan`
+            std::vector<InputIssue> issues = scene_issues(scene);
+            try {
+              api::read_plan_options(option_text);
+            } catch (const InputError& error) {
+              issues.insert(issues.end(), error.issues().begin(), error.issues().end());
+            }
+            if (!issues.empty()) throw InputError(std::move(issues));
+            // the file's own keys, in its order, as compact JSON; read_plan_options has parsed it
+            const std::string settings =
+                option_text.empty()
+                    ? "{}"
+                    : nlohmann::ordered_json::parse(option_text.begin(), option_text.end()).dump();
+            std::cout << api::encode_link(scene, settings, options->base) << '\n';
+            return kExitOk;
           }};
 }
 
@@ -463,6 +545,7 @@ int run(int argc, char** argv) {
   verbs.push_back(add_check(app));
   verbs.push_back(add_render(app));
   verbs.push_back(add_plan(app));
+  verbs.push_back(add_link(app));
   verbs.push_back(add_bench(app));
 
   // A word that is not a verb would otherwise read as "argument was not expected".

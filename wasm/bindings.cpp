@@ -61,6 +61,14 @@ val plan_digest(const std::string& plan) {
   return guarded([&] { return dualarm::api::plan_digest(plan); });
 }
 
+val encode_link(const std::string& scene, const std::string& settings, const std::string& base) {
+  return guarded([&] { return dualarm::api::encode_link(scene, settings, base); });
+}
+
+val read_plan_options(const std::string& options) {
+  return guarded([&] { return dualarm::api::normalized_plan_options(options); });
+}
+
 val version() {
   return guarded([] { return dualarm::api::version(); });
 }
@@ -78,6 +86,8 @@ EMSCRIPTEN_BINDINGS(dualarm) {
   emscripten::function("renderSvg", &render_svg);
   emscripten::function("plan", &plan);
   emscripten::function("planDigest", &plan_digest);
+  emscripten::function("encodeLink", &encode_link);
+  emscripten::function("readPlanOptions", &read_plan_options);
   emscripten::function("version", &version);
   emscripten::function("buildInfo", &build_info);
 }

@@ -2,7 +2,7 @@
 // it (see bindings.cpp); once embind has registered them, wrap each so that callers get a throw.
 addOnPostRun(() => {
   const names = ['validateScene', 'describeScene', 'checkPlan', 'renderSvg', 'planDigest',
-    'version', 'buildInfo'];
+    'encodeLink', 'readPlanOptions', 'version', 'buildInfo'];
   for (const name of names) {
     const binding = Module[name];
     Module[name] = (...args) => {
