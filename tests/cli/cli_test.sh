@@ -81,7 +81,7 @@ grep -q -- '-1' "$TMP/bad-scene.json" || { echo "could not make the bad scene" >
 # ---- top level ----
 run "top-level help" 0 --help
 out_has '^Usage: dualarm '
-for verb in validate check render plan bench; do out_has "^  $verb "; done
+for verb in validate check render plan link bench; do out_has "^  $verb "; done
 run "version" 0 --version
 out_has '^dualarm [0-9]+\.[0-9]+\.[0-9]+$'
 run "no verb" 2
@@ -305,6 +305,90 @@ err_has '--time-limit: must be > 0'
 run "plan with an unknown planner" 2 plan "$FREE" --planner 2
 err_has '--planner: unknown planner 2 \(available: 1\)'
 
+# ---- link, and links in place of a scene ----
+BASE_URL="http://127.0.0.1:8080/"
+echo '{"grid": [32, 32, 40], "seed": 5}' >"$TMP/seed5.json"
+run "link help" 0 link --help
+out_has '^Usage: dualarm link \[OPTIONS\] SCENE'
+for option in --options --base; do out_has "$option"; done
+run "link a scene" 0 link "$FREE"
+out_lines 1
+out_has "^${BASE_URL//./\\.}#scene=[A-Za-z0-9_-]+\$"
+err_empty
+FREE_LINK=$(cat "$OUT")
+run "link with options and a base" 0 link "$FREE" --options "$TMP/seed5.json" --base https://example.org/p
+out_has '^https://example\.org/p#scene=[A-Za-z0-9_-]+$'
+SEED5_LINK=$(cat "$OUT")
+run "link a bad scene with bad options" 2 link "$TMP/bad-scene.json" --options "$TMP/bad-grid.json"
+err_has '^scene\.arms\[0\]\.links\[1\]: '
+err_has '^options\.grid\[2\]: must be from 8 to 720 \(got 4\)$'
+out_empty
+run "link with a base that has a fragment" 2 link "$FREE" --base 'http://x/#top'
+err_has "^link: the base must not hold a '#'\$"
+out_empty
+run "link a missing scene" 2 link "$TMP/no-such-scene.json"
+err_has "^cannot read '$TMP/no-such-scene.json': No such file or directory\$"
+
+# the links of the shared vectors, made from files by the CLI
+VECTORS="$ROOT/tests/data/links/vectors.json"
+if command -v node >/dev/null; then
+  node -e '
+    const v = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8")).vectors;
+    for (const c of v) {
+      if (!c.scene_file || c.base === "") continue;
+      console.log([c.name, c.scene_file, c.settings_text, c.base, c.link].join("\t"));
+    }' "$VECTORS" >"$TMP/vectors.tsv"
+  while IFS=$'\t' read -r name scene settings base link; do
+    if [[ $settings == "{}" ]]; then
+      run "link vector $name" 0 link "$ROOT/$scene" --base "$base"
+    else
+      printf '%s\n' "$settings" >"$TMP/vector-options.json"
+      run "link vector $name" 0 link "$ROOT/$scene" --base "$base" --options "$TMP/vector-options.json"
+    fi
+    if [[ $(cat "$OUT") == "$link" ]]; then pass; else fail "the link differs from the vector's"; fi
+  done <"$TMP/vectors.tsv"
+fi
+
+run "plan a link" 0 plan "$FREE_LINK" "${COARSE[@]}" --json
+out_has '"status":"solved"'
+run "plan a link with its settings" 0 plan "$SEED5_LINK"
+out_has '^  "seed": 5,$'
+run "plan a link, a flag over its settings" 0 plan "$SEED5_LINK" --seed 9
+out_has '^  "seed": 9,$'
+run "plan a link, an options file in place of its settings" 0 plan "$SEED5_LINK" \
+  --options "$TMP/seed7.json"
+out_has '^  "seed": 7,$'
+# the CLI makes no link with bad settings; web/link.js does, as a hand-edited page could
+if command -v node >/dev/null; then
+  BAD_GRID_LINK=$(node --input-type=module -e '
+    import { readFileSync } from "node:fs";
+    const { encodeLink } = await import(process.argv[1]);
+    console.log(encodeLink(readFileSync(process.argv[2], "utf8"), "{\"grid\":[32,32,4]}", ""));
+  ' "$ROOT/web/link.js" "$FREE")
+  run "plan a link whose settings are out of range" 2 plan "$BAD_GRID_LINK" -o "$TMP/never.json"
+  err_has '^options\.grid\[2\]: must be from 8 to 720 \(got 4\)$'
+  if [[ ! -e "$TMP/never.json" ]]; then pass; else fail "a plan was written for a bad link"; fi
+fi
+run "plan a broken link" 2 plan "${BASE_URL}#scene=Zm9v%" -o "$TMP/never.json"
+err_has "^link: the payload is not base64url \(character 5 is '%'\)\$"
+out_empty
+if [[ ! -e "$TMP/never.json" ]]; then pass; else fail "a plan was written for a broken link"; fi
+run "plan a link that is not DEFLATE" 2 plan "${BASE_URL}#scene=____"
+err_has '^link: the payload is not raw DEFLATE data$'
+run "plan a link too long" 2 plan "${BASE_URL}#scene=$(head -c 70001 /dev/zero | tr '\0' A)"
+err_has '^link: the payload is longer than 65536 characters \(got 70001\)$'
+SIMPLE_LINK=$("$BIN" link "$SIMPLE")
+run "render a link" 0 render "$SIMPLE_LINK" -o "$TMP/link-scene.svg"
+"$BIN" render "$SIMPLE" -o "$TMP/file-scene.svg" >/dev/null
+if cmp -s "$TMP/link-scene.svg" "$TMP/file-scene.svg"; then pass; else
+  fail "rendering the link differs from rendering its file"
+fi
+run "render a link with a plan" 0 render "$SIMPLE_LINK" "$TMP/good-plan.json" -o -
+out_has 'class="panel"'
+run "render a broken link" 2 render "${BASE_URL}#scene=" -o "$TMP/x.svg"
+err_has '^link: the payload is empty$'
+if [[ ! -e "$TMP/x.svg" ]]; then pass; else fail "an SVG was written for a broken link"; fi
+
 # ---- bench ----
 run "bench help" 0 bench --help
 out_has '^Usage: dualarm bench \[OPTIONS\]'
@@ -323,7 +407,7 @@ err_has "^cannot read '$TMP/no-such-scene.json'"
 
 # ---- docs/cli.md stays true to --help ----
 DOC="$ROOT/docs/cli.md"
-for verb in validate check render plan bench; do
+for verb in validate check render plan link bench; do
   CASE="docs of $verb"
   "$BIN" "$verb" --help >"$OUT" 2>"$ERR"
   if grep -q "^## \`dualarm $verb " "$DOC"; then pass; else fail "no section for $verb"; fi
