@@ -1,5 +1,6 @@
 // The page's static server (Node only, no dependencies): web/ at /, the bundled scenes at /scenes/
-// with /scenes/index.json listing them, and the built module at /wasm/dualarm.mjs.
+// with /scenes/index.json listing them, and the built module at /wasm/dualarm.mjs. Every answer
+// carries a strict Content-Security-Policy and the headers of cross-origin isolation.
 //
 //   node web/serve.mjs [--port N] [--wasm PATH] [--scenes DIR]    (PATH also from DUALARM_WASM)
 
@@ -44,6 +45,14 @@ const contentSecurityPolicy = [
   "base-uri 'none'",
   "frame-ancestors 'none'",
 ].join('; ');
+
+// Cross-origin isolation, so that the page may share a SharedArrayBuffer with the planner's
+// worker: its cancel flag, which the core's progress callback reads while the worker is busy.
+export const isolationHeaders = Object.freeze({
+  'Cross-Origin-Opener-Policy': 'same-origin',
+  'Cross-Origin-Embedder-Policy': 'require-corp',
+  'Cross-Origin-Resource-Policy': 'same-origin',
+});
 
 /** Splits a request path into decoded segments; null when it is malformed or climbs with '..'. */
 export function safeSegments(urlPath) {
@@ -98,6 +107,7 @@ function send(res, status, type, body, head) {
     'Content-Security-Policy': contentSecurityPolicy,
     'X-Content-Type-Options': 'nosniff',
     'Referrer-Policy': 'no-referrer',
+    ...isolationHeaders,
   });
   res.end(head ? undefined : body);
 }

@@ -53,8 +53,9 @@ describe('the static server', () => {
   });
 
   test('serves the page\'s modules and style with their types', async () => {
-    assert.match((await get(port, '/app.js')).headers['content-type'], /^text\/javascript/);
-    assert.match((await get(port, '/draw.js')).headers['content-type'], /^text\/javascript/);
+    for (const module of ['/app.js', '/draw.js', '/worker.js', '/timeline.js']) {
+      assert.match((await get(port, module)).headers['content-type'], /^text\/javascript/, module);
+    }
     assert.match((await get(port, '/style.css')).headers['content-type'], /^text\/css/);
   });
 
@@ -86,6 +87,15 @@ describe('the static server', () => {
     const csp = (await get(port, '/')).headers['content-security-policy'];
     assert.match(csp, /script-src 'self' 'wasm-unsafe-eval'/);
     assert.doesNotMatch(csp, /unsafe-inline|'unsafe-eval'/);
+  });
+
+  test('makes the page cross-origin isolated, so that it may share a cancel flag with its worker', async () => {
+    for (const p of ['/', '/worker.js', '/wasm/dualarm.mjs', '/scenes/index.json', '/nothing-here.js']) {
+      const { headers } = await get(port, p);
+      assert.equal(headers['cross-origin-opener-policy'], 'same-origin', p);
+      assert.equal(headers['cross-origin-embedder-policy'], 'require-corp', p);
+      assert.equal(headers['cross-origin-resource-policy'], 'same-origin', p);
+    }
   });
 
   for (const raw of [
