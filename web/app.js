@@ -1,25 +1,98 @@
-// The page: loads the wasm module, lists the bundled scenes and shows the chosen one.
-// All scene logic is in the core (validateScene, describeScene); this file only wires the page.
+// The planner page: edit a scene, plan in a worker, watch the plan, share a link. Every question
+// about a scene or the settings is the core's (validateScene, readPlanOptions, plan, renderSvg);
+// this file keeps the document, its history and the page's state, and wires the controls.
 
-import { drawScene } from './draw.js';
+import { drawPicture, fitView } from './draw.js';
+import { Editor } from './editor.js';
+import { History } from './history.js';
+import { barEnds, flipElbow, forwardKinematics, graspPoint } from './kinematics.js';
+import { ScenePanel, typedNumber } from './panel.js';
+import { Player } from './player.js';
+import { PlannerWorker } from './planner.js';
+import { collidingBodies, drawable, newErrors, newScene, sceneToText } from './scene.js';
+import { bodiesAt, configAt, heldGrasps, planTimeline } from './timeline.js';
+
+const $ = (id) => document.getElementById(id);
 
 const ui = {
-  select: document.getElementById('scene-select'),
-  canvas: document.getElementById('view'),
-  status: document.getElementById('status'),
-  messages: document.getElementById('messages'),
-  legend: document.getElementById('legend'),
-  facts: document.getElementById('facts'),
-  description: document.getElementById('description'),
-  version: document.getElementById('version'),
+  body: document.body,
+  select: $('scene-select'),
+  newScene: $('new-scene'),
+  openFile: $('open-file'),
+  saveFile: $('save-file'),
+  undo: $('undo'),
+  redo: $('redo'),
+  help: $('help'),
+  helpOverlay: $('help-overlay'),
+  helpClose: $('help-close'),
+  version: $('version'),
+  canvas: $('view'),
+  editStart: $('edit-start'),
+  editGoal: $('edit-goal'),
+  addRect: $('add-rect'),
+  addPolygon: $('add-polygon'),
+  deleteObstacle: $('delete-obstacle'),
+  toolHint: $('tool-hint'),
+  status: $('status'),
+  messages: $('messages'),
+  legend: $('legend'),
+  description: $('description'),
+  scenePanel: $('scene-panel'),
+  planner: $('planner-select'),
+  grid: $('grid-input'),
+  timeLimit: $('time-limit-input'),
+  seed: $('seed-input'),
+  extraOptions: $('extra-options'),
+  plan: $('plan-button'),
+  cancel: $('cancel-button'),
+  progress: $('progress'),
+  phase: $('progress-phase'),
+  elapsed: $('elapsed'),
+  outcome: $('outcome'),
+  outcomeMessage: $('outcome-message'),
+  planNote: $('plan-note'),
+  play: $('play-button'),
+  speed: $('speed-select'),
+  scrub: $('scrub'),
+  prev: $('prev-event'),
+  next: $('next-event'),
+  time: $('time-display'),
+  timeline: $('timeline'),
+  showTrace: $('show-trace'),
+  downloadSvg: $('download-svg'),
+  downloadPlan: $('download-plan'),
+  copyLink: $('copy-link'),
+  linkOutput: $('link-output'),
 };
+
+const defaultSettings = Object.freeze({ planner: 1, grid: [128, 128, 120], time_limit_s: 60, seed: 1 });
+const progressIntervalS = 0.02;  // short runs still report progress
+const fragmentKey = '#scene=';
 
 const state = {
   api: null,
-  scenes: [],       // entries of /scenes/index.json
-  described: null,  // describeScene's output for the scene on show, or null
-  request: 0,       // the latest scene request; older answers are dropped
+  scenes: [],         // entries of /scenes/index.json
+  text: '',           // the scene document as text: what save writes, what sceneText() returns
+  doc: null,          // the document parsed (changed in place by drags, then written to `text`)
+  scene: null,        // drawable(doc): the numbers the drawing needs, or null
+  report: { valid: false, errors: [], warnings: [] },
+  red: [],            // bodies named by the core's collision messages
+  source: '',         // where the document came from, for the status line and file names
+  history: new History(),
+  selected: -1,       // selected obstacle
+  config: 'start',    // which configuration the handles move
+  settings: { ...defaultSettings, grid: [...defaultSettings.grid] },
+  extraOptions: {},   // other plan options a link carried, kept and passed on
+  plan: null,         // {text, doc, sceneText, timeline}: the last plan
+  planView: false,    // the canvas shows the plan rather than start and goal
+  progressEvents: 0,
+  refreshPending: false,
+  ready: false,
 };
+
+const planner = new PlannerWorker(new URL('./worker.js', import.meta.url));
+
+// ---- small helpers ----
 
 function setStatus(text, kind) {
   ui.status.textContent = text;
@@ -33,14 +106,261 @@ function element(tag, text, className) {
   return node;
 }
 
-function showMessages(errors, warnings) {
+function download(name, type, text) {
+  const url = URL.createObjectURL(new Blob([text], { type }));
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+/** A file name from a scene name: letters, digits, '.', '_' and '-' kept, the rest '-'. */
+function fileStem(name) {
+  const stem = String(name ?? '').replace(/[^A-Za-z0-9._-]+/g, '-').replace(/^[-.]+|-+$/g, '');
+  return stem || 'scene';
+}
+
+function parseJson(text) {
+  try {
+    return JSON.parse(text);
+  } catch {
+    return null;
+  }
+}
+
+function currentPlan() {
+  return state.plan && state.plan.sceneText === state.text ? state.plan : null;
+}
+
+// ---- the document ----
+
+/** Validates the current text with the core and shows what it says. */
+function validate() {
+  state.report = JSON.parse(state.api.validateScene(state.text));
+  const { errors, warnings } = state.report;
   ui.messages.replaceChildren(
     ...errors.map((m) => element('li', m, 'error')),
     ...warnings.map((m) => element('li', `warning: ${m}`, 'warning')),
   );
+  state.red = state.scene ? collidingBodies(state.scene, errors) : [];
+  const name = state.scene?.name ?? (state.source || 'scene');
+  if (state.report.valid) {
+    const warned = warnings.length ? ` (${warnings.length} warning${warnings.length === 1 ? '' : 's'})` : '';
+    setStatus(`${name}: valid scene${warned}`, 'ok');
+  } else {
+    const n = errors.length;
+    setStatus(`${name}: invalid scene (${n} error${n === 1 ? '' : 's'})`, 'error');
+  }
 }
 
-function showLegend(scene) {
+/** Everything that follows a change of the document: validation, drawing, panel, controls. */
+function refresh() {
+  state.refreshPending = false;
+  validate();
+  showLegend();
+  panel.render();
+  updateControls();
+  draw();
+}
+
+// Drags change the document at pointer rate; validation and drawing follow once per frame.
+function scheduleRefresh() {
+  if (state.refreshPending) return;
+  state.refreshPending = true;
+  requestAnimationFrame(() => {
+    if (state.refreshPending) refresh();
+  });
+}
+
+/** Makes `text` the document, exactly as given (no reformatting until the first edit). */
+function setDocument(text, source, { keepHistory = false } = {}) {
+  state.text = text;
+  state.doc = parseJson(text);
+  state.scene = drawable(state.doc);
+  state.source = source;
+  if (!keepHistory) state.history.clear();
+  if (!state.scene || state.selected >= state.scene.obstacles.length) state.selected = -1;
+  if (!keepHistory) state.selected = -1;
+  state.planView = false;
+  ui.description.textContent = typeof state.doc?.description === 'string' ? state.doc.description : '';
+  editor.setTool('select');
+  panel.render(true);
+  refresh();
+}
+
+/** After an in-place change of state.doc: the new text, drawn now or at the next frame. */
+function documentChanged(now) {
+  state.text = sceneToText(state.doc);
+  state.scene = drawable(state.doc);
+  if (now) refresh();
+  else scheduleRefresh();
+}
+
+function recordEdit(before) {
+  if (state.refreshPending) refresh();
+  state.history.record(before, state.text);
+  updateControls();
+}
+
+/** A one-shot edit of the document, recorded for undo. */
+function commit(mutate) {
+  if (!state.doc) return;
+  const before = state.text;
+  mutate(state.doc);
+  documentChanged(true);
+  recordEdit(before);
+}
+
+/**
+ * An edit typed into the panel: tried on a copy first. Refused (the core's new messages returned,
+ * the document untouched) when the core finds an error the scene did not have; collisions are
+ * not refused, they are drawn in red.
+ */
+function tryEdit(mutate) {
+  if (!state.doc) return ['no scene to edit'];
+  const copy = structuredClone(state.doc);
+  try {
+    mutate(copy);
+  } catch (error) {
+    return [`cannot apply this value: ${error.message}`];
+  }
+  const text = sceneToText(copy);
+  const report = JSON.parse(state.api.validateScene(text));
+  const fresh = newErrors(state.report.errors, report.errors);
+  if (fresh.length) return fresh;
+  const before = state.text;
+  state.doc = copy;
+  documentChanged(true);
+  recordEdit(before);
+  return [];
+}
+
+function undo() {
+  const text = state.history.undo(state.text);
+  if (text !== null) setDocument(text, state.source, { keepHistory: true });
+}
+
+function redo() {
+  const text = state.history.redo(state.text);
+  if (text !== null) setDocument(text, state.source, { keepHistory: true });
+}
+
+function selectObstacle(index) {
+  if (state.selected === index) return;
+  state.selected = index;
+  panel.render();
+  updateControls();
+  draw();
+}
+
+function deleteSelected() {
+  const index = state.selected;
+  if (index < 0 || !Array.isArray(state.doc?.obstacles) || index >= state.doc.obstacles.length) return;
+  state.selected = -1;
+  commit((doc) => doc.obstacles.splice(index, 1));
+}
+
+function setEditedConfig(config) {
+  state.config = config;
+  ui.editStart.setAttribute('aria-pressed', String(config === 'start'));
+  ui.editGoal.setAttribute('aria-pressed', String(config === 'goal'));
+  leavePlanView();
+  draw();
+}
+
+function leavePlanView() {
+  if (!state.planView) return;
+  state.planView = false;
+  player.pause();
+  draw();
+}
+
+// ---- drawing ----
+
+function poseOf(scene, config, look) {
+  const bodies = bodiesAt(scene, config);
+  return {
+    ...look,
+    arms: bodies.arms,
+    bar: bodies.bar,
+    grasps: scene.object.grasp.map((g) => graspPoint(g, config.object)),
+  };
+}
+
+function redOf(which) {
+  const links = [new Set(), new Set()];
+  let bar = false;
+  for (const body of state.red) {
+    if (body.config !== which) continue;
+    if (body.kind === 'link') links[body.arm].add(body.link);
+    if (body.kind === 'bar') bar = true;
+  }
+  return { links, bar };
+}
+
+function picture() {
+  const { scene } = state;
+  if (!scene) return null;
+  const plan = currentPlan();
+  if (state.planView && plan?.timeline) {
+    const t = player.time;
+    const config = configAt(plan.timeline, t);
+    const poses = [{ ...poseOf(scene, scene.goal, { alpha: 0.25, dashed: true }), arms: [] }];
+    if (config) {
+      poses.push({ ...poseOf(scene, config, { alpha: 1, dashed: false }), tag: '' });
+    }
+    const held = config ? heldGrasps(plan.timeline, config.segment).map(({ arm, grasp }) => ({
+      arm, at: graspPoint(scene.object.grasp[grasp], config.object),
+    })) : [];
+    const trace = ui.showTrace.checked ? plan.timeline.trace.filter((m) => m.time <= t).map((m) => m.bar) : [];
+    return { scene, poses, red: null, selected: state.selected, handles: [], trace, held };
+  }
+  const red = { obstacles: new Set(), wall: false };
+  for (const body of state.red) {
+    if (body.kind === 'obstacle') red.obstacles.add(body.index);
+    if (body.kind === 'wall') red.wall = true;
+  }
+  // The configuration being edited is drawn on top and in full; the other one faded.
+  const order = state.config === 'start' ? ['goal', 'start'] : ['start', 'goal'];
+  const poses = order.map((which) => ({
+    ...poseOf(scene, scene[which], { alpha: which === state.config ? 1 : 0.35, dashed: which === 'goal' }),
+    tag: which,
+    red: redOf(which),
+  }));
+  const preview = editor.preview();
+  return {
+    scene,
+    poses,
+    red,
+    selected: state.selected,
+    handles: editor.handles(),
+    preview: preview?.points ?? null,
+    previewClosed: preview?.closed ?? false,
+    trace: [],
+    held: [],
+  };
+}
+
+/** The view of the canvas as it is laid out now (a resize may not have been drawn yet). */
+function currentView() {
+  if (!state.scene) return null;
+  return fitView(state.scene.workspace, ui.canvas.clientWidth, ui.canvas.clientHeight);
+}
+
+function draw() {
+  if (!state.api) return;
+  drawPicture(ui.canvas, picture());
+}
+
+function showLegend() {
+  const scene = state.scene;
+  if (!scene) {
+    ui.legend.replaceChildren();
+    return;
+  }
   const item = (swatch, text) => {
     const li = element('li');
     li.append(element('span', undefined, `swatch ${swatch}`), element('span', text));
@@ -51,49 +371,194 @@ function showLegend(scene) {
     item('arm2', `arm 2 '${scene.arms[1].name}'`),
     item('bar', 'bar AB'),
     item('obstacle', 'obstacle'),
-    item('goal', 'faded, dashed: goal; solid: start'),
+    item('collide', 'in collision'),
+    item('goal', 'dashed: goal; faded: the configuration not being dragged'),
   );
 }
 
-function showFacts(scene) {
-  const { min, max } = scene.workspace;
-  const rows = [
-    ['workspace', `${max[0] - min[0]} m × ${max[1] - min[1]} m`],
-    ['arms layer', scene.arms_layer],
-    ['obstacles', String(scene.obstacles.length)],
-    ...scene.arms.map((arm, i) => [`arm ${i + 1}`, `${arm.links.length} links: ${arm.links.join(', ')} m`]),
-    ['bar', `${scene.object.length} m, radius ${scene.object.radius} m`],
-  ];
-  ui.facts.replaceChildren(...rows.flatMap(([k, v]) => [element('dt', k), element('dd', v)]));
+// ---- controls ----
+
+function updateControls() {
+  const hasDoc = state.doc !== null && state.scene !== null;
+  ui.undo.disabled = !state.history.canUndo;
+  ui.redo.disabled = !state.history.canRedo;
+  ui.deleteObstacle.disabled = state.selected < 0;
+  ui.saveFile.disabled = !state.text;
+  ui.copyLink.disabled = !state.text;
+  ui.addRect.disabled = !hasDoc;
+  ui.addPolygon.disabled = !hasDoc;
+  const running = planner.running;
+  ui.plan.disabled = running || !state.api || !state.text;
+  ui.cancel.disabled = !running;
+  const plan = currentPlan();
+  ui.downloadPlan.disabled = !plan;
+  ui.downloadSvg.disabled = !plan;
+  if (state.plan && !plan) ui.planNote.textContent = 'The scene has changed since the last plan; plan again to watch it.';
+  else ui.planNote.textContent = '';
+  const shownTimeline = plan?.timeline ?? null;
+  if (player.timeline !== shownTimeline) player.load(shownTimeline);
 }
 
-function clearScene() {
-  state.described = null;
-  ui.legend.replaceChildren();
-  ui.facts.replaceChildren();
-  ui.description.textContent = '';
-  drawScene(ui.canvas, null);
+function toolChanged(tool) {
+  ui.addRect.setAttribute('aria-pressed', String(tool === 'rect'));
+  ui.addPolygon.setAttribute('aria-pressed', String(tool === 'polygon'));
+  ui.toolHint.textContent = {
+    rect: 'drag a box on the canvas; Escape cancels',
+    polygon: 'click the vertices; double-click or Enter closes; Backspace takes one back; Escape cancels',
+    select: '',
+  }[tool];
 }
 
-/** Validates and draws a scene document given as text; `label` names it in the status line. */
-function showSceneText(text, label) {
-  const report = JSON.parse(state.api.validateScene(text));
-  showMessages(report.errors, report.warnings);
-  if (!report.valid) {
-    clearScene();
-    const count = report.errors.length;
-    setStatus(`${label}: invalid scene (${count} error${count === 1 ? '' : 's'})`, 'error');
+// ---- plan settings ----
+
+function readPlanOptions(text) {
+  if (typeof state.api.readPlanOptions !== 'function') {
+    throw new Error('this build of the wasm module cannot read plan options (no readPlanOptions)');
+  }
+  return JSON.parse(state.api.readPlanOptions(text));
+}
+
+/** The planners the module accepts, by asking it about each number. */
+function availablePlanners() {
+  if (typeof state.api.readPlanOptions !== 'function') return [1];
+  const accepted = [];
+  for (let n = 1; n <= 9; ++n) {
+    try {
+      state.api.readPlanOptions(JSON.stringify({ planner: n }));
+      accepted.push(n);
+    } catch {
+      // not in this build
+    }
+  }
+  return accepted.length ? accepted : [1];
+}
+
+function showSettings() {
+  const s = state.settings;
+  ui.planner.value = String(s.planner);
+  ui.grid.value = s.grid.join('x');
+  ui.timeLimit.value = String(s.time_limit_s);
+  ui.seed.value = String(s.seed);
+  for (const input of [ui.grid, ui.timeLimit, ui.seed]) fieldMessage(input, '');
+  const extra = Object.keys(state.extraOptions);
+  ui.extraOptions.hidden = extra.length === 0;
+  ui.extraOptions.textContent = extra.length ? `Also from the link: ${JSON.stringify(state.extraOptions)}` : '';
+}
+
+function fieldMessage(input, text) {
+  const message = input.parentElement.querySelector('.field-error');
+  input.classList.toggle('invalid', text !== '');
+  if (text) input.setAttribute('aria-invalid', 'true');
+  else input.removeAttribute('aria-invalid');
+  if (message) message.textContent = text;
+}
+
+/** The grid as typed: "NXxNYxNTHETA" (the CLI's --grid); the core judges the numbers. */
+function parseGrid(text) {
+  const m = /^\s*(\d+)\s*[xX×]\s*(\d+)\s*[xX×]\s*(\d+)\s*$/.exec(text);
+  if (!m) throw new Error(`grid: must be NXxNYxNTHETA, such as 128x128x120 (got '${text}')`);
+  return [Number(m[1]), Number(m[2]), Number(m[3])];
+}
+
+function parseSeed(text) {
+  const t = text.trim();
+  if (/^\d+$/.test(t) && !Number.isSafeInteger(Number(t))) {
+    throw new Error(`seed: the page takes seeds up to 2^53 - 1 = ${Number.MAX_SAFE_INTEGER} (got ${t})`);
+  }
+  return typedNumber(t);
+}
+
+/** A settings field changed: the core reads the settings; refused values keep the last ones. */
+function settingChanged(input) {
+  let candidate;
+  try {
+    candidate = {
+      planner: Number(ui.planner.value),
+      grid: input === ui.grid ? parseGrid(ui.grid.value) : state.settings.grid,
+      time_limit_s: input === ui.timeLimit ? typedNumber(ui.timeLimit.value) : state.settings.time_limit_s,
+      seed: input === ui.seed ? parseSeed(ui.seed.value) : state.settings.seed,
+    };
+    readPlanOptions(JSON.stringify({ ...state.extraOptions, ...candidate }));
+  } catch (error) {
+    fieldMessage(input, `${error.message}; keeping the last valid value`);
     return;
   }
-  state.described = JSON.parse(state.api.describeScene(text));
-  const { scene } = state.described;
-  const warned = report.warnings.length ? ` (${report.warnings.length} warnings)` : '';
-  setStatus(`${scene.name}: valid scene${warned}`, 'ok');
-  showLegend(scene);
-  showFacts(scene);
-  ui.description.textContent = scene.description;
-  drawScene(ui.canvas, state.described);
+  state.settings = candidate;
+  fieldMessage(input, '');
 }
+
+// ---- planning ----
+
+let elapsedTimer = 0;
+
+function outcomeText(plan) {
+  const seconds = (Number(plan.stats?.time_ms) || 0) / 1000;
+  const regrasps = Number(plan.stats?.regrasps) || 0;
+  return `${plan.status} in ${seconds.toFixed(2)} s, ${regrasps} regrasp${regrasps === 1 ? '' : 's'}`;
+}
+
+async function runPlan() {
+  if (planner.running || !state.text) return;
+  const sceneText = state.text;
+  const options = { ...state.extraOptions, ...state.settings, progress_interval_s: progressIntervalS };
+  state.progressEvents = 0;
+  ui.body.dataset.planState = 'running';
+  ui.progress.value = 0;
+  ui.phase.textContent = 'starting';
+  ui.outcome.textContent = '';
+  ui.outcomeMessage.textContent = '';
+  const started = performance.now();
+  const showElapsed = () => { ui.elapsed.textContent = `${((performance.now() - started) / 1000).toFixed(1)} s`; };
+  showElapsed();
+  clearInterval(elapsedTimer);
+  elapsedTimer = setInterval(showElapsed, 100);
+  const running = planner.plan(sceneText, options, (fraction, phase) => {
+    state.progressEvents += 1;
+    ui.progress.value = fraction;
+    ui.phase.textContent = phase;
+  });
+  updateControls();
+  const result = await running;
+  clearInterval(elapsedTimer);
+  showElapsed();
+  const seconds = (performance.now() - started) / 1000;
+
+  if (result.kind === 'plan') {
+    const doc = parseJson(result.planText);
+    if (!doc) {
+      ui.outcome.textContent = 'error';
+      ui.outcomeMessage.textContent = 'the planner returned a document that is not JSON';
+    } else {
+      let timeline = null;
+      const scene = drawable(parseJson(sceneText));
+      if (doc.status === 'solved' && scene) timeline = planTimeline(scene, doc);
+      state.plan = { text: result.planText, doc, sceneText, timeline };
+      ui.outcome.textContent = outcomeText(doc);
+      ui.outcomeMessage.textContent = doc.status === 'solved' ? '' : String(doc.message ?? '');
+      if (doc.status === 'solved') ui.progress.value = 1;
+      ui.phase.textContent = doc.status === 'solved' ? 'done' : doc.status;
+      if (timeline && state.text === sceneText) {
+        state.planView = true;
+        player.load(timeline);
+      }
+    }
+  } else if (result.kind === 'stopped') {
+    ui.outcome.textContent = `cancelled after ${seconds.toFixed(2)} s, 0 regrasps`;
+    ui.outcomeMessage.textContent = PlannerWorker.canShareFlag()
+      ? 'The planner did not stop within 1 s of the cancel, so its worker was terminated.'
+      : 'The page is not cross-origin isolated, so cancel terminated the planner\'s worker.';
+    ui.phase.textContent = 'cancelled';
+  } else {
+    ui.outcome.textContent = 'error';
+    ui.outcomeMessage.textContent = result.message;
+    ui.phase.textContent = 'error';
+  }
+  ui.body.dataset.planState = 'done';
+  updateControls();
+  draw();
+}
+
+// ---- opening scenes ----
 
 async function fetchText(url) {
   const response = await fetch(url, { cache: 'no-store' });
@@ -101,37 +566,380 @@ async function fetchText(url) {
   return response.text();
 }
 
-async function showBundledScene(file) {
-  const request = ++state.request;
-  setStatus(`Loading ${file}…`, 'pending');
-  try {
-    const text = await fetchText(`scenes/${encodeURIComponent(file)}`);
-    if (request !== state.request) return;
-    showSceneText(text, file);
-  } catch (error) {
-    if (request !== state.request) return;
-    clearScene();
-    showMessages([], []);
-    setStatus(`${file}: ${error.message}`, 'error');
+/** Shows which document is open: a bundled scene's entry, or a placeholder naming its source. */
+function showSource(file, label) {
+  ui.select.querySelector('option[data-placeholder]')?.remove();
+  if (file) {
+    ui.select.value = file;
+    return;
   }
-  const url = new URL(window.location.href);
-  url.searchParams.set('scene', file.replace(/\.json$/, ''));
-  window.history.replaceState(null, '', url);
+  const option = element('option', label);
+  option.value = '';
+  option.dataset.placeholder = 'true';
+  ui.select.prepend(option);
+  ui.select.value = '';
 }
 
-async function loadModule() {
-  const { default: createDualarm } = await import('./wasm/dualarm.mjs');
-  return createDualarm();
+async function openBundled(file) {
+  let text;
+  try {
+    text = await fetchText(`scenes/${encodeURIComponent(file)}`);
+  } catch (error) {
+    setStatus(`${file}: ${error.message}`, 'error');
+    return false;
+  }
+  showSource(file);
+  setDocument(text, file);
+  return true;
+}
+
+function pageUrl(params) {
+  const url = new URL(window.location.href);
+  url.hash = '';
+  url.search = '';
+  for (const [k, v] of Object.entries(params)) url.searchParams.set(k, v);
+  return url;
+}
+
+async function chooseBundled(file) {
+  if (await openBundled(file)) {
+    window.history.replaceState(null, '', pageUrl({ scene: file.replace(/\.json$/, '') }));
+  }
+}
+
+function openNew() {
+  showSource(null, '(new scene)');
+  setDocument(sceneToText(newScene()), 'new scene');
+  window.history.replaceState(null, '', pageUrl({}));
+}
+
+// The core reads at most 16 MiB; one byte more lets it say that a longer file is too long.
+const readLimit = 16 * 1024 * 1024 + 1;
+
+async function openFile(file) {
+  let text;
+  try {
+    text = await file.slice(0, readLimit).text();
+  } catch (error) {
+    setStatus(`cannot read '${file.name}': ${error.message}`, 'error');
+    return;
+  }
+  const report = JSON.parse(state.api.validateScene(text));
+  if (!drawable(parseJson(text))) {
+    // Nothing to draw or edit: the messages say why, and the open scene stays.
+    ui.messages.replaceChildren(
+      ...report.errors.map((m) => element('li', m, 'error')),
+      ...report.warnings.map((m) => element('li', `warning: ${m}`, 'warning')),
+    );
+    const n = report.errors.length;
+    setStatus(`${file.name}: not opened, invalid scene (${n} error${n === 1 ? '' : 's'})`, 'error');
+    return;
+  }
+  showSource(null, file.name);
+  setDocument(text, file.name);
+  window.history.replaceState(null, '', pageUrl({}));
+}
+
+function saveFile() {
+  if (!state.text) return;
+  const name = `${fileStem(state.scene?.name ?? state.source)}.json`;
+  download(name, 'application/json', state.text);
+  setStatus(`Saved the scene as ${name}`, 'ok');
+}
+
+// ---- sharing ----
+
+async function linkCodec() {
+  try {
+    return await import('./link.js');
+  } catch (error) {
+    throw new Error(`the link codec (link.js) cannot be loaded: ${error.message}`);
+  }
+}
+
+function linkSettingsText() {
+  return JSON.stringify({ ...state.settings, ...state.extraOptions });
+}
+
+async function copyLink() {
+  let link;
+  try {
+    const { encodeLink } = await linkCodec();
+    link = encodeLink(state.text, linkSettingsText(), window.location.origin + window.location.pathname);
+  } catch (error) {
+    setStatus(`Cannot make a link: ${error.message}`, 'error');
+    return;
+  }
+  ui.linkOutput.value = link;
+  try {
+    if (!navigator.clipboard?.writeText) throw new Error('no clipboard');
+    await navigator.clipboard.writeText(link);
+    setStatus(`Link copied to the clipboard (${link.length} characters)`, 'ok');
+  } catch {
+    setStatus(`Link below, not copied: the clipboard is not available here (${link.length} characters)`, 'ok');
+  }
+  ui.linkOutput.select();
+}
+
+/** The settings of a link: the core reads them, the page keeps the four it shows and the rest. */
+function settingsFromLink(settingsText) {
+  const normalized = readPlanOptions(settingsText);
+  const given = parseJson(settingsText) ?? {};
+  const pickValue = (key) => (key in given ? given[key] : normalized[key] ?? defaultSettings[key]);
+  const settings = {
+    planner: pickValue('planner'),
+    grid: pickValue('grid'),
+    time_limit_s: pickValue('time_limit_s'),
+    seed: pickValue('seed'),
+  };
+  const extra = {};
+  for (const [k, v] of Object.entries(given)) if (!(k in settings)) extra[k] = v;
+  return { settings, extra };
+}
+
+/** Opens the scene and settings of a #scene= fragment; throws with what is wrong. */
+async function openLink(fragment) {
+  const { decodeLink } = await linkCodec();
+  const { sceneText, settingsText } = await decodeLink(fragment);
+  const report = JSON.parse(state.api.validateScene(sceneText));
+  if (!report.valid) {
+    throw new Error(`the link's scene is invalid: ${report.errors.join('; ')}`);
+  }
+  const { settings, extra } = settingsFromLink(settingsText);
+  state.settings = settings;
+  state.extraOptions = extra;
+  showSettings();
+  showSource(null, '(from a link)');
+  setDocument(sceneText, 'link');
+  const name = report.name || 'scene';
+  setStatus(`${name}: opened from the link`, 'ok');
+}
+
+async function openFromFragment() {
+  try {
+    await openLink(window.location.hash);
+    return true;
+  } catch (error) {
+    const first = state.scenes[0];
+    if (first) await openBundled(first.file);
+    setStatus(`Cannot open the link: ${error.message}`, 'error');
+    return false;
+  }
+}
+
+// ---- keyboard ----
+
+// Fields take their own keys; the scrub slider leaves Space and the arrows to the player.
+function typing(target) {
+  if (!(target instanceof HTMLElement) || target === ui.scrub) return false;
+  if (target.isContentEditable || target.tagName === 'TEXTAREA' || target.tagName === 'SELECT') return true;
+  return target.tagName === 'INPUT' && !['checkbox', 'button', 'file'].includes(target.type);
+}
+
+const pressable = (target) => target instanceof HTMLButtonElement ||
+  (target instanceof HTMLInputElement && ['checkbox', 'file'].includes(target.type));
+
+function toggleHelp(open = ui.helpOverlay.hidden) {
+  ui.helpOverlay.hidden = !open;
+  ui.help.setAttribute('aria-expanded', String(open));
+  if (open) ui.helpClose.focus();
+  else ui.help.focus();
+}
+
+function keydown(e) {
+  const mod = e.ctrlKey || e.metaKey;
+  const key = e.key;
+  if (!ui.helpOverlay.hidden) {
+    if (key === 'Escape' || key === '?') {
+      e.preventDefault();
+      toggleHelp(false);
+    }
+    return;
+  }
+  if (mod && key === 'Enter') {
+    e.preventDefault();
+    runPlan();
+    return;
+  }
+  if (typing(e.target)) {
+    if (key === 'Escape') e.target.blur();
+    return;
+  }
+  // A focused button or checkbox takes Space and Enter itself.
+  if (pressable(e.target) && (key === ' ' || key === 'Enter')) return;
+  const lower = key.toLowerCase();
+  let handled = true;
+  if (mod && lower === 'z' && !e.shiftKey) undo();
+  else if (mod && (lower === 'y' || (lower === 'z' && e.shiftKey))) redo();
+  else if (mod && lower === 's') saveFile();
+  else if (mod || e.altKey) handled = false;
+  else if (key === '?') toggleHelp(true);
+  else if (key === 'Escape') {
+    if (!editor.cancelTool()) selectObstacle(-1);
+  } else if (key === 'Enter') handled = editor.closePolygon();
+  else if (key === 'Backspace' && editor.dropLastVertex()) handled = true;
+  else if (key === 'Delete' || key === 'Backspace') deleteSelected();
+  else if (lower === 'r') editor.setTool(editor.tool === 'rect' ? 'select' : 'rect');
+  else if (lower === 'p') editor.setTool(editor.tool === 'polygon' ? 'select' : 'polygon');
+  else if (lower === 'g') setEditedConfig(state.config === 'start' ? 'goal' : 'start');
+  else if (key === ' ') watch(() => player.toggle());
+  else if (key === 'ArrowRight') watch(() => player.nextEvent());
+  else if (key === 'ArrowLeft') watch(() => player.previousEvent());
+  else if (key === 'Home') watch(() => player.seek(0));
+  else if (key === 'End') watch(() => player.seek(player.duration));
+  else handled = false;
+  if (handled) e.preventDefault();
+}
+
+/** A player action shows the plan on the canvas. */
+function watch(action) {
+  if (!player.timeline) return;
+  state.planView = true;
+  action();
+  draw();
+}
+
+// ---- the parts that need the functions above ----
+
+const editor = new Editor(ui.canvas, {
+  scene: () => state.scene,
+  doc: () => state.doc,
+  view: currentView,
+  config: () => state.config,
+  selected: () => state.selected,
+  select: selectObstacle,
+  begin: () => state.text,
+  live: () => documentChanged(false),
+  end: (before) => recordEdit(before),
+  commit,
+  planView: () => state.planView,
+  leavePlanView,
+  redraw: () => draw(),
+  toolChanged,
+});
+
+const panel = new ScenePanel(ui.scenePanel, {
+  doc: () => state.doc,
+  scene: () => state.scene,
+  selected: () => state.selected,
+  tryEdit,
+  begin: () => state.text,
+  live: () => {
+    leavePlanView();
+    documentChanged(false);
+  },
+  end: (before) => recordEdit(before),
+  flipElbow: (config, i) => {
+    const arm = state.scene?.arms[i];
+    if (!arm) return;
+    leavePlanView();
+    commit((doc) => {
+      doc[config].arms[i] = flipElbow(arm.base, arm.links, doc[config].arms[i], arm.limits)
+        .map((q) => Math.round(q * 1e6) / 1e6);
+    });
+  },
+});
+
+const player = new Player(ui, () => {
+  if (state.planView) draw();
+});
+
+// ---- the hook for tests ----
+
+window.dualarmPage = Object.freeze({
+  sceneText: () => state.text,
+  settings: () => ({ ...state.settings, grid: [...state.settings.grid] }),
+  planText: () => state.plan?.text ?? null,
+  progressEvents: () => state.progressEvents,
+  worldToClient: (x, y) => {
+    const view = currentView();
+    if (!view) return null;
+    const [px, py] = view.toCanvas([x, y]);
+    const r = ui.canvas.getBoundingClientRect();
+    return { x: r.left + px, y: r.top + py };
+  },
+  frame: () => player.time,
+});
+
+// ---- start ----
+
+function wire() {
+  ui.select.addEventListener('change', () => {
+    if (ui.select.value) chooseBundled(ui.select.value);
+  });
+  ui.newScene.addEventListener('click', openNew);
+  ui.openFile.addEventListener('change', () => {
+    const [file] = ui.openFile.files;
+    if (file) openFile(file);
+    ui.openFile.value = '';
+  });
+  ui.saveFile.addEventListener('click', saveFile);
+  ui.undo.addEventListener('click', undo);
+  ui.redo.addEventListener('click', redo);
+  ui.help.addEventListener('click', () => toggleHelp());
+  ui.helpClose.addEventListener('click', () => toggleHelp(false));
+  ui.helpOverlay.addEventListener('click', (e) => {
+    if (e.target === ui.helpOverlay) toggleHelp(false);
+  });
+  ui.editStart.addEventListener('click', () => setEditedConfig('start'));
+  ui.editGoal.addEventListener('click', () => setEditedConfig('goal'));
+  ui.addRect.addEventListener('click', () => editor.setTool(editor.tool === 'rect' ? 'select' : 'rect'));
+  ui.addPolygon.addEventListener('click', () => editor.setTool(editor.tool === 'polygon' ? 'select' : 'polygon'));
+  ui.deleteObstacle.addEventListener('click', deleteSelected);
+  ui.planner.addEventListener('change', () => settingChanged(ui.planner));
+  for (const input of [ui.grid, ui.timeLimit, ui.seed]) input.addEventListener('change', () => settingChanged(input));
+  ui.plan.addEventListener('click', runPlan);
+  ui.cancel.addEventListener('click', () => planner.cancel());
+  ui.showTrace.addEventListener('change', draw);
+  // Using the player shows the plan: these run before the player's own handlers.
+  const playerControls = [ui.play, ui.prev, ui.next, ui.scrub];
+  for (const area of [ui.play.parentElement, ui.timeline]) {
+    for (const type of ['click', 'input']) {
+      area.addEventListener(type, (e) => {
+        if (player.timeline && (playerControls.includes(e.target) || ui.timeline.contains(e.target))) {
+          state.planView = true;
+        }
+      }, true);
+    }
+  }
+  ui.downloadSvg.addEventListener('click', () => {
+    const plan = currentPlan();
+    if (!plan) return;
+    try {
+      download(`${fileStem(state.scene?.name)}-plan.svg`, 'image/svg+xml', state.api.renderSvg(plan.sceneText, plan.text));
+    } catch (error) {
+      setStatus(`Cannot draw the filmstrip: ${error.message}`, 'error');
+    }
+  });
+  ui.downloadPlan.addEventListener('click', () => {
+    const plan = currentPlan();
+    if (plan) download(`${fileStem(state.scene?.name)}-plan.json`, 'application/json', `${plan.text}\n`);
+  });
+  ui.copyLink.addEventListener('click', copyLink);
+  document.addEventListener('keydown', keydown);
+  window.addEventListener('hashchange', () => {
+    if (window.location.hash.startsWith(fragmentKey)) openFromFragment();
+  });
+  new ResizeObserver(() => draw()).observe(ui.canvas);
 }
 
 async function main() {
+  wire();
   try {
-    state.api = await loadModule();
+    const { default: createDualarm } = await import('./wasm/dualarm.mjs');
+    state.api = await createDualarm();
   } catch (error) {
     setStatus(`Cannot load the wasm module (wasm/dualarm.mjs): ${error.message}`, 'error');
     return;
   }
   ui.version.textContent = state.api.version();
+  ui.planner.replaceChildren(...availablePlanners().map((n) => {
+    const option = element('option', `Planner ${n}`);
+    option.value = String(n);
+    return option;
+  }));
+  showSettings();
+  planner.start();
 
   try {
     state.scenes = JSON.parse(await fetchText('scenes/index.json')).scenes;
@@ -139,24 +947,27 @@ async function main() {
     setStatus(`Cannot list the bundled scenes: ${error.message}`, 'error');
     return;
   }
-  if (state.scenes.length === 0) {
-    setStatus('No bundled scenes (the scenes/ folder is empty)', 'error');
-    return;
-  }
   ui.select.replaceChildren(...state.scenes.map((s) => {
     const option = element('option', s.name);
     option.value = s.file;
+    option.title = s.description;
     return option;
   }));
   ui.select.disabled = false;
-  ui.select.addEventListener('change', () => showBundledScene(ui.select.value));
 
-  const wanted = new URL(window.location.href).searchParams.get('scene');
-  const initial = state.scenes.find((s) => s.file === `${wanted}.json`) ?? state.scenes[0];
-  ui.select.value = initial.file;
-  await showBundledScene(initial.file);
-
-  new ResizeObserver(() => drawScene(ui.canvas, state.described)).observe(ui.canvas);
+  if (window.location.hash.startsWith(fragmentKey)) {
+    await openFromFragment();
+  } else if (state.scenes.length === 0) {
+    openNew();
+    setStatus('No bundled scenes (the scenes/ folder is empty): a new scene is open', 'error');
+  } else {
+    const wanted = new URL(window.location.href).searchParams.get('scene');
+    const initial = state.scenes.find((s) => s.file === `${wanted}.json`) ?? state.scenes[0];
+    if (!(await openBundled(initial.file))) openNew();
+  }
+  if (!state.text) openNew();
+  updateControls();
+  ui.body.dataset.ready = 'true';
 }
 
 main();

@@ -1,16 +1,32 @@
-// The page's own code, as far as Node can see it: it parses, maps the workspace into the canvas,
-// and keeps to what a strict Content-Security-Policy allows.
+// The page's own code, as far as Node can see it: every module parses, the view maps the workspace
+// into the canvas, and the page keeps to what a strict Content-Security-Policy allows.
 
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
 import { test } from 'node:test';
 
+import { readdirSync } from 'node:fs';
+import path from 'node:path';
+
 import { fitView } from '../../web/draw.js';
-import { readRepoFile } from './support.mjs';
+import { readRepoFile, repoRoot } from './support.mjs';
 
 const close = (a, b) => assert.ok(Math.abs(a - b) < 1e-9, `${a} != ${b}`);
 
-for (const file of ['web/app.js', 'web/draw.js']) {
+// Every module of the page and its worker (serve.mjs is Node's, not the page's).
+const pageModules = readdirSync(path.join(repoRoot, 'web'))
+  .filter((name) => name.endsWith('.js'))
+  .sort()
+  .map((name) => `web/${name}`);
+
+test('the page\'s modules are all checked here', () => {
+  for (const file of ['web/app.js', 'web/draw.js', 'web/editor.js', 'web/history.js',
+    'web/panel.js', 'web/planner.js', 'web/player.js', 'web/timeline.js', 'web/worker.js']) {
+    assert.ok(pageModules.includes(file), file);
+  }
+});
+
+for (const file of pageModules) {
   test(`${file} is a syntactically valid ES module`, () => {
     const r = spawnSync(process.execPath, ['--input-type=module', '--check'], {
       input: readRepoFile(file), encoding: 'utf8',
@@ -49,7 +65,15 @@ test('the page has no inline script, inline style or inline handler', () => {
 });
 
 test('the page\'s scripts never write HTML from data', () => {
-  for (const file of ['web/app.js', 'web/draw.js']) {
+  for (const file of pageModules) {
     assert.doesNotMatch(readRepoFile(file), /innerHTML|outerHTML|insertAdjacentHTML|document\.write|eval\(|new Function/, file);
+  }
+});
+
+test('the page sets no inline style or handler from its scripts either', () => {
+  for (const file of pageModules) {
+    const source = readRepoFile(file);
+    assert.doesNotMatch(source, /setAttribute\(\s*['"](style|on[a-z]+)['"]/i, file);
+    assert.doesNotMatch(source, /\.on(click|load|error|input|change|keydown|message)\s*=/, file);
   }
 });
