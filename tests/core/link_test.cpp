@@ -50,16 +50,6 @@ std::string framed(std::string_view settings, std::string_view scene) {
   return std::string(kLinkHeader) + "\n" + std::string(settings) + "\n" + std::string(scene);
 }
 
-// A text of `n` bytes over a small alphabet, so that it has many matches of every length.
-std::string small_alphabet_text(std::size_t n, std::uint64_t seed, int letters) {
-  test::TestRandom random{seed};
-  std::string text;
-  for (std::size_t k = 0; k < n; ++k) {
-    text += static_cast<char>('a' + static_cast<int>(random.uniform(0.0, letters)));
-  }
-  return text;
-}
-
 // The token of the parse that starts at byte `at`.
 LzToken token_at(const std::vector<LzToken>& tokens, std::size_t at) {
   std::size_t pos = 0;
@@ -78,6 +68,16 @@ std::size_t parsed_size(const std::vector<LzToken>& tokens) {
 }
 
 #if DUALARM_LINK_DECODER
+
+// A text of `n` bytes over a small alphabet, so that it has many matches of every length.
+std::string small_alphabet_text(std::size_t n, std::uint64_t seed, int letters) {
+  test::TestRandom random{seed};
+  std::string text;
+  for (std::size_t k = 0; k < n; ++k) {
+    text += static_cast<char>('a' + static_cast<int>(random.uniform(0.0, letters)));
+  }
+  return text;
+}
 
 // zlib's own raw DEFLATE, at a level: 0 gives stored blocks, 1 to 9 fixed and dynamic ones.
 std::string zlib_deflate(std::string_view bytes, int level) {
