@@ -26,6 +26,7 @@ export class Editor {
     this.polygon = [];     // world points of the polygon being drawn
     this.box = null;       // [corner, corner] of the rectangle being drawn
     this.pointer = null;   // last world point under the pointer
+    this.pressed = null;   // where the pointer went down with the polygon tool
     canvas.addEventListener('pointerdown', (e) => this.pointerDown(e));
     canvas.addEventListener('pointermove', (e) => this.pointerMove(e));
     canvas.addEventListener('pointerup', (e) => this.pointerUp(e));
@@ -148,6 +149,11 @@ export class Editor {
       this.box = [world, world];
       this.canvas.setPointerCapture(e.pointerId);
       this.host.redraw();
+      return;
+    }
+    if (this.tool === 'polygon') {
+      // Pointer events carry fractions of a pixel, clicks whole pixels: the vertex is placed here.
+      this.pressed = world;
       return;
     }
     if (this.tool !== 'select') return;
@@ -287,7 +293,8 @@ export class Editor {
       this.closePolygon();
       return;
     }
-    this.polygon.push(view.toWorld(this.canvasPoint(e)));
+    this.polygon.push(this.pressed ?? view.toWorld(this.canvasPoint(e)));
+    this.pressed = null;
     this.host.redraw();
   }
 }

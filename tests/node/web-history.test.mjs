@@ -7,8 +7,8 @@ import { test } from 'node:test';
 import { History } from '../../web/history.js';
 
 /** Applies edits a -> b -> c ... to a fresh history; returns it and the current state. */
-function edited(states, limit) {
-  const h = new History(limit);
+function edited(states, limit, maxChars) {
+  const h = new History(limit, maxChars);
   for (let i = 1; i < states.length; ++i) h.record(states[i - 1], states[i]);
   return h;
 }
@@ -58,6 +58,16 @@ test('past its limit the history forgets the oldest states first', () => {
   assert.equal(h.canUndo, false);
 });
 
+test('past its size in characters the history forgets the oldest states, keeping the last', () => {
+  const h = edited(['a'.repeat(4), 'b'.repeat(4), 'c'.repeat(4), 'd'.repeat(4)], 100, 10);
+  assert.equal(h.undo('dddd'), 'cccc');
+  assert.equal(h.undo('cccc'), 'bbbb');
+  assert.equal(h.canUndo, false, '8 characters fit in 10, 12 do not');
+  assert.equal(h.redo('bbbb'), 'cccc');
+  const big = edited(['x'.repeat(50), 'y'], 100, 10);
+  assert.equal(big.undo('y'), 'x'.repeat(50), 'one step is kept whatever its size');
+});
+
 test('clear forgets both directions', () => {
   const h = edited(['a', 'b', 'c']);
   h.undo('c');
@@ -70,4 +80,5 @@ test('a limit that is not a positive integer is refused', () => {
   for (const limit of [0, -1, 1.5, Number.NaN]) {
     assert.throws(() => new History(limit), /history limit must be a positive integer/);
   }
+  assert.throws(() => new History(10, 0), /history size must be positive/);
 });
