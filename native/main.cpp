@@ -366,7 +366,7 @@ Verb add_plan(CLI::App& app) {
       "Options: a link's settings, or --options FILE instead when given; the flags override\n"
       "either, key by key.\n"
       "Exit 0 solved, 1 not solved (failed, timeout, cancelled, invalid_scene), 2 unusable input\n"
-      "(unreadable file, invalid scene or options) or bad usage.");
+      "(unreadable file, invalid scene or options, a broken link) or bad usage.");
   return {command, [options, planner, grid, time_limit, seed] {
             const LinkTexts input = read_scene_argument(options->scene);
             const std::string& scene = input.scene_text;
