@@ -4,8 +4,9 @@
 
 import { drawPicture, fitView } from './draw.js';
 import { Editor } from './editor.js';
+import { roundTo } from './geometry.js';
 import { History } from './history.js';
-import { barEnds, flipElbow, forwardKinematics, graspPoint } from './kinematics.js';
+import { flipElbow, graspPoint } from './kinematics.js';
 import { ScenePanel, typedNumber } from './panel.js';
 import { Player } from './player.js';
 import { PlannerWorker } from './planner.js';
@@ -87,7 +88,6 @@ const state = {
   planView: false,    // the canvas shows the plan rather than start and goal
   progressEvents: 0,
   refreshPending: false,
-  ready: false,
 };
 
 const planner = new PlannerWorker(new URL('./worker.js', import.meta.url));
@@ -540,6 +540,10 @@ async function runPlan() {
       if (timeline && state.text === sceneText) {
         state.planView = true;
         player.load(timeline);
+        // Space now plays the plan rather than pressing Plan again.
+        if (document.activeElement === ui.plan || document.activeElement === document.body) {
+          ui.play.focus();
+        }
       }
     }
   } else if (result.kind === 'stopped') {
@@ -835,7 +839,7 @@ const panel = new ScenePanel(ui.scenePanel, {
     leavePlanView();
     commit((doc) => {
       doc[config].arms[i] = flipElbow(arm.base, arm.links, doc[config].arms[i], arm.limits)
-        .map((q) => Math.round(q * 1e6) / 1e6);
+        .map((q) => roundTo(q, 6));
     });
   },
 });

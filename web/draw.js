@@ -115,7 +115,7 @@ function drawBar(ctx, view, bar, grasps, radius, color, look, tag) {
   const [a, b] = bar.map((p) => view.toCanvas(p));
   label(ctx, 'A', [a[0], a[1] - 12], color);
   label(ctx, 'B', [b[0], b[1] - 12], color);
-  if (tag) label(ctx, tag, [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2 + 14], color);
+  if (tag) label(ctx, tag, [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2 + 20], color);
 }
 
 function drawHandle(ctx, handle, colors) {

@@ -35,6 +35,7 @@ export class Editor {
   }
 
   setTool(tool) {
+    if (tool !== 'select') this.host.leavePlanView();
     this.tool = tool;
     this.polygon = [];
     this.box = null;
