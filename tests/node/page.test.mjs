@@ -77,3 +77,19 @@ test('the page sets no inline style or handler from its scripts either', () => {
     assert.doesNotMatch(source, /\.on(click|load|error|input|change|keydown|message)\s*=/, file);
   }
 });
+
+test('the page has every element of its contract, once', () => {
+  const html = readRepoFile('web/index.html');
+  const ids = [...html.matchAll(/\sid="([^"]+)"/g)].map((m) => m[1]);
+  for (const id of ['scene-select', 'new-scene', 'open-file', 'save-file', 'view', 'status',
+    'messages', 'undo', 'redo', 'help', 'help-overlay', 'add-rect', 'add-polygon',
+    'delete-obstacle', 'planner-select', 'grid-input', 'time-limit-input', 'seed-input',
+    'plan-button', 'cancel-button', 'progress', 'progress-phase', 'elapsed', 'outcome',
+    'outcome-message', 'play-button', 'speed-select', 'scrub', 'prev-event', 'next-event',
+    'timeline', 'show-trace', 'download-svg', 'download-plan', 'copy-link', 'link-output']) {
+    assert.equal(ids.filter((x) => x === id).length, 1, id);
+  }
+  assert.match(html, /<body data-plan-state="idle">/);
+  assert.match(html, /<div id="help-overlay"[^>]*\shidden>/);
+  for (const speed of ['0.25', '0.5', '1', '2', '4']) assert.match(html, new RegExp(`<option value="${speed}"`));
+});
