@@ -502,6 +502,9 @@ async function runPlan() {
   const sceneText = state.text;
   const options = { ...state.extraOptions, ...state.settings, progress_interval_s: progressIntervalS };
   state.progressEvents = 0;
+  // A new run replaces the last plan, whatever it ends with.
+  state.plan = null;
+  state.planView = false;
   ui.body.dataset.planState = 'running';
   ui.progress.value = 0;
   ui.phase.textContent = 'starting';
@@ -518,6 +521,7 @@ async function runPlan() {
     ui.phase.textContent = phase;
   });
   updateControls();
+  draw();
   const result = await running;
   clearInterval(elapsedTimer);
   showElapsed();
