@@ -700,6 +700,9 @@ function settingsFromLink(settingsText) {
     time_limit_s: pickValue('time_limit_s'),
     seed: pickValue('seed'),
   };
+  if (!Number.isSafeInteger(settings.seed)) {
+    throw new Error(`seed: the page takes seeds up to 2^53 - 1 = ${Number.MAX_SAFE_INTEGER}; this link's is larger`);
+  }
   const extra = {};
   for (const [k, v] of Object.entries(given)) if (!(k in settings)) extra[k] = v;
   return { settings, extra };
