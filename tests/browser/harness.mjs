@@ -152,8 +152,10 @@ export class Session {
     const context = this.#context;
     this.#context = null;
     if (context) {
+      let timer;
       await Promise.race([context.close().catch(() => {}),
-        new Promise((resolve) => setTimeout(resolve, 15_000))]);
+        new Promise((resolve) => { timer = setTimeout(resolve, 15_000); })]);
+      clearTimeout(timer);
     }
     const server = this.#server;
     this.#server = null;

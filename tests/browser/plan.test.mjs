@@ -115,6 +115,7 @@ describe('planning in the page', () => {
       const elapsed = await text(page, 'elapsed');
       await waitUntil(page, 'the elapsed time to move while planning',
         (was) => document.getElementById('elapsed').textContent !== was, elapsed, 5_000);
+      assert.match(await text(page, 'progress-phase'), /\S/, 'no phase shown while running');
       await shot(page, 'running');
 
       await page.locator('#cancel-button').click();
