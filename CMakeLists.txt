@@ -62,6 +62,8 @@ endif()
 if(EMSCRIPTEN)
   add_compile_options(-fexceptions -msimd128)
   add_link_options(-fexceptions)
+  # The repository's package.json makes .js files ES modules; the wasm test binary is CommonJS.
+  file(WRITE "${CMAKE_BINARY_DIR}/package.json" "{\"type\": \"commonjs\"}\n")
 endif()
 
 add_subdirectory(core)
