@@ -1253,8 +1253,7 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
                       ? settings.bar_margin_m
                       : 0.5 * std::max({dx, dy, 0.5 * scene.object.length * dtheta});
   const double t_grid = context.elapsed_ms();
-  const BarGrid grid =
-      build_bar_grid(scene, spec, [&] { return context.keep_going(0.0, "grid"); });
+  const BarGrid grid = build_bar_grid(scene, spec, [&] { return context.keep_going(0.0, "grid"); });
   plan.stats["grid_ms"] = context.elapsed_ms() - t_grid;
   if (grid.stopped) return stopped("grid construction");
   if (!context.keep_going(0.2, "potential")) return stopped("grid construction");
