@@ -3,6 +3,7 @@ add_library(dualarm_core STATIC
   src/api_link.cpp
   src/api_plan.cpp
   src/bar_grid.cpp
+  src/cgrasp.cpp
   src/check.cpp
   src/collision.cpp
   src/detmath.cpp

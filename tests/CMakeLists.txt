@@ -3,6 +3,7 @@ set(DUALARM_TEST_SOURCES
   core/main.cpp
   core/api_test.cpp
   core/bar_grid_test.cpp
+  core/cgrasp_test.cpp
   core/check_test.cpp
   core/detmath_test.cpp
   core/collision_test.cpp

@@ -1,0 +1,105 @@
+#pragma once
+/// C_grasp for one grasp pairing, discretised as in section 5 of Koga and Latombe (Planner 2):
+/// the first layer of Planner 2, not a planner. Arms in the bar's plane ("same" layer), two 2-link
+/// arms, joint limits allowed. A 3-D grid over arm 1's joint angles (q1, q2) and the passive angle
+/// psi at arm 1's contact with the bar (the bar's direction less arm 1's last link's direction):
+/// each cell fixes arm 1 and the bar, and arm 2 takes its two inverse-kinematics solutions for the
+/// other grasp point, one sub-grid per elbow branch (+1, -1). The sub-grids are glued where arm 2's
+/// links are almost aligned. Every cell is tested by Validity (the checker's exact collision model
+/// and joint limits). Free cells are grouped into connected components by union-find with the
+/// paper's adjacency: axis neighbours (angles wrap) in one sub-grid, or across the glue, whose
+/// arm-2 joint angles differ by about one increment at most.
+///
+/// What the next layer (the manipulation graph: components as nodes, links by jump points and
+/// 4-D transit searches; transfer paths by best-first search inside a component) needs from this:
+/// the component of every cell (`component`), their sizes, each cell's configuration
+/// (`cgrasp_config`), the adjacency (`cgrasp_adjacent`, to search a component's cells), and the
+/// component a given configuration falls in (`cgrasp_component_of`, for the start, the goal and
+/// the ends of transit paths). Cells of one bar pose in two components are the jump points.
+///
+/// Settings that are the paper's choices: 3 degrees per axis (120 cells per turn), the glue at one
+/// increment. Closeness is the paper's measure (arm 2's joint angles, in increments) at 3 rather
+/// than its "about one" (see CgraspSettings). The cell bound is this project's.
+
+#include "dualarm/plan.h"
+#include "dualarm/plan_context.h"
+#include "dualarm/scene.h"
+#include "dualarm/validity.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace dualarm {
+
+struct CgraspSettings {
+  int cells_per_turn = 120;  // cells over a full turn of each of q1, q2, psi (paper: 3 degrees)
+  // Arm 2's joints may differ by this many increments between adjacent cells. The paper says
+  // about one; but a step of arm 1 swings the bar like a lever, so arm 2's joints turn by two or
+  // three increments across most of C_grasp, and one splits free space into thousands of pieces
+  // (tests/data/scenes/p2-free.json at 3 degrees: 26821 components at 1, one of 52273 of its
+  // 65576 free cells at 3). Three still keeps apart the near-singular jumps the paper guards
+  // against, where arm 2's joints turn by much more than the step that moved the bar.
+  double closeness_increments = 3.0;
+  double glue_increments = 1.0;  // sub-grids glued where arm 2's elbow is this near 0 or pi
+  long max_cells = 16'000'000;   // bound on 2 * cells_per_turn^3, the work and the memory
+};
+
+enum class CellState : std::uint8_t { Unreachable, Blocked, Free };
+
+/// The grid of one pairing. Cell index: ((branch * n + i) * n + j) * n + k, branch 0 for arm 2's
+/// elbow +1 and 1 for elbow -1; i, j, k index q1, q2, psi at the angle wrap_angle(index * step).
+struct CgraspGrid {
+  PlanStatus status = PlanStatus::Failed;  // Solved when complete; else why it is not
+  std::string message;                     // the reason when not Solved
+  std::array<int, 2> pairing{0, 1};        // arm i holds grasp point pairing[i]
+  int n = 0;                               // cells per axis
+  double step = 0.0;                       // rad
+  double closeness_rad = 0.0;
+  double glue_rad = 0.0;
+  std::vector<CellState> state;         // per cell
+  std::vector<std::int32_t> component;  // per cell, -1 when not free
+  std::vector<long> component_sizes;    // per component; ids in order of their first cell
+  std::vector<float> arm2;  // per base cell (i, j, k): arm 2's q1 (elbow +1), q1 (elbow -1), |q2|
+  // counts and phase times
+  long free_cells = 0;
+  long blocked_cells = 0;
+  long unreachable_cells = 0;
+  long collision_checks = 0;
+  double grid_ms = 0.0;
+  double components_ms = 0.0;
+
+  long cells() const { return 2L * n * n * n; }
+  long index(int branch, int i, int j, int k) const {
+    return ((static_cast<long>(branch) * n + i) * n + j) * n + k;
+  }
+  /// Arm 2's wrapped joint angles at a cell, as stored (float).
+  std::array<double, 2> arm2_angles(long cell) const;
+};
+
+/// Builds the grid of `pairing` ({0,1} or {1,0}) for `scene` with `validity` (of that scene).
+/// Scenes other than "same" layer with two 2-link arms, a bad pairing or bad settings give
+/// InvalidScene with the reason. Polls `context` every (q1, q2) slice and every plane of the
+/// component sweep; when it stops, the status is its stop_status and the grid is incomplete.
+CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array<int, 2> pairing,
+                        const CgraspSettings& settings, PlanContext& context);
+
+/// The configuration of a cell, computed in double: arm 1 at the grid angles (for a limited joint,
+/// the value equivalent modulo 2 pi nearest the middle of its range), the bar from the passive
+/// angle, arm 2 from its inverse kinematics (likewise). False when arm 2 cannot reach (arm 1 and
+/// the bar are set all the same).
+bool cgrasp_config(const Scene& scene, const CgraspGrid& grid, long cell, Config& out);
+
+/// The paper's adjacency of two free cells a != b: grid neighbours along one axis (or the same
+/// base cell), in one sub-grid or both in the glue, arm 2's joints within closeness.
+bool cgrasp_adjacent(const CgraspGrid& grid, long a, long b);
+
+/// The component a grasp configuration of the grid's pairing falls in: the free cell nearest to
+/// it (among the cells around its angles, in either sub-grid, arm 2's joints within closeness of
+/// its own), -1 when `c` does not hold the bar with the pairing (within `grasp_tol_m`), is not
+/// free, or no such cell is free. Sets `*cell` to that cell when given.
+int cgrasp_component_of(const Scene& scene, const Validity& validity, const CgraspGrid& grid,
+                        const Config& c, long* cell = nullptr, double grasp_tol_m = 1e-6);
+
+}  // namespace dualarm

@@ -1,0 +1,377 @@
+#include "dualarm/cgrasp.h"
+
+#include "dualarm/collision.h"
+#include "dualarm/detmath.h"
+#include "dualarm/kinematics.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstddef>
+#include <span>
+#include <string>
+#include <utility>
+
+namespace dualarm {
+namespace {
+
+// rad, slack on the closeness and glue bounds for the float storage of arm 2's angles
+constexpr double kAngleSlack = 1e-6;
+
+struct CellCoords {
+  int branch = 0;
+  int i = 0;
+  int j = 0;
+  int k = 0;
+};
+
+CellCoords decode(const CgraspGrid& g, long cell) {
+  CellCoords c;
+  const long n = g.n;
+  c.k = static_cast<int>(cell % n);
+  cell /= n;
+  c.j = static_cast<int>(cell % n);
+  cell /= n;
+  c.i = static_cast<int>(cell % n);
+  c.branch = static_cast<int>(cell / n);
+  return c;
+}
+
+double grid_angle(const CgraspGrid& g, int index) {
+  return wrap_angle(static_cast<double>(index) * g.step);
+}
+
+// A grid or inverse-kinematics angle as the arm holds it: for a limited joint, the value equal
+// modulo 2 pi nearest the middle of its range (a range [0, pi] holds pi, not -pi).
+double held_angle(const Arm& arm, std::size_t joint, double q) {
+  if (joint >= arm.limits.size() || !arm.limits[joint].limited) return q;
+  return nearest_equivalent(q, 0.5 * (arm.limits[joint].lo + arm.limits[joint].hi));
+}
+
+bool within_limits(const Arm& arm, const std::array<double, 2>& q) {
+  for (std::size_t j = 0; j < 2 && j < arm.limits.size(); ++j) {
+    const JointLimit& l = arm.limits[j];
+    if (l.limited && !(l.lo <= q[j] && q[j] <= l.hi)) return false;
+  }
+  return true;
+}
+
+// The bar pose with grasp point `g` on `effector` and direction theta.
+Pose bar_pose(const Bar& bar, int g, const Vec2& effector, double theta) {
+  const Vec2& p = bar.grasp_points[static_cast<std::size_t>(g)];
+  double s = 0.0;
+  double c = 0.0;
+  dm::sincos(theta, s, c);
+  return {effector.x() - (c * p.x() - s * p.y()), effector.y() - (s * p.x() + c * p.y()), theta};
+}
+
+int wrap_index(int v, int n) {
+  return ((v % n) + n) % n;
+}
+
+int nearest_index(const CgraspGrid& g, double a) {
+  return wrap_index(static_cast<int>(std::lround(wrap_angle(a) / g.step)), g.n);
+}
+
+bool in_glue(const CgraspGrid& g, long base) {
+  const double c = g.arm2[static_cast<std::size_t>(3 * base + 2)];
+  return c <= g.glue_rad + kAngleSlack || c >= kPi - g.glue_rad - kAngleSlack;
+}
+
+bool arm2_close(const CgraspGrid& g, const std::array<double, 2>& a,
+                const std::array<double, 2>& b) {
+  const double bound = g.closeness_rad + kAngleSlack;
+  return std::abs(wrap_angle(a[0] - b[0])) <= bound && std::abs(wrap_angle(a[1] - b[1])) <= bound;
+}
+
+// Adjacency of two free cells already known to be neighbours (or one base cell's two branches).
+bool close_and_glued(const CgraspGrid& g, long a, long b) {
+  const long base_cells = static_cast<long>(g.n) * g.n * g.n;
+  const long base_a = a % base_cells;
+  const long base_b = b % base_cells;
+  if (a / base_cells != b / base_cells && !(in_glue(g, base_a) && in_glue(g, base_b))) {
+    return false;
+  }
+  return arm2_close(g, g.arm2_angles(a), g.arm2_angles(b));
+}
+
+int find_root(std::vector<std::int32_t>& parent, std::int32_t x) {
+  while (parent[static_cast<std::size_t>(x)] != x) {
+    const std::int32_t up = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+    parent[static_cast<std::size_t>(x)] = up;  // path halving
+    x = up;
+  }
+  return x;
+}
+
+void unite(std::vector<std::int32_t>& parent, std::int32_t a, std::int32_t b) {
+  const std::int32_t ra = find_root(parent, a);
+  const std::int32_t rb = find_root(parent, b);
+  if (ra == rb) return;
+  // the smaller index becomes the root: the same forest on every run
+  parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
+}
+
+CgraspGrid refuse(CgraspGrid g, std::string message) {
+  g.status = PlanStatus::InvalidScene;
+  g.message = std::move(message);
+  return g;
+}
+
+}  // namespace
+
+std::array<double, 2> CgraspGrid::arm2_angles(long cell) const {
+  const long base_cells = static_cast<long>(n) * n * n;
+  const long base = cell % base_cells;
+  const bool minus = cell / base_cells == 1;
+  const double q1 = arm2[static_cast<std::size_t>(3 * base + (minus ? 1 : 0))];
+  const double c = arm2[static_cast<std::size_t>(3 * base + 2)];
+  return {q1, minus ? -c : c};
+}
+
+CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array<int, 2> pairing,
+                        const CgraspSettings& settings, PlanContext& context) {
+  CgraspGrid g;
+  g.pairing = pairing;
+  if (scene.arms_layer != ArmsLayer::Same) {
+    return refuse(g, "C_grasp needs the arms in the bar's plane (arms_layer \"same\")");
+  }
+  for (const Arm& arm : scene.arms) {
+    if (arm.joints() != 2) {
+      return refuse(g, "C_grasp needs two 2-link arms; arm '" + arm.name + "' has " +
+                           std::to_string(arm.joints()) + " links");
+    }
+  }
+  if (!(pairing == std::array<int, 2>{0, 1} || pairing == std::array<int, 2>{1, 0})) {
+    return refuse(g, "grasp pairing must be {0, 1} or {1, 0}");
+  }
+  if (settings.cells_per_turn < 4 || settings.cells_per_turn > 4096) {
+    return refuse(g, "cells_per_turn must be between 4 and 4096, not " +
+                         std::to_string(settings.cells_per_turn));
+  }
+  const double n3 = 2.0 * std::pow(static_cast<double>(settings.cells_per_turn), 3.0);
+  if (!(n3 <= static_cast<double>(settings.max_cells)) || n3 > 2147483647.0) {
+    return refuse(g, "a C_grasp grid of " + std::to_string(settings.cells_per_turn) +
+                         " cells per turn has more than max_cells (" +
+                         std::to_string(settings.max_cells) + ") cells");
+  }
+  if (!(settings.closeness_increments > 0.0 && std::isfinite(settings.closeness_increments))) {
+    return refuse(g, "closeness_increments must be a positive number");
+  }
+  if (!(settings.glue_increments >= 0.0 && std::isfinite(settings.glue_increments))) {
+    return refuse(g, "glue_increments must be a number >= 0");
+  }
+  assert(validity.scene == &scene);
+
+  const int n = settings.cells_per_turn;
+  g.n = n;
+  g.step = kTwoPi / n;
+  g.closeness_rad = settings.closeness_increments * g.step;
+  g.glue_rad = settings.glue_increments * g.step;
+  const long base_cells = static_cast<long>(n) * n * n;
+  g.state.assign(static_cast<std::size_t>(2 * base_cells), CellState::Blocked);
+  g.arm2.assign(static_cast<std::size_t>(3 * base_cells), 0.0f);
+
+  const double t0 = context.elapsed_ms();
+  const Arm& arm1 = scene.arms[0];
+  const Arm& arm2 = scene.arms[1];
+  std::array<ArmPoints, 2> points{};
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const double fraction = 0.8 * static_cast<double>(i * n + j) / static_cast<double>(n * n);
+      if (!context.keep_going(fraction, "cgrasp grid")) {
+        g.status = context.stop_status();
+        g.message = "stopped while testing the C_grasp cells";
+        return g;
+      }
+      const std::array<double, 2> q1{held_angle(arm1, 0, grid_angle(g, i)),
+                                     held_angle(arm1, 1, grid_angle(g, j))};
+      if (!within_limits(arm1, q1)) continue;   // the slice stays blocked
+      forward_kinematics(arm1, q1, points[0]);  // shared by the whole slice
+      const double phi = q1[0] + q1[1];
+      for (int k = 0; k < n; ++k) {
+        const long base = (static_cast<long>(i) * n + j) * n + k;
+        const Pose pose =
+            bar_pose(scene.object, pairing[0], points[0].effector(), phi + grid_angle(g, k));
+        const Ik2Result ik = ik_2link(arm2.base, arm2.links[0], arm2.links[1],
+                                      grasp_point(scene.object, pose, pairing[1]));
+        if (ik.count == 0) {
+          g.state[static_cast<std::size_t>(base)] = CellState::Unreachable;
+          g.state[static_cast<std::size_t>(base_cells + base)] = CellState::Unreachable;
+          continue;
+        }
+        g.arm2[static_cast<std::size_t>(3 * base)] = static_cast<float>(ik.solutions[0].q1);
+        g.arm2[static_cast<std::size_t>(3 * base + 1)] = static_cast<float>(ik.solutions[1].q1);
+        g.arm2[static_cast<std::size_t>(3 * base + 2)] = static_cast<float>(ik.solutions[0].q2);
+        // the bar's own pairs, once for both branches (check_collision repeats the same test)
+        if (!check_bar_collision(validity.model, pose).free) continue;
+        for (int b = 0; b < 2; ++b) {
+          const Ik2& s = ik.solutions[static_cast<std::size_t>(b)];
+          const std::array<double, 2> q2{held_angle(arm2, 0, s.q1), held_angle(arm2, 1, s.q2)};
+          if (!within_limits(arm2, q2)) continue;
+          forward_kinematics(arm2, q2, points[1]);
+          ++g.collision_checks;
+          if (check_collision(validity.model, points, pose).free) {
+            g.state[static_cast<std::size_t>(b * base_cells + base)] = CellState::Free;
+          }
+        }
+      }
+    }
+  }
+  for (const CellState s : g.state) {
+    if (s == CellState::Free) ++g.free_cells;
+    if (s == CellState::Blocked) ++g.blocked_cells;
+    if (s == CellState::Unreachable) ++g.unreachable_cells;
+  }
+  const double t1 = context.elapsed_ms();
+  g.grid_ms = t1 - t0;
+
+  // Union-find over the free cells, each joined to its +1 neighbour along every axis (in both
+  // sub-grids) and, from branch 0, to its own base cell in branch 1.
+  const long cells = g.cells();
+  std::vector<std::int32_t> parent(static_cast<std::size_t>(cells));
+  for (long c = 0; c < cells; ++c)
+    parent[static_cast<std::size_t>(c)] = static_cast<std::int32_t>(c);
+  auto is_free = [&](long c) { return g.state[static_cast<std::size_t>(c)] == CellState::Free; };
+  for (int b = 0; b < 2; ++b) {
+    for (int i = 0; i < n; ++i) {
+      const double fraction = 0.8 + 0.2 * static_cast<double>(b * n + i) / (2.0 * n);
+      if (!context.keep_going(fraction, "cgrasp components")) {
+        g.status = context.stop_status();
+        g.message = "stopped while grouping the C_grasp cells";
+        return g;
+      }
+      for (int j = 0; j < n; ++j) {
+        for (int k = 0; k < n; ++k) {
+          const long a = g.index(b, i, j, k);
+          if (!is_free(a)) continue;
+          const std::array<std::array<int, 3>, 3> next{{{wrap_index(i + 1, n), j, k},
+                                                        {i, wrap_index(j + 1, n), k},
+                                                        {i, j, wrap_index(k + 1, n)}}};
+          for (const std::array<int, 3>& m : next) {
+            for (int nb = 0; nb < 2; ++nb) {
+              const long c = g.index(nb, m[0], m[1], m[2]);
+              if (c != a && is_free(c) && close_and_glued(g, a, c)) {
+                unite(parent, static_cast<std::int32_t>(a), static_cast<std::int32_t>(c));
+              }
+            }
+          }
+          if (b == 0) {
+            const long c = g.index(1, i, j, k);
+            if (is_free(c) && close_and_glued(g, a, c)) {
+              unite(parent, static_cast<std::int32_t>(a), static_cast<std::int32_t>(c));
+            }
+          }
+        }
+      }
+    }
+  }
+  // Ids in order of each component's first cell.
+  g.component.assign(static_cast<std::size_t>(cells), -1);
+  for (long c = 0; c < cells; ++c) {
+    if (!is_free(c)) continue;
+    const std::size_t root =
+        static_cast<std::size_t>(find_root(parent, static_cast<std::int32_t>(c)));
+    if (g.component[root] < 0) {
+      g.component[root] = static_cast<std::int32_t>(g.component_sizes.size());
+      g.component_sizes.push_back(0);
+    }
+    g.component[static_cast<std::size_t>(c)] = g.component[root];
+    ++g.component_sizes[static_cast<std::size_t>(g.component[root])];
+  }
+  g.components_ms = context.elapsed_ms() - t1;
+  g.status = PlanStatus::Solved;
+  return g;
+}
+
+bool cgrasp_config(const Scene& scene, const CgraspGrid& grid, long cell, Config& out) {
+  assert(cell >= 0 && cell < grid.cells());
+  const CellCoords c = decode(grid, cell);
+  const Arm& arm1 = scene.arms[0];
+  const Arm& arm2 = scene.arms[1];
+  const std::array<double, 2> q1{held_angle(arm1, 0, grid_angle(grid, c.i)),
+                                 held_angle(arm1, 1, grid_angle(grid, c.j))};
+  out.arms[0] = {q1[0], q1[1]};
+  const ArmPoints p1 = forward_kinematics(arm1, q1);
+  const Pose pose =
+      bar_pose(scene.object, grid.pairing[0], p1.effector(), q1[0] + q1[1] + grid_angle(grid, c.k));
+  out.object = pose;
+  const Ik2Result ik = ik_2link(arm2.base, arm2.links[0], arm2.links[1],
+                                grasp_point(scene.object, pose, grid.pairing[1]));
+  if (ik.count == 0) return false;
+  const Ik2& s = ik.solutions[static_cast<std::size_t>(c.branch)];
+  out.arms[1] = {held_angle(arm2, 0, s.q1), held_angle(arm2, 1, s.q2)};
+  return true;
+}
+
+bool cgrasp_adjacent(const CgraspGrid& grid, long a, long b) {
+  if (a == b || a < 0 || b < 0 || a >= grid.cells() || b >= grid.cells()) return false;
+  if (grid.state[static_cast<std::size_t>(a)] != CellState::Free ||
+      grid.state[static_cast<std::size_t>(b)] != CellState::Free) {
+    return false;
+  }
+  const CellCoords x = decode(grid, a);
+  const CellCoords y = decode(grid, b);
+  const std::array<int, 3> dx{x.i, x.j, x.k};
+  const std::array<int, 3> dy{y.i, y.j, y.k};
+  int moved = 0;
+  for (std::size_t m = 0; m < 3; ++m) {
+    if (dx[m] == dy[m]) continue;
+    const bool step =
+        wrap_index(dx[m] + 1, grid.n) == dy[m] || wrap_index(dy[m] + 1, grid.n) == dx[m];
+    if (!step) return false;
+    ++moved;
+  }
+  if (moved > 1 || (moved == 0 && x.branch == y.branch)) return false;
+  return close_and_glued(grid, a, b);
+}
+
+int cgrasp_component_of(const Scene& scene, const Validity& validity, const CgraspGrid& grid,
+                        const Config& c, long* cell, double grasp_tol_m) {
+  if (grid.status != PlanStatus::Solved) return -1;
+  if (c.arms[0].size() != 2 || c.arms[1].size() != 2) return -1;
+  for (std::size_t a = 0; a < 2; ++a) {
+    const Vec2 e = effector_point(scene.arms[a], c.arms[a]);
+    const Vec2 gp = grasp_point(scene.object, c.object, grid.pairing[a]);
+    if (!((e - gp).norm() <= grasp_tol_m)) return -1;
+  }
+  if (!validity.is_free(c)) return -1;
+  const double q1 = c.arms[0][0];
+  const double q2 = c.arms[0][1];
+  const double psi = c.object.theta - q1 - q2;
+  const std::array<double, 2> own{wrap_angle(c.arms[1][0]), wrap_angle(c.arms[1][1])};
+  const std::array<double, 3> angles{q1, q2, psi};
+  std::array<int, 3> centre{};
+  for (std::size_t m = 0; m < 3; ++m) centre[m] = nearest_index(grid, angles[m]);
+  long best = -1;
+  double best_distance = 0.0;
+  for (int b = 0; b < 2; ++b) {
+    for (int di = -1; di <= 1; ++di) {
+      for (int dj = -1; dj <= 1; ++dj) {
+        for (int dk = -1; dk <= 1; ++dk) {
+          const std::array<int, 3> idx{wrap_index(centre[0] + di, grid.n),
+                                       wrap_index(centre[1] + dj, grid.n),
+                                       wrap_index(centre[2] + dk, grid.n)};
+          const long id = grid.index(b, idx[0], idx[1], idx[2]);
+          if (grid.state[static_cast<std::size_t>(id)] != CellState::Free) continue;
+          const std::array<double, 2> other = grid.arm2_angles(id);
+          if (!arm2_close(grid, own, other)) continue;
+          double d =
+              std::abs(wrap_angle(own[0] - other[0])) + std::abs(wrap_angle(own[1] - other[1]));
+          for (std::size_t m = 0; m < 3; ++m) {
+            d += std::abs(wrap_angle(angles[m] - grid_angle(grid, idx[m])));
+          }
+          if (best < 0 || d < best_distance || (d == best_distance && id < best)) {
+            best = id;
+            best_distance = d;
+          }
+        }
+      }
+    }
+  }
+  if (best < 0) return -1;
+  if (cell != nullptr) *cell = best;
+  return grid.component[static_cast<std::size_t>(best)];
+}
+
+}  // namespace dualarm

@@ -1,0 +1,276 @@
+// C_grasp grids and their connected components (Planner 2's first layer): every cell's verdict
+// against Validity, cells grasped, components that the geometry separates (the chain of arms and
+// bar passes over a block or under it, never from one to the other), an obstacle out of reach
+// that changes nothing, cancellation and the time limit, determinism, and configurations mapped
+// to their component.
+
+#include "support.h"
+
+#include "dualarm/cgrasp.h"
+
+#include "dualarm/kinematics.h"
+#include "dualarm/scene_io.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace dualarm {
+namespace {
+
+using test::read_repo_file;
+
+Scene test_scene(const std::string& name) {
+  return parse_scene(read_repo_file("tests/data/scenes/" + name + ".json"));
+}
+
+CgraspSettings coarse(int cells = 36) {
+  CgraspSettings s;
+  s.cells_per_turn = cells;  // 10 degrees: fast, and the wasm build runs the same tests
+  return s;
+}
+
+CgraspGrid build(const Scene& scene, const Validity& validity, std::array<int, 2> pairing,
+                 const CgraspSettings& settings = coarse()) {
+  PlanContext context(1, 60.0);
+  return build_cgrasp(scene, validity, pairing, settings, context);
+}
+
+Config config_of(const Scene& scene, const CgraspGrid& g, long cell) {
+  Config c;
+  REQUIRE(cgrasp_config(scene, g, cell, c));
+  return c;
+}
+
+// Winding number of the closed chain base 1, elbow 1, effector 1, effector 2, elbow 2, base 2
+// (and back along the bases' line) around p: the block inside the loop (chain over it) or not.
+int winding(const Scene& scene, const Config& c, const Vec2& p) {
+  const ArmPoints a = forward_kinematics(scene.arms[0], c.arms[0]);
+  const ArmPoints b = forward_kinematics(scene.arms[1], c.arms[1]);
+  const std::vector<Vec2> loop{a.p[0], a.p[1], a.p[2], b.p[2], b.p[1], b.p[0]};
+  double turn = 0.0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const Vec2 u = loop[i] - p;
+    const Vec2 v = loop[(i + 1) % loop.size()] - p;
+    turn += std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v));
+  }
+  return static_cast<int>(std::lround(turn / kTwoPi));
+}
+
+}  // namespace
+
+TEST_CASE("cgrasp cells agree with Validity and hold the bar", "[cgrasp]") {
+  const Scene scene = test_scene("p2-free");
+  const Validity validity(scene);
+  for (const std::array<int, 2> pairing : {std::array<int, 2>{0, 1}, std::array<int, 2>{1, 0}}) {
+    const CgraspGrid g = build(scene, validity, pairing);
+    INFO("pairing " << pairing[0] << pairing[1] << ": " << g.message);
+    REQUIRE(g.status == PlanStatus::Solved);
+    REQUIRE(g.n == 36);
+    REQUIRE(g.cells() == 2L * 36 * 36 * 36);
+    CHECK(g.free_cells + g.blocked_cells + g.unreachable_cells == g.cells());
+    CHECK(g.free_cells > 500);
+    CHECK(g.unreachable_cells > 0);
+    CHECK(g.collision_checks > 0);
+    long sum = 0;
+    for (const long z : g.component_sizes) sum += z;
+    CHECK(sum == g.free_cells);
+    long checked_blocked = 0;
+    for (long cell = 0; cell < g.cells(); ++cell) {
+      const CellState s = g.state[static_cast<std::size_t>(cell)];
+      Config c;
+      const bool reachable = cgrasp_config(scene, g, cell, c);
+      if (s == CellState::Unreachable) {
+        CHECK_FALSE(reachable);
+        continue;
+      }
+      if (!reachable) {
+        // only a slice where arm 1 is past a limit is blocked before arm 2 is solved
+        CHECK(s == CellState::Blocked);
+        const std::vector<JointLimit>& l = scene.arms[0].limits;
+        const bool past = (l[0].limited && !(l[0].lo <= c.arms[0][0] && c.arms[0][0] <= l[0].hi)) ||
+                          (l[1].limited && !(l[1].lo <= c.arms[0][1] && c.arms[0][1] <= l[1].hi));
+        if (!past) FAIL("cell " << cell << " is blocked and arm 2 cannot reach it");
+        ++checked_blocked;
+        continue;
+      }
+      if (s == CellState::Blocked) {
+        if (!validity.is_free(c))
+          ++checked_blocked;
+        else
+          FAIL("cell " << cell << " is blocked but Validity finds it free");
+        continue;
+      }
+      if (!validity.is_free(c)) FAIL("cell " << cell << " is free but Validity finds it blocked");
+      REQUIRE(g.component[static_cast<std::size_t>(cell)] >= 0);
+      for (std::size_t a = 0; a < 2; ++a) {
+        const Vec2 e = effector_point(scene.arms[a], c.arms[a]);
+        const Vec2 gp = grasp_point(scene.object, c.object, pairing[a]);
+        if (!((e - gp).norm() <= 1e-9))
+          FAIL("cell " << cell << " arm " << a << " off by " << (e - gp).norm());
+      }
+    }
+    CHECK(checked_blocked == g.blocked_cells);
+    // free space is mostly one piece; the rest are slivers at joint limits and singularities
+    long largest = 0;
+    for (const long z : g.component_sizes) largest = std::max(largest, z);
+    CHECK(largest > g.free_cells / 2);
+  }
+}
+
+TEST_CASE("cgrasp keeps the chain over a block apart from the chain under it", "[cgrasp]") {
+  const Scene free_scene = test_scene("p2-free");
+  const Scene scene = test_scene("p2-block");
+  const Validity free_validity(free_scene);
+  const Validity validity(scene);
+  const CgraspGrid open = build(free_scene, free_validity, {0, 1});
+  const CgraspGrid g = build(scene, validity, {0, 1});
+  REQUIRE(open.status == PlanStatus::Solved);
+  REQUIRE(g.status == PlanStatus::Solved);
+  const Vec2 centre{5.0, 2.6};
+  // Geometry: the loop's winding number around the block changes only if the chain crosses it,
+  // so it is the same all over a component. Adjacency that jumped the block would break this.
+  std::vector<int> winding_of(g.component_sizes.size(), 99);
+  std::array<long, 2> cells_by_class{};  // over (winding != 0), under
+  long over = -1;
+  long under = -1;
+  for (long cell = 0; cell < g.cells(); ++cell) {
+    const int comp = g.component[static_cast<std::size_t>(cell)];
+    if (comp < 0) continue;
+    // every cell free with the block is free without it
+    REQUIRE(open.state[static_cast<std::size_t>(cell)] == CellState::Free);
+    const int w = winding(scene, config_of(scene, g, cell), centre);
+    int& known = winding_of[static_cast<std::size_t>(comp)];
+    if (known == 99) known = w;
+    if (known != w) FAIL("component " << comp << " holds windings " << known << " and " << w);
+    ++cells_by_class[w != 0 ? 0 : 1];
+    const long size = g.component_sizes[static_cast<std::size_t>(comp)];
+    long& pick = w != 0 ? over : under;
+    if (pick < 0 || size > g.component_sizes[static_cast<std::size_t>(
+                               g.component[static_cast<std::size_t>(pick)])])
+      pick = cell;
+  }
+  // Both classes exist, so at least two components; the largest of each differ with the block
+  // and are one component without it.
+  REQUIRE(cells_by_class[0] > 0);
+  REQUIRE(cells_by_class[1] > 0);
+  REQUIRE(over >= 0);
+  REQUIRE(under >= 0);
+  CHECK(g.component[static_cast<std::size_t>(over)] !=
+        g.component[static_cast<std::size_t>(under)]);
+  CHECK(open.component[static_cast<std::size_t>(over)] ==
+        open.component[static_cast<std::size_t>(under)]);
+  CHECK(g.free_cells < open.free_cells);
+}
+
+TEST_CASE("cgrasp ignores an obstacle out of everything's reach", "[cgrasp]") {
+  const Scene base = test_scene("p2-free");
+  Scene scene = base;
+  scene.obstacles.push_back(
+      {"far", {Vec2{9.6, 7.6}, Vec2{9.9, 7.6}, Vec2{9.9, 7.9}, Vec2{9.6, 7.9}}, {}});
+  const Validity base_validity(base);
+  const Validity validity(scene);
+  const CgraspGrid a = build(base, base_validity, {0, 1});
+  const CgraspGrid b = build(scene, validity, {0, 1});
+  REQUIRE(b.status == PlanStatus::Solved);
+  CHECK(a.state == b.state);
+  CHECK(a.component == b.component);
+  CHECK(a.component_sizes == b.component_sizes);
+}
+
+TEST_CASE("cgrasp gives the same grid twice", "[cgrasp]") {
+  const Scene scene = test_scene("p2-block");
+  const Validity validity(scene);
+  const CgraspGrid a = build(scene, validity, {1, 0});
+  const CgraspGrid b = build(scene, validity, {1, 0});
+  REQUIRE(a.status == PlanStatus::Solved);
+  CHECK(a.state == b.state);
+  CHECK(a.component == b.component);
+  CHECK(a.component_sizes == b.component_sizes);
+  CHECK(a.arm2 == b.arm2);
+  CHECK(a.collision_checks == b.collision_checks);
+}
+
+TEST_CASE("cgrasp honours cancellation and the time limit", "[cgrasp]") {
+  const Scene scene = test_scene("p2-free");
+  const Validity validity(scene);
+  int calls = 0;
+  PlanContext cancelled(1, 60.0, [&](double, std::string_view) { return ++calls < 3; });
+  cancelled.report_interval_s = 0.0;
+  const CgraspGrid c = build_cgrasp(scene, validity, {0, 1}, coarse(), cancelled);
+  CHECK(c.status == PlanStatus::Cancelled);
+  CHECK(calls == 3);
+  CHECK_FALSE(c.message.empty());
+  PlanContext late(1, 0.0);
+  const CgraspGrid t = build_cgrasp(scene, validity, {0, 1}, coarse(), late);
+  CHECK(t.status == PlanStatus::Timeout);
+  CHECK(cgrasp_component_of(scene, validity, t, scene.start) == -1);
+}
+
+TEST_CASE("cgrasp refuses what it cannot grid", "[cgrasp]") {
+  const Scene scene = test_scene("p2-free");
+  const Validity validity(scene);
+  Scene above = scene;
+  above.arms_layer = ArmsLayer::Above;
+  const Validity above_validity(above);
+  CHECK(build(above, above_validity, {0, 1}).status == PlanStatus::InvalidScene);
+  CgraspSettings bad = coarse(2);
+  const CgraspGrid g = build(scene, validity, {0, 1}, bad);
+  CHECK(g.status == PlanStatus::InvalidScene);
+  CHECK(g.message.find("cells_per_turn") != std::string::npos);
+  CHECK(build(scene, validity, {1, 1}).status == PlanStatus::InvalidScene);
+  CgraspSettings huge = coarse(400);
+  CHECK(build(scene, validity, {0, 1}, huge).message.find("max_cells") != std::string::npos);
+  CgraspSettings loose = coarse();
+  loose.closeness_increments = std::nan("");
+  CHECK(build(scene, validity, {0, 1}, loose).status == PlanStatus::InvalidScene);
+}
+
+TEST_CASE("cgrasp maps a grasp configuration to its component", "[cgrasp]") {
+  const Scene scene = test_scene("p2-block");
+  const Validity validity(scene);
+  const CgraspGrid g = build(scene, validity, {0, 1});
+  REQUIRE(g.status == PlanStatus::Solved);
+  int mapped = 0;
+  for (long cell = 0; cell < g.cells(); cell += 7) {
+    const int comp = g.component[static_cast<std::size_t>(cell)];
+    if (comp < 0) continue;
+    // a grasp configuration off the grid: arm 1 and the passive angle moved by a third of a step
+    Config c = config_of(scene, g, cell);
+    const double d = g.step / 3.0;
+    c.arms[0][0] += d;
+    c.arms[0][1] -= d;
+    const Vec2 e = effector_point(scene.arms[0], c.arms[0]);
+    const double theta = c.object.theta + d * 0.5;
+    const Vec2 gp = scene.object.grasp_points[0];
+    c.object = {e.x() - (std::cos(theta) * gp.x() - std::sin(theta) * gp.y()),
+                e.y() - (std::sin(theta) * gp.x() + std::cos(theta) * gp.y()), theta};
+    const Ik2Result ik = ik_2link(scene.arms[1].base, scene.arms[1].links[0],
+                                  scene.arms[1].links[1], grasp_point(scene.object, c.object, 1));
+    if (ik.count == 0) continue;
+    const Ik2& s = ik.solutions[cell < g.cells() / 2 ? 0 : 1];
+    c.arms[1] = {nearest_equivalent(s.q1, c.arms[1][0]), nearest_equivalent(s.q2, c.arms[1][1])};
+    if (!validity.is_free(c)) continue;
+    long found = -1;
+    const int got = cgrasp_component_of(scene, validity, g, c, &found);
+    if (got < 0) continue;  // no free cell near enough with arm 2 alike: allowed, counted below
+    ++mapped;
+    INFO("cell " << cell << " found " << found);
+    CHECK(g.state[static_cast<std::size_t>(found)] == CellState::Free);
+    CHECK(got == g.component[static_cast<std::size_t>(found)]);
+    if (found == cell) CHECK(got == comp);
+    // exactly on the grid, a cell maps to itself
+    long self = -1;
+    CHECK(cgrasp_component_of(scene, validity, g, config_of(scene, g, cell), &self) == comp);
+    CHECK(self == cell);
+  }
+  CHECK(mapped > 20);
+  // not holding the bar: no component
+  Config loose = config_of(scene, g, 0);
+  loose.object.x += 0.01;
+  CHECK(cgrasp_component_of(scene, validity, g, loose) == -1);
+}
+
+}  // namespace dualarm
