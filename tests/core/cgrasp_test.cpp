@@ -13,6 +13,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -271,6 +272,52 @@ TEST_CASE("cgrasp maps a grasp configuration to its component", "[cgrasp]") {
   Config loose = config_of(scene, g, 0);
   loose.object.x += 0.01;
   CHECK(cgrasp_component_of(scene, validity, g, loose) == -1);
+}
+
+}  // namespace dualarm
+
+namespace dualarm {
+
+TEST_CASE("cgrasp glues arm 2's elbow branches where its links align", "[cgrasp]") {
+  const Scene scene = test_scene("p2-free");
+  const Validity validity(scene);
+  // Components holding cells of both sub-grids, and the adjacent pairs across them.
+  auto spanning = [&](const CgraspGrid& g, long& glued_pairs) {
+    const long half = g.cells() / 2;
+    std::vector<int> seen(g.component_sizes.size(), 0);
+    glued_pairs = 0;
+    for (long cell = 0; cell < g.cells(); ++cell) {
+      const int comp = g.component[static_cast<std::size_t>(cell)];
+      if (comp < 0) continue;
+      seen[static_cast<std::size_t>(comp)] |= cell < half ? 1 : 2;
+      if (cell < half && cgrasp_adjacent(g, cell, cell + half)) {
+        ++glued_pairs;
+        // glued only where arm 2 is almost straight or folded, and the two are alike
+        const std::array<double, 2> a = g.arm2_angles(cell);
+        const std::array<double, 2> b = g.arm2_angles(cell + half);
+        CHECK((std::abs(a[1]) <= g.glue_rad + 1e-6 || std::abs(a[1]) >= kPi - g.glue_rad - 1e-6));
+        CHECK(std::abs(wrap_angle(a[0] - b[0])) <= g.closeness_rad + 1e-6);
+      }
+    }
+    return std::count(seen.begin(), seen.end(), 3);
+  };
+  long glued = 0;
+  const CgraspGrid g = build(scene, validity, {0, 1});
+  CHECK(spanning(g, glued) >= 1);
+  CHECK(glued > 0);
+  CgraspSettings unglued = coarse();
+  unglued.glue_increments = 0.0;
+  const CgraspGrid u = build(scene, validity, {0, 1}, unglued);
+  CHECK(spanning(u, glued) == 0);
+  CHECK(glued == 0);
+  CHECK(u.component_sizes.size() > g.component_sizes.size());
+  // the adjacency is the grid's: not between cells two steps apart, nor a cell and itself
+  for (long cell = 0; cell < g.cells(); ++cell) {
+    if (g.component[static_cast<std::size_t>(cell)] < 0) continue;
+    CHECK_FALSE(cgrasp_adjacent(g, cell, cell));
+    const long two_on = (cell / g.n) * g.n + (cell % g.n + 2) % g.n;
+    CHECK_FALSE(cgrasp_adjacent(g, cell, two_on));
+  }
 }
 
 }  // namespace dualarm
