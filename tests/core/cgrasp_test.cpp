@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -318,6 +319,34 @@ TEST_CASE("cgrasp glues arm 2's elbow branches where its links align", "[cgrasp]
     const long two_on = (cell / g.n) * g.n + (cell % g.n + 2) % g.n;
     CHECK_FALSE(cgrasp_adjacent(g, cell, two_on));
   }
+}
+
+}  // namespace dualarm
+
+namespace dualarm {
+
+// The same cells and components natively and in wasm: a digest of the grid, recorded once.
+TEST_CASE("cgrasp grid digest", "[cgrasp]") {
+  const Scene scene = test_scene("p2-block");
+  const Validity validity(scene);
+  const CgraspGrid g = build(scene, validity, {0, 1});
+  REQUIRE(g.status == PlanStatus::Solved);
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
+  auto mix = [&](std::uint64_t v) {
+    for (int b = 0; b < 8; ++b) {
+      h ^= (v >> (8 * b)) & 0xffu;
+      h *= 1099511628211ull;
+    }
+  };
+  for (long cell = 0; cell < g.cells(); ++cell) {
+    mix(static_cast<std::uint64_t>(g.state[static_cast<std::size_t>(cell)]));
+    mix(static_cast<std::uint64_t>(
+        static_cast<std::int64_t>(g.component[static_cast<std::size_t>(cell)])));
+  }
+  INFO("free " << g.free_cells << " components " << g.component_sizes.size() << " digest " << h);
+  CHECK(g.free_cells == 1105);
+  CHECK(g.component_sizes.size() == 74);
+  CHECK(h == 14622002591323581108ull);
 }
 
 }  // namespace dualarm
