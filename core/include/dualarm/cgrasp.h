@@ -8,14 +8,15 @@
 /// links are almost aligned. Every cell is tested by Validity (the checker's exact collision model
 /// and joint limits). Free cells are grouped into connected components by union-find with the
 /// paper's adjacency: axis neighbours (angles wrap) in one sub-grid, or across the glue, whose
-/// arm-2 joint angles differ by about one increment at most.
+/// arm-2 joint angles differ by at most `closeness_increments` increments.
 ///
 /// What the next layer (the manipulation graph: components as nodes, links by jump points and
 /// 4-D transit searches; transfer paths by best-first search inside a component) needs from this:
 /// the component of every cell (`component`), their sizes, each cell's configuration
 /// (`cgrasp_config`), the adjacency (`cgrasp_adjacent`, to search a component's cells), and the
 /// component a given configuration falls in (`cgrasp_component_of`, for the start, the goal and
-/// the ends of transit paths). Cells of one bar pose in two components are the jump points.
+/// the ends of transit paths). Jump points are configurations of two components with one bar pose:
+/// the next layer solves the arms' inverse kinematics at a cell's bar pose and maps the results.
 ///
 /// Settings that are the paper's choices: 3 degrees per axis (120 cells per turn), the glue at one
 /// increment. Closeness is the paper's measure (arm 2's joint angles, in increments) at 3 rather
@@ -37,10 +38,10 @@ struct CgraspSettings {
   int cells_per_turn = 120;  // cells over a full turn of each of q1, q2, psi (paper: 3 degrees)
   // Arm 2's joints may differ by this many increments between adjacent cells. The paper says
   // about one; but a step of arm 1 swings the bar like a lever, so arm 2's joints turn by two or
-  // three increments across most of C_grasp, and one splits free space into thousands of pieces
-  // (tests/data/scenes/p2-free.json at 3 degrees: 26821 components at 1, one of 52273 of its
-  // 65576 free cells at 3). Three still keeps apart the near-singular jumps the paper guards
-  // against, where arm 2's joints turn by much more than the step that moved the bar.
+  // three increments across most of C_grasp, and one splits free space into dust (figure-4 at
+  // 3 degrees, pairing {0, 1}: 93946 components at 1; at 3, 5212, one of them 96 % of the free
+  // cells). Three still parts cells where arm 2 swings by many increments in one step (near its
+  // singular and limit configurations), the jumps the paper's closeness guards against.
   double closeness_increments = 3.0;
   double glue_increments = 1.0;  // sub-grids glued where arm 2's elbow is this near 0 or pi
   long max_cells = 16'000'000;   // bound on 2 * cells_per_turn^3, the work and the memory
