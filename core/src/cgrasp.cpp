@@ -189,6 +189,9 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
       if (!within_limits(arm1, q1)) continue;   // the slice stays blocked
       forward_kinematics(arm1, q1, points[0]);  // shared by the whole slice
       const double phi = q1[0] + q1[1];
+      // Set once check_collision blames arm 1 against the wall or an obstacle: that does not
+      // depend on psi or arm 2, so the rest of the slice is blocked without testing.
+      bool arm1_blocked = false;
       for (int k = 0; k < n; ++k) {
         const long base = (static_cast<long>(i) * n + j) * n + k;
         const Pose pose =
@@ -204,15 +207,20 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
         g.arm2[static_cast<std::size_t>(3 * base + 1)] = static_cast<float>(ik.solutions[1].q1);
         g.arm2[static_cast<std::size_t>(3 * base + 2)] = static_cast<float>(ik.solutions[0].q2);
         // the bar's own pairs, once for both branches (check_collision repeats the same test)
-        if (!check_bar_collision(validity.model, pose).free) continue;
+        if (arm1_blocked || !check_bar_collision(validity.model, pose).free) continue;
         for (int b = 0; b < 2; ++b) {
           const Ik2& s = ik.solutions[static_cast<std::size_t>(b)];
           const std::array<double, 2> q2{held_angle(arm2, 0, s.q1), held_angle(arm2, 1, s.q2)};
           if (!within_limits(arm2, q2)) continue;
           forward_kinematics(arm2, q2, points[1]);
           ++g.collision_checks;
-          if (check_collision(validity.model, points, pose).free) {
+          const CollisionResult r = check_collision(validity.model, points, pose);
+          if (r.free) {
             g.state[static_cast<std::size_t>(b * base_cells + base)] = CellState::Free;
+          } else if (r.a.kind == BodyKind::Link && r.a.arm == 0 &&
+                     (r.b.kind == BodyKind::Wall || r.b.kind == BodyKind::Obstacle)) {
+            arm1_blocked = true;
+            break;
           }
         }
       }
