@@ -64,11 +64,12 @@ int winding(const Scene& scene, const Config& c, const Vec2& p) {
 }  // namespace
 
 TEST_CASE("cgrasp cells agree with Validity and hold the bar", "[cgrasp]") {
-  const Scene scene = test_scene("p2-free");
+  const std::string name = GENERATE(as<std::string>(), "p2-free", "p2-block");
+  const Scene scene = test_scene(name);
   const Validity validity(scene);
   for (const std::array<int, 2> pairing : {std::array<int, 2>{0, 1}, std::array<int, 2>{1, 0}}) {
     const CgraspGrid g = build(scene, validity, pairing);
-    INFO("pairing " << pairing[0] << pairing[1] << ": " << g.message);
+    INFO(name << " pairing " << pairing[0] << pairing[1] << ": " << g.message);
     REQUIRE(g.status == PlanStatus::Solved);
     REQUIRE(g.n == 36);
     REQUIRE(g.cells() == 2L * 36 * 36 * 36);
@@ -115,10 +116,11 @@ TEST_CASE("cgrasp cells agree with Validity and hold the bar", "[cgrasp]") {
       }
     }
     CHECK(checked_blocked == g.blocked_cells);
-    // free space is mostly one piece; the rest are slivers at joint limits and singularities
+    // free space is mostly one piece; the rest are slivers at joint limits and singularities (the
+    // block splits it, see below)
     long largest = 0;
     for (const long z : g.component_sizes) largest = std::max(largest, z);
-    CHECK(largest > g.free_cells / 2);
+    if (name == "p2-free") CHECK(largest > g.free_cells / 2);
   }
 }
 
