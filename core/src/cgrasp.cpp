@@ -18,6 +18,9 @@ namespace {
 // rad, slack on the closeness and glue bounds for the float storage of arm 2's angles
 constexpr double kAngleSlack = 1e-6;
 
+// Largest grid: cell indices (and 1.5 times them, in the arm-2 table) fit a 32-bit long.
+constexpr double kMaxCells = 1073741824.0;  // 2^30
+
 struct CellCoords {
   int branch = 0;
   int i = 0;
@@ -150,10 +153,15 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
                          std::to_string(settings.cells_per_turn));
   }
   const double n3 = 2.0 * std::pow(static_cast<double>(settings.cells_per_turn), 3.0);
-  if (!(n3 <= static_cast<double>(settings.max_cells)) || n3 > 2147483647.0) {
+  if (!(n3 <= static_cast<double>(settings.max_cells))) {
     return refuse(g, "a C_grasp grid of " + std::to_string(settings.cells_per_turn) +
                          " cells per turn has more than max_cells (" +
                          std::to_string(settings.max_cells) + ") cells");
+  }
+  // 1.5 * cells must index the arm-2 table with a 32-bit long (wasm), whatever max_cells says
+  if (n3 > kMaxCells) {
+    return refuse(g, "a C_grasp grid of " + std::to_string(settings.cells_per_turn) +
+                         " cells per turn has more cells than can be indexed (2^30)");
   }
   if (!(settings.closeness_increments > 0.0 && std::isfinite(settings.closeness_increments))) {
     return refuse(g, "closeness_increments must be a positive number");

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -227,6 +228,9 @@ TEST_CASE("cgrasp refuses what it cannot grid", "[cgrasp]") {
   CHECK(build(scene, validity, {1, 1}).status == PlanStatus::InvalidScene);
   CgraspSettings huge = coarse(400);
   CHECK(build(scene, validity, {0, 1}, huge).message.find("max_cells") != std::string::npos);
+  CgraspSettings vast = coarse(1024);
+  vast.max_cells = std::numeric_limits<long>::max();
+  CHECK(build(scene, validity, {0, 1}, vast).message.find("indexed") != std::string::npos);
   CgraspSettings loose = coarse();
   loose.closeness_increments = std::nan("");
   CHECK(build(scene, validity, {0, 1}, loose).status == PlanStatus::InvalidScene);
