@@ -168,6 +168,26 @@ TEST_CASE("cgrasp keeps the chain over a block apart from the chain under it", "
   CHECK(open.component[static_cast<std::size_t>(over)] ==
         open.component[static_cast<std::size_t>(under)]);
   CHECK(g.free_cells < open.free_cells);
+  // The scene's start holds the bar over the block; a grasp of the bar under it, between the
+  // block and the shoulders, falls in another component, with the winding of its class.
+  const int start_component = cgrasp_component_of(scene, validity, g, scene.start);
+  REQUIRE(start_component >= 0);
+  CHECK(winding_of[static_cast<std::size_t>(start_component)] != 0);
+  const Pose low{5.0, 1.8, 0.0};
+  int under_component = -1;
+  for (const GraspConfig& gc : grasp_configurations(scene, low, {0, 1})) {
+    Config c;
+    c.object = low;
+    c.arms = {std::vector<double>{gc.q[0][0], gc.q[0][1]},
+              std::vector<double>{gc.q[1][0], gc.q[1][1]}};
+    if (!validity.is_free(c)) continue;
+    CHECK(winding(scene, c, centre) == 0);
+    under_component = cgrasp_component_of(scene, validity, g, c);
+    if (under_component >= 0) break;
+  }
+  REQUIRE(under_component >= 0);
+  CHECK(winding_of[static_cast<std::size_t>(under_component)] == 0);
+  CHECK(under_component != start_component);
 }
 
 TEST_CASE("cgrasp ignores an obstacle out of everything's reach", "[cgrasp]") {
