@@ -248,7 +248,7 @@ TEST_CASE("cgrasp refuses what it cannot grid", "[cgrasp]") {
   CHECK(build(scene, validity, {1, 1}).status == PlanStatus::InvalidScene);
   CgraspSettings huge = coarse(400);
   CHECK(build(scene, validity, {0, 1}, huge).message.find("max_cells") != std::string::npos);
-  CgraspSettings vast = coarse(1024);
+  CgraspSettings vast = coarse(900);  // 1.46e9 cells: within a 32-bit long, beyond 2^30
   vast.max_cells = std::numeric_limits<long>::max();
   CHECK(build(scene, validity, {0, 1}, vast).message.find("indexed") != std::string::npos);
   CgraspSettings loose = coarse();
