@@ -99,12 +99,14 @@ describe('planning in the page', () => {
 
   session.test('cancel stops a long run within seconds and the page plans again after it',
     async ({ open, shot }) => {
+      // p1-wall has no solution: at this grid its search runs for tens of seconds even natively,
+      // so the run is surely still going when Cancel is pressed, however fast the machine.
       const page = await open();
-      await showScene(page, 'figure-2.json');
-      await setInput(page, 'grid-input', '512x512x360');
+      await showScene(page, 'p1-wall.json');
+      await setInput(page, 'grid-input', '512x512x720');
       await setInput(page, 'time-limit-input', '600');
       const settings = await page.evaluate(() => window.dualarmPage.settings());
-      assert.deepEqual(settings.grid, [512, 512, 360]);
+      assert.deepEqual(settings.grid, [512, 512, 720]);
       assert.equal(settings.time_limit_s, 600);
 
       await page.locator('#plan-button').click();
@@ -124,6 +126,7 @@ describe('planning in the page', () => {
       assert.match(await text(page, 'outcome'), /^cancelled\b/, await describeState(page));
       await shot(page, 'cancelled');
 
+      await showScene(page, 'figure-2.json');
       await setInput(page, 'grid-input', '128x128x120');
       assert.match(await planAndWait(page), /^solved\b/, await describeState(page));
     });
