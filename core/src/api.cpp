@@ -190,12 +190,8 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
     if (const auto x = json_util::read_unsigned(*v, "seed", issues)) out.seed = *x;
   }
   if (const auto* v = optional_member(root, "allow_regrasps")) {
-    if (v->is_boolean()) {
-      out.planner1.allow_regrasps = v->get<bool>();
-    } else {
-      add_error(issues, "allow_regrasps",
-                std::string("must be true or false, got ") + json_util::type_name(*v));
-    }
+    if (const auto b = json_util::read_boolean(*v, "allow_regrasps", issues))
+      out.planner1.allow_regrasps = *b;
   }
   if (const auto* v = optional_member(root, "arbitration")) {
     if (const auto k = json_util::read_choice(*v, "arbitration", issues, kArbitrationNames)) {
@@ -244,12 +240,8 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
     if (x) out.planner1.transit_retries = static_cast<int>(*x);
   }
   if (const auto* v = optional_member(root, "transit_shortcuts")) {
-    if (v->is_boolean()) {
-      out.planner1.transit_shortcuts = v->get<bool>();
-    } else {
-      add_error(issues, "transit_shortcuts",
-                std::string("must be true or false, got ") + json_util::type_name(*v));
-    }
+    if (const auto b = json_util::read_boolean(*v, "transit_shortcuts", issues))
+      out.planner1.transit_shortcuts = *b;
   }
   if (const auto* v = optional_member(root, "progress_interval_s")) {
     const auto x = json_util::read_number(*v, "progress_interval_s", issues, Sign::NonNegative);

@@ -470,6 +470,12 @@ std::optional<std::int64_t> read_integer(const Json& value, const std::string& p
   return v;
 }
 
+std::optional<bool> read_boolean(const Json& value, const std::string& path, Issues& issues) {
+  if (value.is_boolean()) return value.get<bool>();
+  add_error(issues, path, std::string("must be true or false, got ") + type_name(value));
+  return std::nullopt;
+}
+
 std::optional<std::uint64_t> read_unsigned(const Json& value, const std::string& path,
                                            Issues& issues) {
   constexpr const char* kRule = "must be an unsigned 64-bit integer";

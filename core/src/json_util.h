@@ -82,6 +82,8 @@ std::optional<std::int64_t> read_integer(const Json& value, const std::string& p
 // An unsigned 64-bit integer written without fraction or exponent.
 std::optional<std::uint64_t> read_unsigned(const Json& value, const std::string& path,
                                            Issues& issues);
+// true or false: `must be true or false, got number`.
+std::optional<bool> read_boolean(const Json& value, const std::string& path, Issues& issues);
 // A string of min_chars to max_chars code points.
 std::optional<std::string> read_string(const Json& value, const std::string& path, Issues& issues,
                                        std::size_t min_chars, std::size_t max_chars);
