@@ -15,6 +15,7 @@ add_library(dualarm_core STATIC
   src/plan_context.cpp
   src/plan_io.cpp
   src/planner1.cpp
+  src/planner2.cpp
   src/render_svg.cpp
   src/scene.cpp
   src/scene_io.cpp

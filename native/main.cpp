@@ -339,9 +339,11 @@ Verb add_plan(CLI::App& app) {
                    "Scene file (dualarm-scene/1), or a share link (...#scene=...) whose settings "
                    "are the base options")
       ->required();
-  CLI::Option* planner =
-      command->add_option("--planner", options->planner, "Planner to run (1: the paper's first)")
-          ->check(planner_validator());
+  CLI::Option* planner = command
+                             ->add_option("--planner", options->planner,
+                                          "Planner to run: 1 (the paper's first, arms above the "
+                                          "bar) or 2 (its second, arms in the bar's plane)")
+                             ->check(planner_validator());
   CLI::Option* grid =
       command->add_option("--grid", options->grid, "Bar grid NXxNYxNTHETA (default 128x128x120)")
           ->check(grid_validator());

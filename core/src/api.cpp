@@ -99,10 +99,17 @@ const std::initializer_list<std::string_view> kOptionKeys = {"planner",
                                                              "regrasp_placement",
                                                              "transit_retries",
                                                              "transit_shortcuts",
+                                                             "cgrasp_cells_per_turn",
+                                                             "closeness_increments",
+                                                             "glue_increments",
+                                                             "max_jump_points",
+                                                             "jump_max_expansions",
+                                                             "successor_order",
                                                              "progress_interval_s"};
 // In the order of the enum, so that read_choice's index casts to it.
 const std::initializer_list<std::string_view> kArbitrationNames = {"min_plus_max", "sum"};
 const std::initializer_list<std::string_view> kPlacementNames = {"run_ends", "roomiest"};
+const std::initializer_list<std::string_view> kSuccessorNames = {"goal_then_size", "index"};
 
 // Bounds past which a setting is surely a mistake; the reasons are in docs/api.md.
 constexpr double kMaxEpsilon = 1.0;           // the trailing point weighs at most the leading one
@@ -113,6 +120,11 @@ constexpr double kMaxBarMarginM = 1.0e3;      // beyond, no workspace has a free
 constexpr double kMaxArmClearanceM = 1.0e3;   // likewise for the arms
 constexpr double kMaxTurnDeg = 180.0;         // a link cannot turn further between two steps
 constexpr std::int64_t kMaxTransitRetries = 64;  // each retry is one more transit search
+constexpr std::int64_t kMinCgraspCells = 8;      // per turn: 45 degrees, coarser sees no free space
+constexpr std::int64_t kMaxCgraspCells = 200;  // per turn: 2 * 200^3 cells, 16 M, the memory bound
+constexpr double kMaxIncrements = 60.0;        // a quarter turn of 120 cells: beyond, not "close"
+constexpr std::int64_t kMaxJumpPoints = 100'000;          // each is one transit search
+constexpr std::int64_t kMaxJumpExpansions = 100'000'000;  // work bound of one transit search
 
 // A bound as a person writes it: 30, not 30.0.
 std::string bound_text(double x) {
@@ -211,7 +223,10 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
   if (const auto* v = optional_member(root, "transit_step_deg")) {
     const auto x = read_bounded(*v, "transit_step_deg", issues, Sign::Any, kMinTransitStepDeg,
                                 kMaxTransitStepDeg);
-    if (x) out.planner1.transit_step_rad = *x * kPi / 180.0;
+    if (x) {
+      out.planner1.transit_step_rad = *x * kPi / 180.0;
+      out.planner2.transit_step_rad = *x * kPi / 180.0;
+    }
   }
   if (const auto* v = optional_member(root, "bar_margin_m")) {
     // negative asks for the default margin (half a grid step's travel)
@@ -240,8 +255,39 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
     if (x) out.planner1.transit_retries = static_cast<int>(*x);
   }
   if (const auto* v = optional_member(root, "transit_shortcuts")) {
-    if (const auto b = json_util::read_boolean(*v, "transit_shortcuts", issues))
+    if (const auto b = json_util::read_boolean(*v, "transit_shortcuts", issues)) {
       out.planner1.transit_shortcuts = *b;
+      out.planner2.transit_shortcuts = *b;
+    }
+  }
+  if (const auto* v = optional_member(root, "cgrasp_cells_per_turn")) {
+    const auto x = json_util::read_integer(*v, "cgrasp_cells_per_turn", issues, kMinCgraspCells,
+                                           kMaxCgraspCells);
+    if (x) out.planner2.cgrasp.cells_per_turn = static_cast<int>(*x);
+  }
+  if (const auto* v = optional_member(root, "closeness_increments")) {
+    const auto x = read_bounded(*v, "closeness_increments", issues, Sign::Positive, std::nullopt,
+                                kMaxIncrements);
+    if (x) out.planner2.cgrasp.closeness_increments = *x;
+  }
+  if (const auto* v = optional_member(root, "glue_increments")) {
+    const auto x = read_bounded(*v, "glue_increments", issues, Sign::NonNegative, std::nullopt,
+                                kMaxIncrements);
+    if (x) out.planner2.cgrasp.glue_increments = *x;
+  }
+  if (const auto* v = optional_member(root, "max_jump_points")) {
+    const auto x = json_util::read_integer(*v, "max_jump_points", issues, 1, kMaxJumpPoints);
+    if (x) out.planner2.max_jump_points = static_cast<int>(*x);
+  }
+  if (const auto* v = optional_member(root, "jump_max_expansions")) {
+    const auto x =
+        json_util::read_integer(*v, "jump_max_expansions", issues, 1, kMaxJumpExpansions);
+    if (x) out.planner2.transit_max_expansions = static_cast<long>(*x);
+  }
+  if (const auto* v = optional_member(root, "successor_order")) {
+    if (const auto k = json_util::read_choice(*v, "successor_order", issues, kSuccessorNames)) {
+      out.planner2.successor_order = static_cast<SuccessorOrder>(*k);
+    }
   }
   if (const auto* v = optional_member(root, "progress_interval_s")) {
     const auto x = json_util::read_number(*v, "progress_interval_s", issues, Sign::NonNegative);
@@ -417,6 +463,14 @@ std::string normalized_plan_options(std::string_view options_text) {
       p.regrasp_placement == RegraspPlacement::RunEnds ? "run_ends" : "roomiest";
   out["transit_retries"] = p.transit_retries;
   out["transit_shortcuts"] = p.transit_shortcuts;
+  const Planner2Settings& p2 = defaults.planner2;
+  out["cgrasp_cells_per_turn"] = p2.cgrasp.cells_per_turn;
+  out["closeness_increments"] = p2.cgrasp.closeness_increments;
+  out["glue_increments"] = p2.cgrasp.glue_increments;
+  out["max_jump_points"] = p2.max_jump_points;
+  out["jump_max_expansions"] = p2.transit_max_expansions;
+  out["successor_order"] =
+      p2.successor_order == SuccessorOrder::GoalThenSize ? "goal_then_size" : "index";
   out["progress_interval_s"] = defaults.progress_interval_s;
   // the document's values as it wrote them: degrees converted twice might not come back exactly
   if (!options_text.empty()) {

@@ -3,6 +3,7 @@
 #include "api_detail.h"
 #include "dualarm/api.h"
 #include "dualarm/planner1.h"
+#include "dualarm/planner2.h"
 
 #include <algorithm>
 #include <optional>
@@ -29,6 +30,8 @@ Plan run_planner(const Scene& scene, const PlanOptions& options, ProgressFn prog
   switch (options.planner) {
     case 1:
       return plan_planner1(scene, options.planner1, context);
+    case 2:
+      return plan_planner2(scene, options.planner2, context);
     default:
       // only a caller's `adjust` can get here: the reader refuses unknown planners
       throw InputError({{"options.planner", detail::unknown_planner(options.planner)}});

@@ -342,6 +342,25 @@ bool cgrasp_adjacent(const CgraspGrid& grid, long a, long b) {
   return close_and_glued(grid, a, b);
 }
 
+long cgrasp_cell_at(const CgraspGrid& grid, const std::array<double, 2>& arm1, double psi,
+                    const std::array<double, 2>& arm2) {
+  if (grid.status != PlanStatus::Solved) return -1;
+  const int i = nearest_index(grid, arm1[0]);
+  const int j = nearest_index(grid, arm1[1]);
+  const int k = nearest_index(grid, psi);
+  const std::array<double, 2> own{wrap_angle(arm2[0]), wrap_angle(arm2[1])};
+  for (int b = 0; b < 2; ++b) {
+    const long id = grid.index(b, i, j, k);
+    if (grid.state[static_cast<std::size_t>(id)] != CellState::Free) continue;
+    if (arm2_close(grid, own, grid.arm2_angles(id))) return id;
+  }
+  return -1;
+}
+
+double cgrasp_held_angle(const Arm& arm, std::size_t joint, double q) {
+  return held_angle(arm, joint, q);
+}
+
 int cgrasp_component_of(const Scene& scene, const Validity& validity, const CgraspGrid& grid,
                         const Config& c, long* cell, double grasp_tol_m) {
   if (grid.status != PlanStatus::Solved) return -1;

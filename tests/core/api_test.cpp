@@ -299,6 +299,28 @@ TEST_CASE("plan options set every key they name", "[api]") {
   CHECK_FALSE(options.planner1.transit_shortcuts);
 }
 
+TEST_CASE("plan options set planner 2's keys, and the transit keys both planners share", "[api]") {
+  const api::PlanOptions options = api::read_plan_options(R"({
+    "planner": 2, "cgrasp_cells_per_turn": 90, "closeness_increments": 2.5,
+    "glue_increments": 0, "max_jump_points": 12, "jump_max_expansions": 1000,
+    "successor_order": "index", "transit_step_deg": 6, "transit_shortcuts": false})");
+  CHECK(options.planner == 2);
+  CHECK(options.planner2.cgrasp.cells_per_turn == 90);
+  CHECK(options.planner2.cgrasp.closeness_increments == 2.5);
+  CHECK(options.planner2.cgrasp.glue_increments == 0.0);
+  CHECK(options.planner2.max_jump_points == 12);
+  CHECK(options.planner2.transit_max_expansions == 1000);
+  CHECK(options.planner2.successor_order == SuccessorOrder::Index);
+  CHECK_THAT(options.planner2.transit_step_rad, WithinAbs(6.0 * kPi / 180.0, 1e-15));
+  CHECK_THAT(options.planner1.transit_step_rad, WithinAbs(6.0 * kPi / 180.0, 1e-15));
+  CHECK_FALSE(options.planner2.transit_shortcuts);
+  CHECK_FALSE(options.planner1.transit_shortcuts);
+  const api::PlanOptions defaults = api::read_plan_options("");
+  CHECK(defaults.planner2.cgrasp.cells_per_turn == 120);
+  CHECK(defaults.planner2.max_jump_points == 30);
+  CHECK(defaults.planner2.successor_order == SuccessorOrder::GoalThenSize);
+}
+
 TEST_CASE("bad plan options are refused with the options path and the value written", "[api]") {
   const auto [text, message] = GENERATE(table<const char*, const char*>({
       {"[1]", "options: must be an object, got array"},
@@ -309,7 +331,18 @@ TEST_CASE("bad plan options are refused with the options path and the value writ
       {R"({"grid": [128, 128, 1000]})", "options.grid[2]: must be from 8 to 720 (got 1000)"},
       {R"({"grid": [128, 128.5, 120]})", "options.grid[1]: must be an integer (got 128.5)"},
       {R"({"planner": 1.5})", "options.planner: must be an integer (got 1.5)"},
-      {R"({"planner": 4})", "options.planner: unknown planner 4 (available: 1)"},
+      {R"({"planner": 4})", "options.planner: unknown planner 4 (available: 1, 2)"},
+      {R"({"cgrasp_cells_per_turn": 7})",
+       "options.cgrasp_cells_per_turn: must be from 8 to 200 (got 7)"},
+      {R"({"cgrasp_cells_per_turn": 120.5})",
+       "options.cgrasp_cells_per_turn: must be an integer (got 120.5)"},
+      {R"({"closeness_increments": 0})", "options.closeness_increments: must be > 0 (got 0)"},
+      {R"({"glue_increments": 61})", "options.glue_increments: must be at most 60 (got 61)"},
+      {R"({"max_jump_points": 0})", "options.max_jump_points: must be from 1 to 100000 (got 0)"},
+      {R"({"jump_max_expansions": -5})",
+       "options.jump_max_expansions: must be from 1 to 100000000 (got -5)"},
+      {R"({"successor_order": "random"})",
+       R"(options.successor_order: must be "goal_then_size" or "index" (got "random"))"},
       {R"({"seed": -1})", "options.seed: must be an unsigned 64-bit integer (got -1)"},
       {R"({"time_limit_s": 0})", "options.time_limit_s: must be > 0 (got 0)"},
       {R"({"time_limit_s": "10"})", "options.time_limit_s: must be a number, got string"},
@@ -467,7 +500,7 @@ TEST_CASE("plan refuses a bad scene and bad options together, each path naming i
   }
   CHECK_THROWS_WITH(api::plan("{", ""), StartsWith("scene: "));
   CHECK_THROWS_WITH(api::plan_result(kScene, "", [](api::PlanOptions& o) { o.planner = 3; }, {}),
-                    "options.planner: unknown planner 3 (available: 1)");
+                    "options.planner: unknown planner 3 (available: 1, 2)");
 }
 
 TEST_CASE("plan reports progress that never goes back, and cancels when told to", "[api]") {

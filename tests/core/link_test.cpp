@@ -305,6 +305,12 @@ TEST_CASE("normalized plan options name every key and read back to the same opti
                                         "regrasp_placement",
                                         "transit_retries",
                                         "transit_shortcuts",
+                                        "cgrasp_cells_per_turn",
+                                        "closeness_increments",
+                                        "glue_increments",
+                                        "max_jump_points",
+                                        "jump_max_expansions",
+                                        "successor_order",
                                         "progress_interval_s"};
   const std::string defaults = api::normalized_plan_options("");
   CHECK(keys_of(defaults) == all);

@@ -86,7 +86,7 @@ describe('plan options', () => {
     ['a grid of two values', { grid: [32, 32] }, /^options\.grid: must have exactly 3 entries/],
     ['a fractional grid', { grid: [32, 32.5, 40] }, /^options\.grid\[1\]: must be an integer/],
     ['a negative seed', { seed: -1 }, /^options\.seed: /],
-    ['an unknown planner', { planner: 9 }, /^options\.planner: unknown planner 9 \(available: 1\)$/],
+    ['an unknown planner', { planner: 9 }, /^options\.planner: unknown planner 9 \(available: 1, 2\)$/],
     ['a misspelt key', { time_limit: 5 }, /^options\.time_limit: unknown key/],
     ['an array', [1], /^options: must be an object, got array$/],
   ];

@@ -103,4 +103,15 @@ bool cgrasp_adjacent(const CgraspGrid& grid, long a, long b);
 int cgrasp_component_of(const Scene& scene, const Validity& validity, const CgraspGrid& grid,
                         const Config& c, long* cell = nullptr, double grasp_tol_m = 1e-6);
 
+/// The free cell at the grid angles nearest arm 1's (q1, q2) and the passive angle `psi`, in the
+/// sub-grid whose arm-2 joints are within closeness of `arm2` (elbow +1 first); -1 when neither
+/// is. Nothing is tested: cheap enough to map many configurations (jump points), whose caller
+/// tests the one it uses.
+long cgrasp_cell_at(const CgraspGrid& grid, const std::array<double, 2>& arm1, double psi,
+                    const std::array<double, 2>& arm2);
+
+/// A joint value as the grid holds it: for a limited joint, the value equal modulo 2 pi nearest
+/// the middle of its range; others unchanged.
+double cgrasp_held_angle(const Arm& arm, std::size_t joint, double q);
+
 }  // namespace dualarm

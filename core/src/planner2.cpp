@@ -1,0 +1,876 @@
+#include "dualarm/planner2.h"
+
+#include "dualarm/check.h"
+#include "dualarm/detmath.h"
+#include "dualarm/kinematics.h"
+#include "dualarm/random.h"
+#include "dualarm/transit.h"
+#include "dualarm/validity.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <queue>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace dualarm {
+namespace {
+
+// The checker's closure tolerance between waypoints, as a fraction of the bar's length.
+constexpr double kCheckClosureFraction = 0.005;
+// The planner densifies its transfers to this fraction of the checker's tolerance at the points
+// it measures, so that the samples between them stay inside it.
+constexpr double kDensifyFraction = 0.4;
+constexpr int kMaxDensifyDepth = 14;
+// Halvings of a step whose straight motion is blocked, before it is given up.
+constexpr int kMaxRefineDepth = 12;
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+std::string pose_text(const Pose& p) {
+  return "(" + num(p.x) + ", " + num(p.y) + ", " + num(p.theta * 180.0 / kPi) + " deg)";
+}
+
+std::optional<std::string> broken_assumption(const Scene& scene) {
+  if (scene.arms_layer != ArmsLayer::Same) {
+    return std::string(
+        "planner 2 needs the arms in the bar's plane (arms_layer \"same\"); this scene has them "
+        "above it: use planner 1");
+  }
+  for (const Arm& arm : scene.arms) {
+    if (arm.joints() != 2) {
+      return "planner 2 needs two 2-link arms; arm '" + arm.name + "' has " +
+             std::to_string(arm.joints()) + " links" +
+             (arm.joints() == 3 ? " (redundant arms are planner 3's)" : "");
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> bad_settings(const Planner2Settings& s) {
+  if (s.max_jump_points < 1) return std::string("max_jump_points must be at least 1");
+  if (!(s.transit_step_rad > 0.0 && s.transit_step_rad <= kPi / 4.0)) {
+    return std::string("transit_step_rad must be in (0, pi/4]");
+  }
+  if (s.transit_max_expansions < 1) return std::string("transit_max_expansions must be >= 1");
+  if (s.max_transfer_expansions < 1) return std::string("max_transfer_expansions must be >= 1");
+  return std::nullopt;
+}
+
+// Joint values of `c` made nearest to those of `ref` on the joints without stops, and the bar's
+// angle likewise, so that the straight motion ref -> c takes the short way round.
+Config unwrapped_near(Config c, const Config& ref, const Scene& scene) {
+  for (std::size_t a = 0; a < 2; ++a) {
+    const Arm& arm = scene.arms[a];
+    for (std::size_t k = 0; k < c.arms[a].size(); ++k) {
+      const bool limited = k < arm.limits.size() && arm.limits[k].limited;
+      if (!limited) c.arms[a][k] = nearest_equivalent(c.arms[a][k], ref.arms[a][k]);
+    }
+  }
+  c.object.theta = nearest_equivalent(c.object.theta, ref.object.theta);
+  return c;
+}
+
+bool same_joints(const Config& a, const Config& b) {
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t k = 0; k < a.arms[i].size(); ++k) {
+      if (std::abs(wrap_angle(a.arms[i][k] - b.arms[i][k])) > 1e-9) return false;
+    }
+  }
+  return true;
+}
+
+bool same_arm(const Config& a, const Config& b, std::size_t arm) {
+  for (std::size_t k = 0; k < a.arms[arm].size(); ++k) {
+    if (std::abs(wrap_angle(a.arms[arm][k] - b.arms[arm][k])) > 1e-9) return false;
+  }
+  return true;
+}
+
+// The closed chain of one pairing: straight motions between its configurations, densified by
+// inverse kinematics until the effectors stay on their grasp points, each tested by Validity.
+struct Chain {
+  const Scene& scene;
+  const Validity& validity;
+  std::array<int, 2> pairing;
+
+  double deviation(const Config& a, const Config& b) const {
+    double worst = 0.0;
+    for (double t : {0.25, 0.5, 0.75}) {
+      const Pose pose{std::lerp(a.object.x, b.object.x, t), std::lerp(a.object.y, b.object.y, t),
+                      std::lerp(a.object.theta, b.object.theta, t)};
+      for (std::size_t i = 0; i < 2; ++i) {
+        const std::array<double, 2> q{std::lerp(a.arms[i][0], b.arms[i][0], t),
+                                      std::lerp(a.arms[i][1], b.arms[i][1], t)};
+        const Vec2 e = effector_point(scene.arms[i], q);
+        const Vec2 g = grasp_point(scene.object, pose, pairing[i]);
+        worst = std::max(worst, (e - g).norm());
+      }
+    }
+    return worst;
+  }
+
+  // The configuration halfway: arm 1's joints and the passive angle halfway, the bar where they
+  // put it, arm 2 by inverse kinematics, the solution nearest halfway between its joints.
+  bool midpoint(const Config& a, const Config& b, Config& out) const {
+    const double q1 = std::lerp(a.arms[0][0], b.arms[0][0], 0.5);
+    const double q2 = std::lerp(a.arms[0][1], b.arms[0][1], 0.5);
+    const double psi_a = a.object.theta - a.arms[0][0] - a.arms[0][1];
+    const double psi_b = b.object.theta - b.arms[0][0] - b.arms[0][1];
+    const double theta = q1 + q2 + std::lerp(psi_a, psi_b, 0.5);
+    const std::array<double, 2> q{q1, q2};
+    const Vec2 e = effector_point(scene.arms[0], q);
+    const Vec2& p = scene.object.grasp_points[static_cast<std::size_t>(pairing[0])];
+    double s = 0.0;
+    double c = 0.0;
+    dm::sincos(theta, s, c);
+    out.object = {e.x() - (c * p.x() - s * p.y()), e.y() - (s * p.x() + c * p.y()), theta};
+    out.arms[0] = {q1, q2};
+    const Arm& arm2 = scene.arms[1];
+    const Ik2Result ik = ik_2link(arm2.base, arm2.links[0], arm2.links[1],
+                                  grasp_point(scene.object, out.object, pairing[1]));
+    if (ik.count == 0) return false;
+    const std::array<double, 2> ref{std::lerp(a.arms[1][0], b.arms[1][0], 0.5),
+                                    std::lerp(a.arms[1][1], b.arms[1][1], 0.5)};
+    double best = 0.0;
+    int chosen = -1;
+    for (int k = 0; k < 2; ++k) {
+      const Ik2& sol = ik.solutions[static_cast<std::size_t>(k)];
+      const double d =
+          std::abs(wrap_angle(sol.q1 - ref[0])) + std::abs(wrap_angle(sol.q2 - ref[1]));
+      if (chosen < 0 || d < best) {
+        best = d;
+        chosen = k;
+      }
+    }
+    const Ik2& sol = ik.solutions[static_cast<std::size_t>(chosen)];
+    out.arms[1] = {nearest_equivalent(sol.q1, ref[0]), nearest_equivalent(sol.q2, ref[1])};
+    return true;
+  }
+
+  // Appends the motion from out.back() to `b` (unwrapped near it by the caller): free and closed
+  // within the checker's tolerance, or false with `out` as it may have grown.
+  bool append(const Config& b, std::vector<Config>& out, int depth = 0) const {
+    const Config a = out.back();
+    const double tol = kCheckClosureFraction * scene.object.length;
+    const double d = deviation(a, b);
+    if (d > kDensifyFraction * tol) {
+      Config mid;
+      if (depth >= kMaxDensifyDepth || !midpoint(a, b, mid)) return false;
+      return append(mid, out, depth + 1) && append(b, out, depth + 1);
+    }
+    if (!validity.is_motion_free(a, b)) {
+      // The effectors stray from the bar's line between waypoints by the square of the step, and
+      // with thin bodies the tip exemption is shorter than that stray: a halfway configuration,
+      // itself exact, halves the step and quarters the stray. A motion blocked by an obstacle
+      // usually has its halfway point blocked too, which ends the refinement.
+      Config mid;
+      if (depth >= kMaxRefineDepth || !midpoint(a, b, mid) || !validity.is_free(mid)) {
+        return false;
+      }
+      return append(mid, out, depth + 1) && append(b, out, depth + 1);
+    }
+    out.push_back(b);
+    return true;
+  }
+
+  // Like append, leaving `out` as it was on failure.
+  bool try_append(const Config& b, std::vector<Config>& out) const {
+    const std::size_t size = out.size();
+    if (append(b, out)) return true;
+    out.resize(size);
+    return false;
+  }
+};
+
+// Node ids of the manipulation graph: the components of grid 0, then those of grid 1.
+struct Graph {
+  std::array<CgraspGrid, 2> grids;
+  std::array<int, 2> offset{0, 0};
+  int components = 0;
+  std::vector<long> members;       // free cells ordered by node
+  std::vector<long> member_start;  // per node, into members; one more at the end
+
+  int grid_of(int node) const { return node >= offset[1] ? 1 : 0; }
+  int node_of(int grid, long cell) const {
+    const std::int32_t c =
+        grids[static_cast<std::size_t>(grid)].component[static_cast<std::size_t>(cell)];
+    return c < 0 ? -1 : offset[static_cast<std::size_t>(grid)] + c;
+  }
+  long size(int node) const {
+    return member_start[static_cast<std::size_t>(node) + 1] -
+           member_start[static_cast<std::size_t>(node)];
+  }
+};
+
+void index_members(Graph& g) {
+  g.offset = {0, static_cast<int>(g.grids[0].component_sizes.size())};
+  g.components = g.offset[1] + static_cast<int>(g.grids[1].component_sizes.size());
+  g.member_start.assign(static_cast<std::size_t>(g.components) + 1, 0);
+  for (int p = 0; p < 2; ++p) {
+    const std::vector<long>& sizes = g.grids[static_cast<std::size_t>(p)].component_sizes;
+    for (std::size_t c = 0; c < sizes.size(); ++c) {
+      g.member_start[static_cast<std::size_t>(g.offset[static_cast<std::size_t>(p)]) + c + 1] =
+          sizes[c];
+    }
+  }
+  for (std::size_t n = 0; n < static_cast<std::size_t>(g.components); ++n) {
+    g.member_start[n + 1] += g.member_start[n];
+  }
+  g.members.assign(static_cast<std::size_t>(g.member_start.back()), 0);
+  std::vector<long> fill(g.member_start.begin(), g.member_start.end() - 1);
+  for (int p = 0; p < 2; ++p) {
+    const CgraspGrid& grid = g.grids[static_cast<std::size_t>(p)];
+    for (long cell = 0; cell < grid.cells(); ++cell) {
+      const int node = g.node_of(p, cell);
+      if (node >= 0)
+        g.members[static_cast<std::size_t>(fill[static_cast<std::size_t>(node)]++)] = cell;
+    }
+  }
+}
+
+// A grasp configuration of a component, off the grid or on it, and the cell it is joined to.
+struct Anchor {
+  int node = -1;
+  long cell = -1;
+  Config config;  // exact: the effectors on their grasp points
+};
+
+// How a node was reached: a transit from `from` (a configuration of the node before) to the
+// node's entry configuration.
+struct Reach {
+  int previous = -1;  // -1: the start
+  Config from;        // the configuration the transit leaves (a cell's, or the start's)
+  long from_cell = -1;
+  Anchor entry;
+  std::vector<Config> transit;  // its waypoints, from `from` to the entry
+};
+
+struct JumpPoint {
+  long from_cell = -1;
+  Anchor to;
+};
+
+struct Reservoir {
+  long seen = 0;
+  std::vector<JumpPoint> kept;
+};
+
+struct Stats {
+  long jump_points = 0;        // found, over all pairs of nodes considered
+  long jump_points_tried = 0;  // transit searches started from a jump point
+  long transit_searches = 0;
+  long transit_expansions = 0;
+  long transfer_expansions = 0;
+  long links = 0;
+  long nodes_expanded = 0;
+};
+
+class Search {
+ public:
+  Search(const Scene& scene, const Validity& validity, const Planner2Settings& settings,
+         PlanContext& context, Graph& graph)
+      : scene_(scene),
+        validity_(validity),
+        settings_(settings),
+        context_(context),
+        graph_(graph),
+        random_(derive_seed(context.seed(), 2)) {
+    transit_.step_rad = settings.transit_step_rad;
+    transit_.max_expansions = settings.transit_max_expansions;
+    transit_.shortcuts = settings.transit_shortcuts;
+  }
+
+  Stats stats;
+  std::vector<std::optional<Reach>> reached;  // per node
+  std::optional<Reach> goal_link;             // from the node that reached the goal
+  int goal_from = -1;
+  std::vector<Anchor> start_anchors;
+  std::vector<Anchor> goal_anchors;
+
+  Chain chain(int grid) const {
+    return Chain{scene_, validity_, graph_.grids[static_cast<std::size_t>(grid)].pairing};
+  }
+
+  // The grasp configurations of both pairings at a bar pose that are free, map to a component,
+  // and join its cell by a free closed motion.
+  std::vector<Anchor> anchors_at(const Pose& pose) const {
+    std::vector<Anchor> out;
+    for (int p = 0; p < 2; ++p) {
+      const CgraspGrid& grid = graph_.grids[static_cast<std::size_t>(p)];
+      for (const GraspConfig& gc : grasp_configurations(scene_, pose, grid.pairing)) {
+        Anchor a;
+        a.config.object = pose;
+        for (std::size_t i = 0; i < 2; ++i) {
+          a.config.arms[i] = {cgrasp_held_angle(scene_.arms[i], 0, gc.q[i][0]),
+                              cgrasp_held_angle(scene_.arms[i], 1, gc.q[i][1])};
+        }
+        if (!validity_.is_free(a.config)) continue;
+        long cell = -1;
+        const int comp = cgrasp_component_of(scene_, validity_, grid, a.config, &cell);
+        if (comp < 0 || !joins_cell(p, a.config, cell)) continue;
+        a.node = graph_.offset[static_cast<std::size_t>(p)] + comp;
+        a.cell = cell;
+        out.push_back(std::move(a));
+      }
+    }
+    return out;
+  }
+
+  // Whether the closed motion from an exact configuration to its cell's is free.
+  bool joins_cell(int grid, const Config& c, long cell) const {
+    Config target;
+    if (!cgrasp_config(scene_, graph_.grids[static_cast<std::size_t>(grid)], cell, target)) {
+      return false;
+    }
+    std::vector<Config> scratch{c};
+    return chain(grid).append(unwrapped_near(target, c, scene_), scratch);
+  }
+
+  std::optional<std::vector<Config>> transit(const Config& from, const Config& to) {
+    TransitSettings t = transit_;
+    t.moving = {!same_arm(from, to, 0), !same_arm(from, to, 1)};
+    if (!t.moving[0] && !t.moving[1]) return std::vector<Config>{from, from};
+    Config target = to;
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (!t.moving[i]) target.arms[i] = from.arms[i];
+    }
+    target.object = from.object;
+    ++stats.transit_searches;
+    const TransitResult r = plan_transit(validity_, from, target, t, context_);
+    stats.transit_expansions += r.expanded;
+    if (!r.found) return std::nullopt;
+    std::vector<Config> w = r.waypoints;
+    if (w.size() < 2) w.push_back(w.back());
+    return w;
+  }
+
+  // Tries the goal from a node just reached; true when it links.
+  bool try_goal(int node) {
+    for (const Anchor& a : goal_anchors) {
+      if (a.node != node) continue;
+      if (!context_.keep_going(0.6, "graph search")) return false;
+      auto w = transit(a.config, scene_.goal);
+      if (!w) continue;
+      Reach link;
+      link.previous = node;
+      link.from = a.config;
+      link.from_cell = a.cell;
+      link.transit = std::move(*w);
+      goal_link = std::move(link);
+      goal_from = node;
+      return true;
+    }
+    return false;
+  }
+
+  // Breadth-first search of the manipulation graph; true when the goal is reached.
+  bool run() {
+    reached.assign(static_cast<std::size_t>(graph_.components), std::nullopt);
+    start_anchors = anchors_at(scene_.start.object);
+    goal_anchors = anchors_at(scene_.goal.object);
+    for (const Anchor& a : start_anchors) {
+      if (reached[static_cast<std::size_t>(a.node)]) continue;
+      if (!context_.keep_going(0.5, "graph search")) return false;
+      auto w = transit(scene_.start, a.config);
+      if (!w) continue;
+      Reach r;
+      r.from = scene_.start;
+      r.entry = a;
+      r.transit = std::move(*w);
+      reached[static_cast<std::size_t>(a.node)] = std::move(r);
+      ++stats.links;
+      if (try_goal(a.node)) return true;
+      open_.push(a.node);
+    }
+    while (!open_.empty()) {
+      const int node = open_.front();
+      open_.pop();
+      ++stats.nodes_expanded;
+      if (expand(node)) return true;
+      if (context_.stop_status() != PlanStatus::Solved) return false;
+    }
+    return false;
+  }
+
+  long reached_count() const {
+    return std::count_if(reached.begin(), reached.end(),
+                         [](const auto& r) { return r.has_value(); });
+  }
+
+ private:
+  // Jump points from the cells of `node` to the nodes not yet reached, at most max_jump_points
+  // per node kept at random (reservoir sampling), then the successors tried in order.
+  bool expand(int node) {
+    const int p = graph_.grid_of(node);
+    const CgraspGrid& grid = graph_.grids[static_cast<std::size_t>(p)];
+    std::vector<Reservoir> found(static_cast<std::size_t>(graph_.components));
+    std::vector<int> touched;
+    const std::size_t keep = static_cast<std::size_t>(settings_.max_jump_points);
+    auto offer = [&](int target, long from_cell, long cell, const std::array<double, 2>& arm1,
+                     const std::array<double, 2>& arm2, const Pose& pose) {
+      Reservoir& r = found[static_cast<std::size_t>(target)];
+      if (r.seen == 0) touched.push_back(target);
+      ++r.seen;
+      ++stats.jump_points;
+      std::size_t slot = r.kept.size();
+      if (r.kept.size() >= keep) {
+        const std::uint64_t j = random_.below(static_cast<std::uint64_t>(r.seen));
+        if (j >= keep) return;
+        slot = static_cast<std::size_t>(j);
+      }
+      JumpPoint jp;
+      jp.from_cell = from_cell;
+      jp.to.node = target;
+      jp.to.cell = cell;
+      jp.to.config.object = pose;
+      for (std::size_t i = 0; i < 2; ++i) {
+        const std::array<double, 2>& q = i == 0 ? arm1 : arm2;
+        jp.to.config.arms[i] = {cgrasp_held_angle(scene_.arms[i], 0, q[0]),
+                                cgrasp_held_angle(scene_.arms[i], 1, q[1])};
+      }
+      if (slot == r.kept.size()) {
+        r.kept.push_back(std::move(jp));
+      } else {
+        r.kept[slot] = std::move(jp);
+      }
+    };
+
+    const long first = graph_.member_start[static_cast<std::size_t>(node)];
+    const long last = graph_.member_start[static_cast<std::size_t>(node) + 1];
+    const long base_cells = static_cast<long>(grid.n) * grid.n * grid.n;
+    Config cfg;
+    for (long m = first; m < last; ++m) {
+      if (((m - first) & 4095) == 0 && !context_.keep_going(0.6, "jump points")) return false;
+      const long cell = graph_.members[static_cast<std::size_t>(m)];
+      cgrasp_config(scene_, grid, cell, cfg);
+      const Pose& pose = cfg.object;
+      const std::array<double, 2> own1{cfg.arms[0][0], cfg.arms[0][1]};
+      // grasp points in the world, and both arms' solutions to each
+      const std::array<Vec2, 2> gp{grasp_point(scene_.object, pose, 0),
+                                   grasp_point(scene_.object, pose, 1)};
+      std::array<std::array<Ik2Result, 2>, 2> ik{};  // [arm][grasp point]
+      for (std::size_t a = 0; a < 2; ++a) {
+        const Arm& arm = scene_.arms[a];
+        for (std::size_t g = 0; g < 2; ++g) {
+          ik[a][g] = ik_2link(arm.base, arm.links[0], arm.links[1], gp[g]);
+        }
+      }
+      for (int q = 0; q < 2; ++q) {
+        const CgraspGrid& other = graph_.grids[static_cast<std::size_t>(q)];
+        const Ik2Result& s1 = ik[0][static_cast<std::size_t>(other.pairing[0])];
+        const Ik2Result& s2 = ik[1][static_cast<std::size_t>(other.pairing[1])];
+        if (s1.count == 0 || s2.count == 0) continue;
+        for (std::size_t e1 = 0; e1 < 2; ++e1) {
+          const std::array<double, 2> a1{s1.solutions[e1].q1, s1.solutions[e1].q2};
+          // arm 1 as the cell has it: the other cell of its base (arm 2's other branch) is the
+          // only jump point there, found below without inverse kinematics
+          if (q == p && std::abs(wrap_angle(a1[0] - own1[0])) < 1e-6 &&
+              std::abs(wrap_angle(a1[1] - own1[1])) < 1e-6) {
+            continue;
+          }
+          const double psi = wrap_angle(pose.theta - a1[0] - a1[1]);
+          for (std::size_t e2 = 0; e2 < 2; ++e2) {
+            const std::array<double, 2> a2{s2.solutions[e2].q1, s2.solutions[e2].q2};
+            const long target_cell = cgrasp_cell_at(other, a1, psi, a2);
+            if (target_cell < 0) continue;
+            const int target = graph_.node_of(q, target_cell);
+            if (target == node || reached[static_cast<std::size_t>(target)]) continue;
+            offer(target, cell, target_cell, a1, a2, pose);
+          }
+        }
+      }
+      const long twin = cell < base_cells ? cell + base_cells : cell - base_cells;
+      if (grid.state[static_cast<std::size_t>(twin)] == CellState::Free) {
+        const int target = graph_.node_of(p, twin);
+        if (target != node && !reached[static_cast<std::size_t>(target)]) {
+          Config t;
+          cgrasp_config(scene_, grid, twin, t);
+          offer(target, cell, twin, {t.arms[0][0], t.arms[0][1]}, {t.arms[1][0], t.arms[1][1]},
+                t.object);
+        }
+      }
+    }
+
+    // successors in order
+    std::vector<int> order = touched;
+    if (settings_.successor_order == SuccessorOrder::GoalThenSize) {
+      std::vector<char> holds_goal(static_cast<std::size_t>(graph_.components), 0);
+      for (const Anchor& a : goal_anchors) holds_goal[static_cast<std::size_t>(a.node)] = 1;
+      std::sort(order.begin(), order.end(), [&](int a, int b) {
+        const char ga = holds_goal[static_cast<std::size_t>(a)];
+        const char gb = holds_goal[static_cast<std::size_t>(b)];
+        if (ga != gb) return ga > gb;
+        if (graph_.size(a) != graph_.size(b)) return graph_.size(a) > graph_.size(b);
+        return a < b;
+      });
+    } else {
+      std::sort(order.begin(), order.end());
+    }
+    for (const int target : order) {
+      const Reservoir& r = found[static_cast<std::size_t>(target)];
+      const int q = graph_.grid_of(target);
+      for (const JumpPoint& jp : r.kept) {
+        if (!context_.keep_going(0.6, "graph search")) return false;
+        ++stats.jump_points_tried;
+        if (!validity_.is_free(jp.to.config) || !joins_cell(q, jp.to.config, jp.to.cell)) continue;
+        Config from;
+        cgrasp_config(scene_, grid, jp.from_cell, from);
+        auto w = transit(from, jp.to.config);
+        if (!w) continue;
+        Reach link;
+        link.previous = node;
+        link.from = from;
+        link.from_cell = jp.from_cell;
+        link.entry = jp.to;
+        link.transit = std::move(*w);
+        reached[static_cast<std::size_t>(target)] = std::move(link);
+        ++stats.links;
+        if (try_goal(target)) return true;
+        open_.push(target);
+        break;
+      }
+    }
+    return false;
+  }
+
+  const Scene& scene_;
+  const Validity& validity_;
+  const Planner2Settings& settings_;
+  PlanContext& context_;
+  Graph& graph_;
+  Random random_;
+  TransitSettings transit_;
+  std::queue<int> open_;  // nodes reached, not yet expanded
+};
+
+// Wrapped distance in grid steps between two cells' (q1, q2, psi), plus one for a change of
+// sub-grid: the best-first search's "simple distance function".
+long cell_distance(const CgraspGrid& g, long a, long b) {
+  const long n = g.n;
+  long d = (a / (n * n * n)) != (b / (n * n * n)) ? 1 : 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const long da = a % n;
+    const long db = b % n;
+    const long diff = std::abs(da - db);
+    d += std::min(diff, n - diff);
+    a /= n;
+    b /= n;
+  }
+  return d;
+}
+
+// The neighbours of a cell a transfer may step to: along each axis both ways, in either
+// sub-grid, and the other sub-grid's cell of the same base (cgrasp_adjacent decides).
+void neighbours(const CgraspGrid& g, long cell, std::vector<long>& out) {
+  out.clear();
+  const long n = g.n;
+  const long base_cells = n * n * n;
+  const long base = cell % base_cells;
+  const long k = base % n;
+  const long j = (base / n) % n;
+  const long i = base / (n * n);
+  out.push_back(cell < base_cells ? cell + base_cells : cell - base_cells);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int dir = -1; dir <= 1; dir += 2) {
+      long ii = i;
+      long jj = j;
+      long kk = k;
+      long& v = axis == 0 ? ii : (axis == 1 ? jj : kk);
+      v = (v + dir + n) % n;
+      const long nb = (ii * n + jj) * n + kk;
+      out.push_back(nb);
+      out.push_back(nb + base_cells);
+    }
+  }
+}
+
+struct TransferResult {
+  bool found = false;
+  long expanded = 0;
+};
+
+// Best-first search over the cells of one component from the cell of `out.back()` (whose exact
+// configuration is already the last waypoint) to `exit_cell`, then on to `exit` when given (an
+// exact configuration off the grid). Every step is a closed motion tested by Validity, when the
+// cell it reaches is popped; a step that fails leaves the cell open to another neighbour.
+TransferResult transfer(const Scene& scene, const Chain& chain, const CgraspGrid& grid,
+                        long entry_cell, long exit_cell, const Config* exit, long max_expansions,
+                        PlanContext& context, std::vector<Config>& out) {
+  TransferResult result;
+  struct Reached {
+    long parent;
+    Config config;
+  };
+  std::unordered_map<long, Reached> closed;
+  struct Entry {
+    long priority;
+    long order;
+    long cell;
+    long parent;  // -1: the entry configuration
+    bool operator>(const Entry& o) const {
+      return priority != o.priority ? priority > o.priority : order > o.order;
+    }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  long pushes = 0;
+  open.push({cell_distance(grid, entry_cell, exit_cell), pushes++, entry_cell, -1});
+  const Config entry = out.back();
+  std::vector<Config> scratch;
+  std::vector<long> next;
+  long goal_parent = -2;
+  while (!open.empty()) {
+    if (!context.keep_going(0.9, "transfer search")) return result;
+    const Entry e = open.top();
+    open.pop();
+    if (closed.count(e.cell) != 0) continue;
+    if (result.expanded >= max_expansions) return result;
+    const Config& from = e.parent < 0 ? entry : closed.at(e.parent).config;
+    Config c;
+    cgrasp_config(scene, grid, e.cell, c);
+    c = unwrapped_near(c, from, scene);
+    scratch.assign(1, from);
+    if (!chain.append(c, scratch)) continue;
+    ++result.expanded;
+    closed.emplace(e.cell, Reached{e.parent, c});
+    if (e.cell == exit_cell) {
+      goal_parent = e.cell;
+      break;
+    }
+    neighbours(grid, e.cell, next);
+    for (const long nb : next) {
+      if (closed.count(nb) != 0 || !cgrasp_adjacent(grid, e.cell, nb)) continue;
+      open.push({cell_distance(grid, nb, exit_cell), pushes++, nb, e.cell});
+    }
+  }
+  if (goal_parent == -2) return result;
+  std::vector<long> cells;
+  for (long c = exit_cell; c >= 0; c = closed.at(c).parent) cells.push_back(c);
+  std::reverse(cells.begin(), cells.end());
+  for (const long c : cells) {
+    if (!chain.append(closed.at(c).config, out)) return result;  // tested above: cannot fail
+  }
+  if (exit != nullptr && !chain.append(unwrapped_near(*exit, out.back(), scene), out)) {
+    return result;
+  }
+  result.found = true;
+  return result;
+}
+
+// A transit found between `stored_from` and its end, moved to start at `from` (the same joint
+// values modulo whole turns): every joint shifted by the turns between them.
+std::vector<Config> moved_transit(const std::vector<Config>& w, const Config& from) {
+  std::vector<Config> out = w;
+  const Config& stored = w.front();
+  for (Config& c : out) {
+    for (std::size_t a = 0; a < 2; ++a) {
+      for (std::size_t k = 0; k < c.arms[a].size(); ++k) {
+        const double s = stored.arms[a][k];
+        c.arms[a][k] = c.arms[a][k] == s ? from.arms[a][k] : c.arms[a][k] + (from.arms[a][k] - s);
+      }
+    }
+    c.object = from.object;
+  }
+  out.front() = from;
+  return out;
+}
+
+std::string stop_message(PlanStatus status, const PlanContext& context, const char* phase) {
+  if (status == PlanStatus::Cancelled) return std::string("cancelled during the ") + phase;
+  return "the time limit of " + num(context.time_limit_s()) + " s was reached during the " + phase;
+}
+
+}  // namespace
+
+Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanContext& context) {
+  Plan plan;
+  plan.scene = scene.name;
+  plan.planner = "planner2";
+  plan.seed = context.seed();
+  plan.stats["regrasps"] = 0.0;
+  const double t0 = context.elapsed_ms();
+  auto finish = [&](PlanStatus status, std::string message) {
+    plan.status = status;
+    plan.message = std::move(message);
+    if (status != PlanStatus::Solved) plan.segments.clear();
+    plan.stats["time_ms"] = context.elapsed_ms() - t0;
+    return plan;
+  };
+  auto stopped = [&](const char* phase) {
+    return finish(context.stop_status(), stop_message(context.stop_status(), context, phase));
+  };
+
+  if (const auto why = broken_assumption(scene)) return finish(PlanStatus::InvalidScene, *why);
+  if (const auto why = bad_settings(settings)) return finish(PlanStatus::Failed, *why);
+  if (!context.keep_going(0.0, "cgrasp grid")) return stopped("C_grasp grid construction");
+
+  const Validity validity(scene);
+  Graph graph;
+  const std::array<std::array<int, 2>, 2> pairings{{{0, 1}, {1, 0}}};
+  double grid_ms = 0.0;
+  double components_ms = 0.0;
+  for (std::size_t p = 0; p < 2; ++p) {
+    graph.grids[p] = build_cgrasp(scene, validity, pairings[p], settings.cgrasp, context);
+    const CgraspGrid& g = graph.grids[p];
+    if (g.status == PlanStatus::InvalidScene) return finish(PlanStatus::InvalidScene, g.message);
+    if (g.status != PlanStatus::Solved) return stopped("C_grasp grid construction");
+    grid_ms += g.grid_ms;
+    components_ms += g.components_ms;
+    const std::string key = p == 0 ? "p01" : "p10";
+    plan.stats["components_" + key] = static_cast<double>(g.component_sizes.size());
+    plan.stats["free_cells_" + key] = static_cast<double>(g.free_cells);
+    plan.stats["largest_component_" + key] =
+        g.component_sizes.empty() ? 0.0
+                                  : static_cast<double>(*std::max_element(g.component_sizes.begin(),
+                                                                          g.component_sizes.end()));
+    plan.stats["collision_checks_" + key] = static_cast<double>(g.collision_checks);
+  }
+  plan.stats["grid_ms"] = grid_ms;
+  plan.stats["components_ms"] = components_ms;
+  index_members(graph);
+  plan.stats["components"] = graph.components;
+
+  const double t_graph = context.elapsed_ms();
+  Search search(scene, validity, settings, context, graph);
+  const bool found = search.run();
+  plan.stats["graph_ms"] = context.elapsed_ms() - t_graph;
+  plan.stats["nodes_reached"] = static_cast<double>(search.reached_count());
+  plan.stats["nodes_expanded"] = static_cast<double>(search.stats.nodes_expanded);
+  plan.stats["links"] = static_cast<double>(search.stats.links + (found ? 1 : 0));
+  plan.stats["jump_points"] = static_cast<double>(search.stats.jump_points);
+  plan.stats["jump_points_tried"] = static_cast<double>(search.stats.jump_points_tried);
+  plan.stats["transit_searches"] = static_cast<double>(search.stats.transit_searches);
+  plan.stats["transit_expansions"] = static_cast<double>(search.stats.transit_expansions);
+  if (context.stop_status() != PlanStatus::Solved) return stopped("graph search");
+  if (!found) {
+    std::vector<int> goal_nodes;
+    for (const Anchor& a : search.goal_anchors) {
+      if (std::find(goal_nodes.begin(), goal_nodes.end(), a.node) == goal_nodes.end()) {
+        goal_nodes.push_back(a.node);
+      }
+    }
+    std::vector<int> start_nodes;
+    for (const Anchor& a : search.start_anchors) {
+      if (std::find(start_nodes.begin(), start_nodes.end(), a.node) == start_nodes.end()) {
+        start_nodes.push_back(a.node);
+      }
+    }
+    std::string m = "no path in the manipulation graph: ";
+    if (start_nodes.empty()) {
+      m += "no free grasp of the bar at its start pose lies in a component of C_grasp";
+    } else if (goal_nodes.empty()) {
+      m += "no free grasp of the bar at its goal pose lies in a component of C_grasp";
+    } else {
+      m += "the start reached " + std::to_string(search.reached_count()) + " of " +
+           std::to_string(graph.components) + " components (its grasps lie in " +
+           std::to_string(start_nodes.size()) + "), the goal's grasps lie in " +
+           std::to_string(goal_nodes.size()) + " component" + (goal_nodes.size() == 1 ? "" : "s") +
+           " and the goal was not reached from any";
+    }
+    return finish(PlanStatus::Failed, m);
+  }
+
+  // The node path, start to goal, then the segments.
+  std::vector<int> nodes;
+  for (int n = search.goal_from; n >= 0;
+       n = search.reached[static_cast<std::size_t>(n)]->previous) {
+    nodes.push_back(n);
+  }
+  std::reverse(nodes.begin(), nodes.end());
+  const double t_transfer = context.elapsed_ms();
+  long transfer_expansions = 0;
+  Config arms_now = scene.start;
+  auto add_transit = [&](const std::vector<Config>& stored, std::array<int, 2> pairing) {
+    std::vector<Config> w = moved_transit(stored, arms_now);
+    if (same_joints(w.front(), w.back()) && w.size() <= 2) return;
+    PlanSegment seg;
+    const bool still0 = same_arm(w.front(), w.back(), 0);
+    const bool still1 = same_arm(w.front(), w.back(), 1);
+    seg.kind = still0 || still1 ? SegmentKind::OneArmTransit : SegmentKind::TwoArmTransit;
+    if (seg.kind == SegmentKind::OneArmTransit) {
+      seg.arm = still0 ? 1 : 0;
+      seg.pairing = pairing;
+    }
+    seg.waypoints = std::move(w);
+    arms_now = seg.waypoints.back();
+    plan.segments.push_back(std::move(seg));
+  };
+  for (std::size_t s = 0; s < nodes.size(); ++s) {
+    const int node = nodes[s];
+    const Reach& in = *search.reached[static_cast<std::size_t>(node)];
+    const int p = graph.grid_of(node);
+    const CgraspGrid& grid = graph.grids[static_cast<std::size_t>(p)];
+    // a one-arm transit keeps the holding arm on its point: the pairing of both sides
+    add_transit(in.transit, grid.pairing);
+    const bool last = s + 1 == nodes.size();
+    const long exit_cell = last ? search.goal_link->from_cell
+                                : search.reached[static_cast<std::size_t>(nodes[s + 1])]->from_cell;
+    const Config* exit = last ? &search.goal_link->from : nullptr;
+    PlanSegment seg;
+    seg.kind = SegmentKind::Transfer;
+    seg.pairing = grid.pairing;
+    seg.waypoints.push_back(arms_now);
+    const TransferResult r =
+        transfer(scene, Chain{scene, validity, grid.pairing}, grid, in.entry.cell, exit_cell, exit,
+                 settings.max_transfer_expansions, context, seg.waypoints);
+    transfer_expansions += r.expanded;
+    if (!r.found) {
+      plan.stats["transfer_expansions"] = static_cast<double>(transfer_expansions);
+      if (context.stop_status() != PlanStatus::Solved) return stopped("transfer search");
+      return finish(PlanStatus::Failed, "no transfer path inside component " +
+                                            std::to_string(node) + " from " +
+                                            pose_text(in.entry.config.object) + " after " +
+                                            std::to_string(r.expanded) + " expansions");
+    }
+    if (seg.waypoints.size() >= 2) {
+      arms_now = seg.waypoints.back();
+      plan.segments.push_back(std::move(seg));
+    }
+  }
+  add_transit(search.goal_link->transit, {0, 1});
+  plan.stats["transfer_ms"] = context.elapsed_ms() - t_transfer;
+  plan.stats["transfer_expansions"] = static_cast<double>(transfer_expansions);
+  plan.stats["components_used"] = static_cast<double>(nodes.size());
+
+  int transfers_seen = 0;
+  int regrasps = 0;
+  int pending = 0;
+  for (const PlanSegment& seg : plan.segments) {
+    if (seg.kind == SegmentKind::Transfer) {
+      if (transfers_seen > 0) regrasps += pending;
+      pending = 0;
+      ++transfers_seen;
+    } else {
+      ++pending;
+    }
+  }
+  plan.stats["regrasps"] = regrasps;
+
+  if (!context.keep_going(0.95, "check")) return stopped("check");
+  const double t_check = context.elapsed_ms();
+  plan.status = PlanStatus::Solved;
+  CheckSettings check_settings;
+  check_settings.keep_going = [&] { return context.keep_going(0.95, "check"); };
+  const CheckReport report = check_plan(scene, plan, check_settings);
+  plan.stats["check_ms"] = context.elapsed_ms() - t_check;
+  plan.stats["check_samples"] = static_cast<double>(report.samples);
+  if (report.stopped) return stopped("check");
+  if (report.valid) return finish(PlanStatus::Solved, "");
+  return finish(PlanStatus::Failed,
+                "the checker rejected the plan: " + (report.violations.empty()
+                                                         ? std::string("no reason given")
+                                                         : report.violations.front().message));
+}
+
+}  // namespace dualarm
