@@ -121,28 +121,35 @@ struct Chain {
     return worst;
   }
 
-  // The configuration halfway: arm 1's joints and the passive angle halfway, the bar where they
-  // put it, arm 2 by inverse kinematics, the solution nearest halfway between its joints.
+  // The configuration halfway, led by one arm: its joints and the passive angle at its contact
+  // halfway, the bar where they put it, the other arm by inverse kinematics, the solution nearest
+  // halfway between its joints. Arm 1 leads unless the other arm cannot reach (near its straight
+  // posture the bar's pose halfway may be out of its reach), then arm 2.
   bool midpoint(const Config& a, const Config& b, Config& out) const {
-    const double q1 = std::lerp(a.arms[0][0], b.arms[0][0], 0.5);
-    const double q2 = std::lerp(a.arms[0][1], b.arms[0][1], 0.5);
-    const double psi_a = a.object.theta - a.arms[0][0] - a.arms[0][1];
-    const double psi_b = b.object.theta - b.arms[0][0] - b.arms[0][1];
+    return midpoint_led(a, b, 0, out) || midpoint_led(a, b, 1, out);
+  }
+
+  bool midpoint_led(const Config& a, const Config& b, std::size_t lead, Config& out) const {
+    const std::size_t follow = 1 - lead;
+    const double q1 = std::lerp(a.arms[lead][0], b.arms[lead][0], 0.5);
+    const double q2 = std::lerp(a.arms[lead][1], b.arms[lead][1], 0.5);
+    const double psi_a = a.object.theta - a.arms[lead][0] - a.arms[lead][1];
+    const double psi_b = b.object.theta - b.arms[lead][0] - b.arms[lead][1];
     const double theta = q1 + q2 + std::lerp(psi_a, psi_b, 0.5);
     const std::array<double, 2> q{q1, q2};
-    const Vec2 e = effector_point(scene.arms[0], q);
-    const Vec2& p = scene.object.grasp_points[static_cast<std::size_t>(pairing[0])];
+    const Vec2 e = effector_point(scene.arms[lead], q);
+    const Vec2& p = scene.object.grasp_points[static_cast<std::size_t>(pairing[lead])];
     double s = 0.0;
     double c = 0.0;
     dm::sincos(theta, s, c);
     out.object = {e.x() - (c * p.x() - s * p.y()), e.y() - (s * p.x() + c * p.y()), theta};
-    out.arms[0] = {q1, q2};
-    const Arm& arm2 = scene.arms[1];
-    const Ik2Result ik = ik_2link(arm2.base, arm2.links[0], arm2.links[1],
-                                  grasp_point(scene.object, out.object, pairing[1]));
+    out.arms[lead] = {q1, q2};
+    const Arm& other = scene.arms[follow];
+    const Ik2Result ik = ik_2link(other.base, other.links[0], other.links[1],
+                                  grasp_point(scene.object, out.object, pairing[follow]));
     if (ik.count == 0) return false;
-    const std::array<double, 2> ref{std::lerp(a.arms[1][0], b.arms[1][0], 0.5),
-                                    std::lerp(a.arms[1][1], b.arms[1][1], 0.5)};
+    const std::array<double, 2> ref{std::lerp(a.arms[follow][0], b.arms[follow][0], 0.5),
+                                    std::lerp(a.arms[follow][1], b.arms[follow][1], 0.5)};
     double best = 0.0;
     int chosen = -1;
     for (int k = 0; k < 2; ++k) {
@@ -155,7 +162,67 @@ struct Chain {
       }
     }
     const Ik2& sol = ik.solutions[static_cast<std::size_t>(chosen)];
-    out.arms[1] = {nearest_equivalent(sol.q1, ref[0]), nearest_equivalent(sol.q2, ref[1])};
+    out.arms[follow] = {nearest_equivalent(sol.q1, ref[0]), nearest_equivalent(sol.q2, ref[1])};
+    return true;
+  }
+
+  // Where arm 2 changes elbow branch between a and b (across the glue), the configuration between
+  // them with arm 2 exactly straight: arm 1 halfway, the bar turned about arm 1's contact until
+  // arm 2's grasp point is at its full reach. With the bar fixed, the effector would have to
+  // leave the grasp point to change branch; through this configuration it need not. (Folded,
+  // the other place the branches meet, a joint without stop is unwrapped and does not change
+  // sign, and a stop keeps a limited elbow from folding.)
+  bool through_glue(const Config& a, const Config& b, Config& out) const {
+    const double qa = a.arms[1][1];
+    const double qb = b.arms[1][1];
+    if (!(qa * qb < 0.0) || std::abs(qa) > 0.5 * kPi || std::abs(qb) > 0.5 * kPi) return false;
+    const Arm& arm1 = scene.arms[0];
+    const Arm& arm2 = scene.arms[1];
+    const std::array<double, 2> q{std::lerp(a.arms[0][0], b.arms[0][0], 0.5),
+                                  std::lerp(a.arms[0][1], b.arms[0][1], 0.5)};
+    const double psi_a = a.object.theta - a.arms[0][0] - a.arms[0][1];
+    const double psi_b = b.object.theta - b.arms[0][0] - b.arms[0][1];
+    const double theta_mid = q[0] + q[1] + std::lerp(psi_a, psi_b, 0.5);
+    const Vec2 e1 = effector_point(arm1, q);
+    const Vec2 local = scene.object.grasp_points[static_cast<std::size_t>(pairing[1])] -
+                       scene.object.grasp_points[static_cast<std::size_t>(pairing[0])];
+    const double r = local.norm();
+    const double rho = arm2.links[0] + arm2.links[1];
+    // circle (e1, r) against circle (base 2, rho)
+    const Vec2 d = arm2.base - e1;
+    const double dist = d.norm();
+    if (!(dist > 0.0) || dist > r + rho || dist < std::abs(r - rho)) return false;
+    const double along = (dist * dist + r * r - rho * rho) / (2.0 * dist);
+    const double h = std::sqrt(std::max(0.0, r * r - along * along));
+    const Vec2 u = d / dist;
+    const Vec2 n{-u.y(), u.x()};
+    const double local_angle = dm::atan2(local.y(), local.x());
+    bool found = false;
+    double best = 0.0;
+    for (const double side : {1.0, -1.0}) {
+      const Vec2 x = e1 + along * u + side * h * n;
+      const double theta =
+          nearest_equivalent(dm::atan2(x.y() - e1.y(), x.x() - e1.x()) - local_angle, theta_mid);
+      if (!found || std::abs(theta - theta_mid) < best) {
+        found = true;
+        best = std::abs(theta - theta_mid);
+        const Vec2& p = scene.object.grasp_points[static_cast<std::size_t>(pairing[0])];
+        double s = 0.0;
+        double c = 0.0;
+        dm::sincos(theta, s, c);
+        out.object = {e1.x() - (c * p.x() - s * p.y()), e1.y() - (s * p.x() + c * p.y()), theta};
+      }
+    }
+    // no more than a few increments of the bar's turn: else it is not a crossing of the glue
+    if (!(best <= 0.25)) return false;
+    out.arms[0] = {q[0], q[1]};
+    const Ik2Result ik = ik_2link(arm2.base, arm2.links[0], arm2.links[1],
+                                  grasp_point(scene.object, out.object, pairing[1]), 1e-9, 1e-9);
+    if (ik.count == 0) return false;
+    const std::array<double, 2> ref{std::lerp(a.arms[1][0], b.arms[1][0], 0.5),
+                                    std::lerp(a.arms[1][1], b.arms[1][1], 0.5)};
+    // straight exactly, so that neither half crosses the glue again
+    out.arms[1] = {nearest_equivalent(ik.solutions[0].q1, ref[0]), 0.0};
     return true;
   }
 
@@ -163,6 +230,9 @@ struct Chain {
   // within the checker's tolerance, or false with `out` as it may have grown.
   bool append(const Config& b, std::vector<Config>& out, int depth = 0) const {
     const Config a = out.back();
+    if (Config glue; depth < kMaxDensifyDepth && through_glue(a, b, glue)) {
+      return validity.is_free(glue) && append(glue, out, depth + 1) && append(b, out, depth + 1);
+    }
     const double tol = kCheckClosureFraction * scene.object.length;
     const double d = deviation(a, b);
     if (d > kDensifyFraction * tol) {
@@ -305,7 +375,9 @@ class Search {
 
   // The grasp configurations of both pairings at a bar pose that are free, map to a component,
   // and join its cell by a free closed motion.
-  std::vector<Anchor> anchors_at(const Pose& pose) const {
+  // Nearest first to `arms` (the start's or the goal's arms, which their transits join): the
+  // paper is silent on the order, and the nearest grasp has the shortest transit.
+  std::vector<Anchor> anchors_at(const Pose& pose, const Config& arms) const {
     std::vector<Anchor> out;
     for (int p = 0; p < 2; ++p) {
       const CgraspGrid& grid = graph_.grids[static_cast<std::size_t>(p)];
@@ -325,6 +397,17 @@ class Search {
         out.push_back(std::move(a));
       }
     }
+    auto distance = [&](const Anchor& a) {
+      double d = 0.0;
+      for (std::size_t i = 0; i < 2; ++i) {
+        for (std::size_t k = 0; k < 2; ++k) {
+          d += std::abs(wrap_angle(a.config.arms[i][k] - arms.arms[i][k]));
+        }
+      }
+      return d;
+    };
+    std::stable_sort(out.begin(), out.end(),
+                     [&](const Anchor& a, const Anchor& b) { return distance(a) < distance(b); });
     return out;
   }
 
@@ -378,8 +461,8 @@ class Search {
   // Breadth-first search of the manipulation graph; true when the goal is reached.
   bool run() {
     reached.assign(static_cast<std::size_t>(graph_.components), std::nullopt);
-    start_anchors = anchors_at(scene_.start.object);
-    goal_anchors = anchors_at(scene_.goal.object);
+    start_anchors = anchors_at(scene_.start.object, scene_.start);
+    goal_anchors = anchors_at(scene_.goal.object, scene_.goal);
     for (const Anchor& a : start_anchors) {
       if (reached[static_cast<std::size_t>(a.node)]) continue;
       if (!context_.keep_going(0.5, "graph search")) return false;
@@ -668,6 +751,14 @@ TransferResult transfer(const Scene& scene, const Chain& chain, const CgraspGrid
   return result;
 }
 
+// Whether arm `arm` of `c` has its effector on its grasp point of `pairing`, as the checker asks
+// of a transfer's waypoints (1e-6 of the workspace's diagonal).
+bool holds(const Scene& scene, const Config& c, std::size_t arm, std::array<int, 2> pairing) {
+  const double tol = 1e-6 * (scene.workspace.hi - scene.workspace.lo).norm();
+  const Vec2 e = effector_point(scene.arms[arm], c.arms[arm]);
+  return (e - grasp_point(scene.object, c.object, pairing[arm])).norm() <= 0.5 * tol;
+}
+
 // A transit found between `stored_from` and its end, moved to start at `from` (the same joint
 // values modulo whole turns): every joint shifted by the turns between them.
 std::vector<Config> moved_transit(const std::vector<Config>& w, const Config& from) {
@@ -797,9 +888,15 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
     PlanSegment seg;
     const bool still0 = same_arm(w.front(), w.back(), 0);
     const bool still1 = same_arm(w.front(), w.back(), 1);
-    seg.kind = still0 || still1 ? SegmentKind::OneArmTransit : SegmentKind::TwoArmTransit;
+    // one arm's transit when the other holds the bar and the moving arm leaves and regains its
+    // grasp point: the spec's one_arm_transit; else (to or from an arm off the bar) two arms'
+    const std::size_t mover = still0 ? 1 : 0;
+    const bool one_arm = (still0 != still1) && holds(scene, w.front(), 1 - mover, pairing) &&
+                         holds(scene, w.front(), mover, pairing) &&
+                         holds(scene, w.back(), mover, pairing);
+    seg.kind = one_arm ? SegmentKind::OneArmTransit : SegmentKind::TwoArmTransit;
     if (seg.kind == SegmentKind::OneArmTransit) {
-      seg.arm = still0 ? 1 : 0;
+      seg.arm = static_cast<int>(mover);
       seg.pairing = pairing;
     }
     seg.waypoints = std::move(w);
@@ -838,7 +935,8 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
       plan.segments.push_back(std::move(seg));
     }
   }
-  add_transit(search.goal_link->transit, {0, 1});
+  add_transit(search.goal_link->transit,
+              graph.grids[static_cast<std::size_t>(graph.grid_of(nodes.back()))].pairing);
   plan.stats["transfer_ms"] = context.elapsed_ms() - t_transfer;
   plan.stats["transfer_expansions"] = static_cast<double>(transfer_expansions);
   plan.stats["components_used"] = static_cast<double>(nodes.size());
