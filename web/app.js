@@ -40,9 +40,16 @@ const ui = {
   description: $('description'),
   scenePanel: $('scene-panel'),
   planner: $('planner-select'),
+  plannerNote: $('planner-note'),
   grid: $('grid-input'),
   timeLimit: $('time-limit-input'),
   seed: $('seed-input'),
+  cgraspCells: $('cgrasp-cells-input'),
+  cgraspDegrees: $('cgrasp-step-degrees'),
+  maxJumpPoints: $('max-jump-points-input'),
+  closenessIncrements: $('closeness-increments-input'),
+  successorOrder: $('successor-order-select'),
+  planStats: $('plan-stats'),
   extraOptions: $('extra-options'),
   plan: $('plan-button'),
   cancel: $('cancel-button'),
@@ -66,7 +73,25 @@ const ui = {
   linkOutput: $('link-output'),
 };
 
-const defaultSettings = Object.freeze({ planner: 1, grid: [128, 128, 120], time_limit_s: 60, seed: 1 });
+// The settings the page shows. Time limit and seed apply to every planner; the others to one
+// planner each, and only the selected planner's are sent and written into links. The values are
+// the core's defaults (read from it at start), these only until then.
+const defaultFields = Object.freeze({
+  planner: 1, grid: Object.freeze([128, 128, 120]), time_limit_s: 60, seed: 1,
+  cgrasp_cells_per_turn: 120, max_jump_points: 30, closeness_increments: 3,
+  successor_order: 'goal_then_size',
+});
+const sharedKeys = ['planner', 'time_limit_s', 'seed'];
+const plannerKeys = Object.freeze({
+  1: ['grid'],
+  2: ['cgrasp_cells_per_turn', 'max_jump_points', 'closeness_increments', 'successor_order'],
+});
+const fieldKeys = Object.keys(defaultFields);
+// The planners' names in the planner list.
+const plannerNames = Object.freeze({
+  1: 'arms above the bar (paper §4)',
+  2: 'arms in the bar\'s plane (paper §5)',
+});
 const progressIntervalS = 0.02;  // short runs still report progress
 const fragmentKey = '#scene=';
 
@@ -82,7 +107,7 @@ const state = {
   history: new History(),
   selected: -1,       // selected obstacle
   config: 'start',    // which configuration the handles move
-  settings: { ...defaultSettings, grid: [...defaultSettings.grid] },
+  fields: structuredClone(defaultFields),  // every setting's last valid value, of every planner
   extraOptions: {},   // other plan options a link carried, kept and passed on
   plan: null,         // {text, doc, sceneText, timeline}: the last plan
   planView: false,    // the canvas shows the plan rather than start and goal
@@ -181,7 +206,10 @@ function setDocument(text, source, { keepHistory = false } = {}) {
   state.doc = parseJson(text);
   state.scene = drawable(state.doc);
   state.source = source;
-  if (!keepHistory) state.history.clear();
+  if (!keepHistory) {
+    state.history.clear();
+    ui.plannerNote.textContent = '';
+  }
   if (!state.scene || state.selected >= state.scene.obstacles.length) state.selected = -1;
   if (!keepHistory) state.selected = -1;
   state.planView = false;
@@ -433,13 +461,62 @@ function availablePlanners() {
   return accepted.length ? accepted : [1];
 }
 
+/** The settings that apply to the fields' planner: what is sent, linked and returned by the hook. */
+function settingsOf(fields) {
+  const keys = [...sharedKeys, ...(plannerKeys[fields.planner] ?? [])];
+  return Object.fromEntries(keys.map((key) => [key, structuredClone(fields[key])]));
+}
+
+/** The plan options the fields give: the link's other options, then the settings shown. */
+function optionsOf(fields) {
+  return { ...state.extraOptions, ...settingsOf(fields) };
+}
+
+/** The fields' values from the core's reading of an options document (its defaults for the rest). */
+function fieldsFrom(normalized) {
+  return Object.fromEntries(fieldKeys.map((key) =>
+    [key, structuredClone(normalized[key] ?? defaultFields[key])]));
+}
+
+function plannerLabel(n) {
+  return plannerNames[n] ? `${n} — ${plannerNames[n]}` : String(n);
+}
+
+/** "3° a cell": the C_grasp step that a count of cells per turn gives. */
+function cgraspDegrees(cells) {
+  return Number.isInteger(cells) && cells > 0 ? `${roundTo(360 / cells, 3)}° a cell` : '';
+}
+
+// Each settings field: the key it sets, how its text is read and how a value is written into it.
+function settingFields() {
+  const number = { parse: typedNumber, show: String };
+  return [
+    { input: ui.planner, key: 'planner', parse: Number, show: String },
+    { input: ui.grid, key: 'grid', parse: parseGrid, show: (v) => v.join('x') },
+    { input: ui.timeLimit, key: 'time_limit_s', ...number },
+    { input: ui.seed, key: 'seed', parse: parseSeed, show: String },
+    { input: ui.cgraspCells, key: 'cgrasp_cells_per_turn', ...number },
+    { input: ui.maxJumpPoints, key: 'max_jump_points', ...number },
+    { input: ui.closenessIncrements, key: 'closeness_increments', ...number },
+    { input: ui.successorOrder, key: 'successor_order', parse: String, show: String },
+  ];
+}
+
+/** Shows the selected planner's own settings and hides the other planners'. */
+function showPlannerFields() {
+  const planner = String(state.fields.planner);
+  for (const element of document.querySelectorAll('[data-planner]')) {
+    element.hidden = element.dataset.planner !== planner;
+  }
+}
+
 function showSettings() {
-  const s = state.settings;
-  ui.planner.value = String(s.planner);
-  ui.grid.value = s.grid.join('x');
-  ui.timeLimit.value = String(s.time_limit_s);
-  ui.seed.value = String(s.seed);
-  for (const input of [ui.grid, ui.timeLimit, ui.seed]) fieldMessage(input, '');
+  for (const { input, key, show } of settingFields()) {
+    input.value = show(state.fields[key]);
+    fieldMessage(input, '');
+  }
+  ui.cgraspDegrees.textContent = cgraspDegrees(state.fields.cgrasp_cells_per_turn);
+  showPlannerFields();
   const extra = Object.keys(state.extraOptions);
   ui.extraOptions.hidden = extra.length === 0;
   ui.extraOptions.textContent = extra.length ? `Also from the link: ${JSON.stringify(state.extraOptions)}` : '';
@@ -468,28 +545,106 @@ function parseSeed(text) {
   return typedNumber(t);
 }
 
-/** A settings field changed: the core reads the settings; refused values keep the last ones. */
+/**
+ * A settings field changed: the core reads the options the page would send with it; a refused
+ * value keeps the last valid one (a refused planner goes back to it in the list).
+ */
 function settingChanged(input) {
+  const field = settingFields().find((f) => f.input === input);
   let candidate;
   try {
-    candidate = {
-      planner: Number(ui.planner.value),
-      grid: input === ui.grid ? parseGrid(ui.grid.value) : state.settings.grid,
-      time_limit_s: input === ui.timeLimit ? typedNumber(ui.timeLimit.value) : state.settings.time_limit_s,
-      seed: input === ui.seed ? parseSeed(ui.seed.value) : state.settings.seed,
-    };
-    readPlanOptions(JSON.stringify({ ...state.extraOptions, ...candidate }));
+    candidate = { ...state.fields, [field.key]: field.parse(input.value) };
+    readPlanOptions(JSON.stringify(optionsOf(candidate)));
   } catch (error) {
     fieldMessage(input, `${error.message}; keeping the last valid value`);
+    if (input.tagName === 'SELECT') input.value = field.show(state.fields[field.key]);
     return;
   }
-  state.settings = candidate;
+  state.fields = candidate;
   fieldMessage(input, '');
+  if (field.key === 'planner') {
+    ui.plannerNote.textContent = '';
+    showPlannerFields();
+  }
+  if (field.key === 'cgrasp_cells_per_turn') ui.cgraspDegrees.textContent = cgraspDegrees(candidate[field.key]);
+}
+
+/**
+ * The planner made for a scene's layout: 1 for arms above the bar, 2 for two 2-link arms in its
+ * plane, null otherwise. Only a suggestion when a scene is picked; the core judges the scene.
+ */
+function plannerForLayout(scene) {
+  if (!scene) return null;
+  if (scene.armsLayer === 'above') return 1;
+  const twoLinks = scene.arms.length === 2 && scene.arms.every((arm) => arm.links.length === 2);
+  return twoLinks ? 2 : null;
+}
+
+/**
+ * After a bundled scene is picked from the list: switches between planners 1 and 2 when the
+ * other one is the scene's, and says so under the planner. Never on a link, a file or a new scene,
+ * whose planner (or the user's) stays.
+ */
+function suggestPlanner() {
+  const current = state.fields.planner;
+  const wanted = plannerForLayout(state.scene);
+  if (![1, 2].includes(current) || wanted === null || wanted === current) return;
+  if (!ui.planner.querySelector(`option[value="${wanted}"]`)) return;
+  const candidate = { ...state.fields, planner: wanted };
+  try {
+    readPlanOptions(JSON.stringify(optionsOf(candidate)));
+  } catch {
+    return;
+  }
+  state.fields = candidate;
+  ui.planner.value = String(wanted);
+  fieldMessage(ui.planner, '');
+  showPlannerFields();
+  const layout = wanted === 1 ? 'its arms above the bar' : 'its arms in the bar\'s plane';
+  ui.plannerNote.textContent =
+    `Planner ${wanted} selected: ${state.scene.name || 'this scene'} has ${layout}, Planner ${current} does not plan it.`;
 }
 
 // ---- planning ----
 
 let elapsedTimer = 0;
+
+// Planner 2's figures of its manipulation graph, from the plan's stats: [label, value] rows.
+function graphFigures(stats) {
+  const has = (...keys) => keys.every((k) => typeof stats?.[k] === 'number');
+  const count = (x) => Math.round(x).toLocaleString('en-US');
+  const ms = (x) => `${count(x)} ms`;
+  const rows = [];
+  if (has('components_p01', 'components_p10')) {
+    rows.push(['C_grasp components, pairing [0, 1]', count(stats.components_p01)]);
+    rows.push(['C_grasp components, pairing [1, 0]', count(stats.components_p10)]);
+  }
+  if (has('nodes_reached')) rows.push(['nodes reached', count(stats.nodes_reached)]);
+  if (has('links')) rows.push(['links found', count(stats.links)]);
+  if (has('jump_points_tried', 'jump_points')) {
+    rows.push(['jump points tried', `${count(stats.jump_points_tried)} of ${count(stats.jump_points)}`]);
+  }
+  if (has('transit_searches')) rows.push(['transit searches', count(stats.transit_searches)]);
+  if (has('components_used')) rows.push(['components on the path', count(stats.components_used)]);
+  for (const [key, label] of [['grid_ms', 'C_grasp grid'], ['components_ms', 'components'],
+    ['graph_ms', 'graph search'], ['transfer_ms', 'transfer paths'], ['check_ms', 'check']]) {
+    if (has(key)) rows.push([`time: ${label}`, ms(stats[key])]);
+  }
+  return rows;
+}
+
+/** The plan's figures under the outcome (Planner 2's manipulation graph), or nothing. */
+function showPlanStats(plan) {
+  const rows = plan?.planner === 'planner2' ? graphFigures(plan.stats) : [];
+  ui.planStats.tBodies[0].replaceChildren(...rows.map(([label, value]) => {
+    const tr = element('tr');
+    const th = element('th', label);
+    th.scope = 'row';
+    tr.append(th, element('td', value));
+    return tr;
+  }));
+  ui.planStats.hidden = rows.length === 0;
+}
 
 function outcomeText(plan) {
   const seconds = (Number(plan.stats?.time_ms) || 0) / 1000;
@@ -500,7 +655,7 @@ function outcomeText(plan) {
 async function runPlan() {
   if (planner.running || !state.text) return;
   const sceneText = state.text;
-  const options = { ...state.extraOptions, ...state.settings, progress_interval_s: progressIntervalS };
+  const options = { ...optionsOf(state.fields), progress_interval_s: progressIntervalS };
   state.progressEvents = 0;
   // A new run replaces the last plan, whatever it ends with.
   state.plan = null;
@@ -510,6 +665,7 @@ async function runPlan() {
   ui.phase.textContent = 'starting';
   ui.outcome.textContent = '';
   ui.outcomeMessage.textContent = '';
+  showPlanStats(null);
   const started = performance.now();
   const showElapsed = () => { ui.elapsed.textContent = `${((performance.now() - started) / 1000).toFixed(1)} s`; };
   showElapsed();
@@ -538,6 +694,7 @@ async function runPlan() {
       if (doc.status === 'solved' && scene) timeline = planTimeline(scene, doc);
       state.plan = { text: result.planText, doc, sceneText, timeline };
       ui.outcome.textContent = outcomeText(doc);
+      showPlanStats(doc);
       ui.outcomeMessage.textContent = doc.status === 'solved' ? '' : String(doc.message ?? '');
       if (doc.status === 'solved') ui.progress.value = 1;
       ui.phase.textContent = doc.status === 'solved' ? 'done' : doc.status;
@@ -612,6 +769,7 @@ function pageUrl(params) {
 async function chooseBundled(file) {
   if (await openBundled(file)) {
     window.history.replaceState(null, '', pageUrl({ scene: file.replace(/\.json$/, '') }));
+    suggestPlanner();
   }
 }
 
@@ -666,7 +824,7 @@ async function linkCodec() {
 }
 
 function linkSettingsText() {
-  return JSON.stringify({ ...state.settings, ...state.extraOptions });
+  return JSON.stringify({ ...settingsOf(state.fields), ...state.extraOptions });
 }
 
 async function copyLink() {
@@ -689,23 +847,20 @@ async function copyLink() {
   ui.linkOutput.select();
 }
 
-/** The settings of a link: the core reads them, the page keeps the four it shows and the rest. */
+/**
+ * The settings of a link: the core reads them, the page keeps those it has fields for (of every
+ * planner: another planner's wait in its hidden fields) and passes the rest on.
+ */
 function settingsFromLink(settingsText) {
   const normalized = readPlanOptions(settingsText);
   const given = parseJson(settingsText) ?? {};
-  const pickValue = (key) => (key in given ? given[key] : normalized[key] ?? defaultSettings[key]);
-  const settings = {
-    planner: pickValue('planner'),
-    grid: pickValue('grid'),
-    time_limit_s: pickValue('time_limit_s'),
-    seed: pickValue('seed'),
-  };
-  if (!Number.isSafeInteger(settings.seed)) {
+  const fields = fieldsFrom({ ...normalized, ...given });
+  if (!Number.isSafeInteger(fields.seed)) {
     throw new Error(`seed: the page takes seeds up to 2^53 - 1 = ${Number.MAX_SAFE_INTEGER}; this link's is larger`);
   }
   const extra = {};
-  for (const [k, v] of Object.entries(given)) if (!(k in settings)) extra[k] = v;
-  return { settings, extra };
+  for (const [k, v] of Object.entries(given)) if (!fieldKeys.includes(k)) extra[k] = v;
+  return { fields, extra };
 }
 
 /** Opens the scene and settings of a #scene= fragment; throws with what is wrong. */
@@ -716,8 +871,8 @@ async function openLink(fragment) {
   if (!report.valid) {
     throw new Error(`the link's scene is invalid: ${report.errors.join('; ')}`);
   }
-  const { settings, extra } = settingsFromLink(settingsText);
-  state.settings = settings;
+  const { fields, extra } = settingsFromLink(settingsText);
+  state.fields = fields;
   state.extraOptions = extra;
   showSettings();
   showSource(null, '(from a link)');
@@ -859,7 +1014,7 @@ const player = new Player(ui, () => {
 
 window.dualarmPage = Object.freeze({
   sceneText: () => state.text,
-  settings: () => ({ ...state.settings, grid: [...state.settings.grid] }),
+  settings: () => settingsOf(state.fields),
   planText: () => state.plan?.text ?? null,
   progressEvents: () => state.progressEvents,
   worldToClient: (x, y) => {
@@ -897,8 +1052,7 @@ function wire() {
   ui.addRect.addEventListener('click', () => editor.setTool(editor.tool === 'rect' ? 'select' : 'rect'));
   ui.addPolygon.addEventListener('click', () => editor.setTool(editor.tool === 'polygon' ? 'select' : 'polygon'));
   ui.deleteObstacle.addEventListener('click', deleteSelected);
-  ui.planner.addEventListener('change', () => settingChanged(ui.planner));
-  for (const input of [ui.grid, ui.timeLimit, ui.seed]) input.addEventListener('change', () => settingChanged(input));
+  for (const { input } of settingFields()) input.addEventListener('change', () => settingChanged(input));
   ui.plan.addEventListener('click', runPlan);
   ui.cancel.addEventListener('click', () => planner.cancel());
   ui.showTrace.addEventListener('change', draw);
@@ -945,10 +1099,15 @@ async function main() {
   }
   ui.version.textContent = state.api.version();
   ui.planner.replaceChildren(...availablePlanners().map((n) => {
-    const option = element('option', `Planner ${n}`);
+    const option = element('option', plannerLabel(n));
     option.value = String(n);
     return option;
   }));
+  try {
+    state.fields = fieldsFrom(readPlanOptions(''));
+  } catch {
+    // an older module: the page's own copy of the defaults stays
+  }
   showSettings();
   planner.start();
 

@@ -16,7 +16,9 @@ const contractIds = [
   'grid-input', 'time-limit-input', 'seed-input', 'plan-button', 'cancel-button', 'progress',
   'progress-phase', 'elapsed', 'outcome', 'outcome-message', 'play-button', 'speed-select', 'scrub',
   'prev-event', 'next-event', 'timeline', 'show-trace', 'download-svg', 'download-plan',
-  'copy-link', 'link-output',
+  'copy-link', 'link-output', 'planner-note', 'grid-field', 'planner2-settings', 'cgrasp-cells-input',
+  'cgrasp-step-degrees', 'max-jump-points-input', 'closeness-increments-input',
+  'successor-order-select', 'plan-stats',
 ];
 const hooks = ['sceneText', 'settings', 'planText', 'progressEvents', 'worldToClient', 'frame'];
 

@@ -86,7 +86,9 @@ test('the page has every element of its contract, once', () => {
     'delete-obstacle', 'planner-select', 'grid-input', 'time-limit-input', 'seed-input',
     'plan-button', 'cancel-button', 'progress', 'progress-phase', 'elapsed', 'outcome',
     'outcome-message', 'play-button', 'speed-select', 'scrub', 'prev-event', 'next-event',
-    'timeline', 'show-trace', 'download-svg', 'download-plan', 'copy-link', 'link-output']) {
+    'timeline', 'show-trace', 'download-svg', 'download-plan', 'copy-link', 'link-output',
+    'planner-note', 'grid-field', 'planner2-settings', 'cgrasp-cells-input', 'cgrasp-step-degrees',
+    'max-jump-points-input', 'closeness-increments-input', 'successor-order-select', 'plan-stats']) {
     assert.equal(ids.filter((x) => x === id).length, 1, id);
   }
   assert.match(html, /<body data-plan-state="idle">/);
