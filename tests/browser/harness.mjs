@@ -52,30 +52,42 @@ export function runCli(args) {
 }
 
 /**
- * The wasm module's planDigest of each plan text, computed in a child Node. playwright-core needs
- * Node's global fetch, which Emscripten 3.1.6's loader cannot live with, so the module is loaded in
- * a process of its own started with --no-experimental-fetch, as the Node tests run it.
+ * Runs `body(api, input)` on the wasm module in a child Node and returns its JSON result. playwright-
+ * core needs Node's global fetch, which Emscripten 3.1.6's loader cannot live with, so the module is
+ * loaded in a process of its own started with --no-experimental-fetch, as the Node tests run it.
+ * `body` is the source of a function; `input` goes through JSON.
  */
-export function planDigests(planTexts) {
+function inModule(body, input, what) {
   // Only the message on failure: the module's minified source would otherwise come with it.
   const script = `
     import { readFileSync } from 'node:fs';
     try {
       const { default: createDualarm } = await import(process.argv[1]);
       const api = await createDualarm();
-      const texts = JSON.parse(readFileSync(0, 'utf8'));
-      process.stdout.write(JSON.stringify(texts.map((t) => api.planDigest(t))));
+      const input = JSON.parse(readFileSync(0, 'utf8'));
+      process.stdout.write(JSON.stringify((${body})(api, input)));
     } catch (error) {
       process.stderr.write(String(error?.message ?? error).slice(0, 2000));
       process.exitCode = 1;
     }`;
   const result = spawnSync(process.execPath,
     ['--no-experimental-fetch', '--input-type=module', '-e', script, pathToFileURL(wasmPath).href],
-    { cwd: repoRoot, input: JSON.stringify(planTexts), encoding: 'utf8', timeout: 60_000,
+    { cwd: repoRoot, input: JSON.stringify(input), encoding: 'utf8', timeout: 60_000,
       maxBuffer: 64 * 1024 * 1024 });
   if (result.error) throw result.error;
-  assert.equal(result.status, 0, `planDigest in Node failed: ${result.stderr.slice(-2000)}`);
+  assert.equal(result.status, 0, `${what} in Node failed: ${result.stderr.slice(-2000)}`);
   return JSON.parse(result.stdout);
+}
+
+/** The wasm module's planDigest of each plan text, computed in a child Node. */
+export function planDigests(planTexts) {
+  return inModule('(api, texts) => texts.map((t) => api.planDigest(t))', planTexts, 'planDigest');
+}
+
+/** The path checker's report (the module's checkPlan, parsed) on each plan text of one scene. */
+export function checkPlans(sceneText, planTexts) {
+  return inModule('(api, { scene, plans }) => plans.map((p) => JSON.parse(api.checkPlan(scene, p)))',
+    { scene: sceneText, plans: planTexts }, 'checkPlan');
 }
 
 /** A file name from a test's name: letters, digits, '-', '_' and '.' kept, the rest '-'. */
