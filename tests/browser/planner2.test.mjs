@@ -253,7 +253,8 @@ describe('Planner 2 in the page', () => {
         assert.equal(check.status, 0, `${check.stdout}${check.stderr}`);
         const [browser, native] = planDigests([planText, readFileSync(files.plan, 'utf8')]);
         assert.match(native, /^[0-9a-f]{16}$/);
-        assert.equal(browser, native);
+        assert.equal(browser, native, 'the page\'s plan differs from the native CLI\'s: were ' +
+          'build-wasm and build built from the same sources?');
       } finally {
         rmSync(dir, { recursive: true, force: true });
       }
