@@ -12,6 +12,7 @@ set(DUALARM_TEST_SOURCES
   core/link_test.cpp
   core/plan_io_test.cpp
   core/planner1_test.cpp
+  core/planner2_test.cpp
   core/render_svg_test.cpp
   core/scene_io_test.cpp
   core/scenes_test.cpp
