@@ -1,4 +1,4 @@
-// Planner 1 in wasm plans as the native CLI does: the same digest and the same segments for the
+// Planners 1 and 2 in wasm plan as the native CLI does: the same digest and the same segments for the
 // same scene, options and seed. Progress and cancellation reach JavaScript, and bad options are
 // Errors with the CLI's message.
 
@@ -19,6 +19,14 @@ const cases = [
   { scene: 'scenes/figure-3.json', options: { grid: [32, 32, 40] } },
   { scene: 'scenes/p1-wall.json', options: { grid: [32, 32, 40], seed: 7 } },
   { scene: 'scenes/figure-2.json', options: { grid: [128, 128, 120] } },
+  // Planner 2 at the paper's 3 degrees: figure-4's swap of grasps and the glue scene's transfer
+  // through arm 2's straight posture; the scene without a way, coarse, fails in both builds.
+  { scene: 'scenes/figure-4.json', options: { planner: 2 } },
+  { scene: 'tests/data/scenes/p2-glue.json', options: { planner: 2 } },
+  {
+    scene: 'tests/data/scenes/p2-no-swap.json',
+    options: { planner: 2, cgrasp_cells_per_turn: 60, max_jump_points: 4, jump_max_expansions: 5000 },
+  },
 ];
 const fastOptions = cases[0].options;
 const fastScene = readRepoFile(cases[0].scene);
@@ -45,7 +53,7 @@ describe('wasm and native plans', () => {
   });
 
   for (const p of plans) {
-    test(`${p.scene} at ${p.options.grid.join('x')}: the CLI's plan has the same digest and segments`,
+    test(`${p.scene} with ${JSON.stringify(p.options)}: the CLI's plan has the same digest and segments`,
       { skip: needsCli }, () => {
         const cli = cliPlan(p.scene, p.options);
         const native = JSON.parse(cli.text);
