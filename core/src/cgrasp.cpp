@@ -249,6 +249,13 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
   for (long c = 0; c < cells; ++c)
     parent[static_cast<std::size_t>(c)] = static_cast<std::int32_t>(c);
   auto is_free = [&](long c) { return g.state[static_cast<std::size_t>(c)] == CellState::Free; };
+  // Arm 2's angles of a cell from its base cell and branch, and whether it is in the glue: the
+  // same as close_and_glued, with the indices known (no divisions in the loop).
+  auto angles = [&](long base, int branch) {
+    const double q1 = g.arm2[static_cast<std::size_t>(3 * base + branch)];
+    const double c = g.arm2[static_cast<std::size_t>(3 * base + 2)];
+    return std::array<double, 2>{q1, branch == 1 ? -c : c};
+  };
   for (int b = 0; b < 2; ++b) {
     for (int i = 0; i < n; ++i) {
       const double fraction = 0.8 + 0.2 * static_cast<double>(b * n + i) / (2.0 * n);
@@ -259,22 +266,27 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
       }
       for (int j = 0; j < n; ++j) {
         for (int k = 0; k < n; ++k) {
-          const long a = g.index(b, i, j, k);
+          const long base_a = (static_cast<long>(i) * n + j) * n + k;
+          const long a = b * base_cells + base_a;
           if (!is_free(a)) continue;
-          const std::array<std::array<int, 3>, 3> next{{{wrap_index(i + 1, n), j, k},
-                                                        {i, wrap_index(j + 1, n), k},
-                                                        {i, j, wrap_index(k + 1, n)}}};
-          for (const std::array<int, 3>& m : next) {
+          const std::array<double, 2> qa = angles(base_a, b);
+          const bool glue_a = in_glue(g, base_a);
+          const std::array<long, 3> next{(static_cast<long>(wrap_index(i + 1, n)) * n + j) * n + k,
+                                         (static_cast<long>(i) * n + wrap_index(j + 1, n)) * n + k,
+                                         (static_cast<long>(i) * n + j) * n + wrap_index(k + 1, n)};
+          for (const long base_c : next) {
             for (int nb = 0; nb < 2; ++nb) {
-              const long c = g.index(nb, m[0], m[1], m[2]);
-              if (c != a && is_free(c) && close_and_glued(g, a, c)) {
+              const long c = nb * base_cells + base_c;
+              if (c == a || !is_free(c)) continue;
+              if (nb != b && !(glue_a && in_glue(g, base_c))) continue;
+              if (arm2_close(g, qa, angles(base_c, nb))) {
                 unite(parent, static_cast<std::int32_t>(a), static_cast<std::int32_t>(c));
               }
             }
           }
-          if (b == 0) {
-            const long c = g.index(1, i, j, k);
-            if (is_free(c) && close_and_glued(g, a, c)) {
+          if (b == 0 && glue_a) {
+            const long c = base_cells + base_a;
+            if (is_free(c) && arm2_close(g, qa, angles(base_a, 1))) {
               unite(parent, static_cast<std::int32_t>(a), static_cast<std::int32_t>(c));
             }
           }
@@ -297,6 +309,67 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
   }
   g.components_ms = context.elapsed_ms() - t1;
   g.status = PlanStatus::Solved;
+  return g;
+}
+
+bool cgrasp_pairings_mirror(const Scene& scene, const CgraspSettings& settings) {
+  const Vec2& p0 = scene.object.grasp_points[0];
+  const Vec2& p1 = scene.object.grasp_points[1];
+  return settings.cells_per_turn % 2 == 0 && p1.x() == -p0.x() && p1.y() == -p0.y();
+}
+
+CgraspGrid cgrasp_mirrored(const CgraspGrid& grid01, PlanContext& context) {
+  CgraspGrid g;
+  g.pairing = {1, 0};
+  g.n = grid01.n;
+  g.step = grid01.step;
+  g.closeness_rad = grid01.closeness_rad;
+  g.glue_rad = grid01.glue_rad;
+  g.status = grid01.status;
+  g.message = grid01.message;
+  if (grid01.status != PlanStatus::Solved) return g;
+  const double t0 = context.elapsed_ms();
+  const int n = g.n;
+  const int half = n / 2;
+  g.state.resize(grid01.state.size());
+  g.arm2.resize(grid01.arm2.size());
+  std::vector<std::int32_t> old(grid01.state.size());
+  for (int b = 0; b < 2; ++b) {
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        for (int k = 0; k < n; ++k) {
+          const long to = g.index(b, i, j, k);
+          const long from = grid01.index(b, i, j, (k + half) % n);
+          g.state[static_cast<std::size_t>(to)] = grid01.state[static_cast<std::size_t>(from)];
+          old[static_cast<std::size_t>(to)] = grid01.component[static_cast<std::size_t>(from)];
+          if (b == 0) {
+            for (long m = 0; m < 3; ++m) {
+              g.arm2[static_cast<std::size_t>(3 * to + m)] =
+                  grid01.arm2[static_cast<std::size_t>(3 * from + m)];
+            }
+          }
+        }
+      }
+    }
+  }
+  // ids again in the order of each component's first cell
+  std::vector<std::int32_t> renumber(grid01.component_sizes.size(), -1);
+  g.component.assign(old.size(), -1);
+  for (std::size_t c = 0; c < old.size(); ++c) {
+    const std::int32_t was = old[c];
+    if (was < 0) continue;
+    std::int32_t& now = renumber[static_cast<std::size_t>(was)];
+    if (now < 0) {
+      now = static_cast<std::int32_t>(g.component_sizes.size());
+      g.component_sizes.push_back(0);
+    }
+    g.component[c] = now;
+    ++g.component_sizes[static_cast<std::size_t>(now)];
+  }
+  g.free_cells = grid01.free_cells;
+  g.blocked_cells = grid01.blocked_cells;
+  g.unreachable_cells = grid01.unreachable_cells;
+  g.components_ms = context.elapsed_ms() - t0;
   return g;
 }
 

@@ -154,6 +154,12 @@ bool polygon_is_simple(std::span<const Vec2> polygon) {
 }
 
 double wrap_angle(double a) {
+  // Within a turn and a half either way, the bits remainder gives, without its cost: remainder
+  // subtracts n * 2 pi with n = 0 or +-1 there, and that subtraction is exact (Sterbenz).
+  if (a > -kPi && a <= kPi) return a;
+  if (a > kPi && a <= 7.0) return a - kTwoPi;
+  if (a < -kPi && a >= -7.0) return a + kTwoPi;
+  if (a == -kPi) return kPi;
   // remainder is exact and lands in [-pi, pi]; -pi moves to pi.
   double r = std::remainder(a, kTwoPi);
   if (r <= -kPi) r += kTwoPi;

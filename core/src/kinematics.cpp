@@ -63,15 +63,18 @@ Ik2Result ik_2link(const Vec2& base, double l1, double l2, const Vec2& target,
   // With the target on the base the direction is undefined: measure it from the x axis.
   const double direction = d == 0.0 ? 0.0 : dm::atan2(v.y(), v.x());
 
+  // The shoulder-to-effector vector is (l1 + l2 cos q2, l2 sin q2) in link 1's frame; when it is
+  // zero (l1 == l2, target on the base) any q1 works and we choose 0. The branch -q2 has the
+  // offset negated: dm's sine and atan2 are odd bit for bit, so this is what computing it gives.
+  double sin_q2 = 0.0;
+  double cos_q2 = 0.0;
+  dm::sincos(q2, sin_q2, cos_q2);
+  const double offset = dc == 0.0 ? 0.0 : dm::atan2(l2 * sin_q2, l1 + l2 * cos_q2);
   for (int i = 0; i < 2; ++i) {
     const double sigma = i == 0 ? 1.0 : -1.0;
-    const double q2s = sigma * q2;
-    // The shoulder-to-effector vector is (l1 + l2 cos q2, l2 sin q2) in link 1's frame; when it is
-    // zero (l1 == l2, target on the base) any q1 works and we choose 0.
-    const double offset = dc == 0.0 ? 0.0 : dm::atan2(l2 * dm::sin(q2s), l1 + l2 * dm::cos(q2s));
     Ik2& s = result.solutions[static_cast<std::size_t>(i)];
-    s.q1 = wrap_angle(direction - offset);
-    s.q2 = q2s;
+    s.q1 = wrap_angle(direction - sigma * offset);
+    s.q2 = sigma * q2;
     s.elbow = i == 0 ? +1 : -1;
   }
   result.count = 2;

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <optional>
 #include <queue>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -681,22 +682,21 @@ void neighbours(const CgraspGrid& g, long cell, std::vector<long>& out) {
 
 struct TransferResult {
   bool found = false;
-  long expanded = 0;
+  long expanded = 0;      // cells expanded, over all rounds
+  long rounds = 0;        // searches: one more for each step found blocked
+  long steps_tested = 0;  // closed motions between cells tested
 };
 
-// Best-first search over the cells of one component from the cell of `out.back()` (whose exact
-// configuration is already the last waypoint) to `exit_cell`, then on to `exit` when given (an
-// exact configuration off the grid). Every step is a closed motion tested by Validity, when the
-// cell it reaches is popped; a step that fails leaves the cell open to another neighbour.
+// A path of cells of one component from the cell of `out.back()` (whose exact configuration is
+// already the last waypoint) to `exit_cell`, then on to `exit` when given (an exact configuration
+// off the grid). Best-first search by the grid distance over the cells' adjacency, lazily: the
+// steps are taken as free until the path is found, then each is tested as a closed motion (see
+// Chain); the first blocked step is struck out and the search runs again. Most steps between
+// adjacent free cells are free, so few are tested.
 TransferResult transfer(const Scene& scene, const Chain& chain, const CgraspGrid& grid,
                         long entry_cell, long exit_cell, const Config* exit, long max_expansions,
                         PlanContext& context, std::vector<Config>& out) {
   TransferResult result;
-  struct Reached {
-    long parent;
-    Config config;
-  };
-  std::unordered_map<long, Reached> closed;
   struct Entry {
     long priority;
     long order;
@@ -706,49 +706,83 @@ TransferResult transfer(const Scene& scene, const Chain& chain, const CgraspGrid
       return priority != o.priority ? priority > o.priority : order > o.order;
     }
   };
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  long pushes = 0;
-  open.push({cell_distance(grid, entry_cell, exit_cell), pushes++, entry_cell, -1});
   const Config entry = out.back();
-  std::vector<Config> scratch;
+  std::set<std::pair<long, long>> blocked;  // steps (from, to) found not free
+  std::set<std::pair<long, long>> good;     // and found free
   std::vector<long> next;
-  long goal_parent = -2;
-  while (!open.empty()) {
-    if (!context.keep_going(0.9, "transfer search")) return result;
-    const Entry e = open.top();
-    open.pop();
-    if (closed.count(e.cell) != 0) continue;
-    if (result.expanded >= max_expansions) return result;
-    const Config& from = e.parent < 0 ? entry : closed.at(e.parent).config;
-    Config c;
-    cgrasp_config(scene, grid, e.cell, c);
-    c = unwrapped_near(c, from, scene);
+  std::vector<Config> scratch;
+  // Tests the step from `from` (a configuration, at cell `a`, -1 for the entry) to cell `b`.
+  auto step_free = [&](long a, long b, const Config& from, Config& reached) {
+    cgrasp_config(scene, grid, b, reached);
+    reached = unwrapped_near(reached, from, scene);
+    if (good.count({a, b}) != 0) return true;
+    ++result.steps_tested;
     scratch.assign(1, from);
-    if (!chain.append(c, scratch)) continue;
-    ++result.expanded;
-    closed.emplace(e.cell, Reached{e.parent, c});
-    if (e.cell == exit_cell) {
-      goal_parent = e.cell;
-      break;
+    if (chain.append(reached, scratch)) {
+      good.insert({a, b});
+      return true;
     }
-    neighbours(grid, e.cell, next);
-    for (const long nb : next) {
-      if (closed.count(nb) != 0 || !cgrasp_adjacent(grid, e.cell, nb)) continue;
-      open.push({cell_distance(grid, nb, exit_cell), pushes++, nb, e.cell});
+    blocked.insert({a, b});
+    return false;
+  };
+  for (;;) {
+    ++result.rounds;
+    std::unordered_map<long, long> parent;  // cell -> the cell it was reached from (-1: entry)
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    long pushes = 0;
+    open.push({cell_distance(grid, entry_cell, exit_cell), pushes++, entry_cell, -1});
+    bool reached = false;
+    while (!open.empty()) {
+      if (!context.keep_going(0.9, "transfer search")) return result;
+      const Entry e = open.top();
+      open.pop();
+      if (parent.count(e.cell) != 0) continue;
+      if (result.expanded >= max_expansions) return result;
+      ++result.expanded;
+      parent.emplace(e.cell, e.parent);
+      if (e.cell == exit_cell) {
+        reached = true;
+        break;
+      }
+      neighbours(grid, e.cell, next);
+      for (const long nb : next) {
+        if (parent.count(nb) != 0 || blocked.count({e.cell, nb}) != 0 ||
+            !cgrasp_adjacent(grid, e.cell, nb)) {
+          continue;
+        }
+        open.push({cell_distance(grid, nb, exit_cell), pushes++, nb, e.cell});
+      }
     }
-  }
-  if (goal_parent == -2) return result;
-  std::vector<long> cells;
-  for (long c = exit_cell; c >= 0; c = closed.at(c).parent) cells.push_back(c);
-  std::reverse(cells.begin(), cells.end());
-  for (const long c : cells) {
-    if (!chain.append(closed.at(c).config, out)) return result;  // tested above: cannot fail
-  }
-  if (exit != nullptr && !chain.append(unwrapped_near(*exit, out.back(), scene), out)) {
+    if (!reached) return result;
+    std::vector<long> cells;
+    for (long c = exit_cell; c >= 0; c = parent.at(c)) cells.push_back(c);
+    std::reverse(cells.begin(), cells.end());
+    // test the steps in order; the first blocked one is struck out
+    bool all_free = true;
+    Config from = entry;
+    long at = -1;
+    for (const long c : cells) {
+      Config to;
+      if (!step_free(at, c, from, to)) {
+        if (at < 0) return result;  // the entry's own cell cannot be reached
+        all_free = false;
+        break;
+      }
+      from = std::move(to);
+      at = c;
+    }
+    if (!all_free) continue;
+    for (const long c : cells) {
+      Config to;
+      cgrasp_config(scene, grid, c, to);
+      if (!chain.append(unwrapped_near(to, out.back(), scene), out)) return result;  // tested
+    }
+    if (exit != nullptr && !chain.append(unwrapped_near(*exit, out.back(), scene), out)) {
+      return result;
+    }
+    result.found = true;
     return result;
   }
-  result.found = true;
-  return result;
 }
 
 // Whether arm `arm` of `c` has its effector on its grasp point of `pairing`, as the checker asks
@@ -812,7 +846,10 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
   double grid_ms = 0.0;
   double components_ms = 0.0;
   for (std::size_t p = 0; p < 2; ++p) {
-    graph.grids[p] = build_cgrasp(scene, validity, pairings[p], settings.cgrasp, context);
+    // with grasp points symmetric about the bar's middle, the second grid is the first turned
+    graph.grids[p] = p == 1 && cgrasp_pairings_mirror(scene, settings.cgrasp)
+                         ? cgrasp_mirrored(graph.grids[0], context)
+                         : build_cgrasp(scene, validity, pairings[p], settings.cgrasp, context);
     const CgraspGrid& g = graph.grids[p];
     if (g.status == PlanStatus::InvalidScene) return finish(PlanStatus::InvalidScene, g.message);
     if (g.status != PlanStatus::Solved) return stopped("C_grasp grid construction");

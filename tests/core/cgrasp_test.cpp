@@ -376,3 +376,66 @@ TEST_CASE("cgrasp grid digest", "[cgrasp]") {
 }
 
 }  // namespace dualarm
+
+namespace dualarm {
+
+TEST_CASE("cgrasp turns the first pairing's grid into the second's for symmetric grasp points",
+          "[cgrasp]") {
+  const Scene scene = test_scene("p2-block");
+  const Validity validity(scene);
+  REQUIRE(cgrasp_pairings_mirror(scene, coarse()));
+  CHECK_FALSE(cgrasp_pairings_mirror(scene, coarse(35)));  // psi + pi is not a cell
+  Scene offset = scene;
+  offset.object.grasp_points[1] = {0.5, 0.0};  // not symmetric about the middle
+  CHECK_FALSE(cgrasp_pairings_mirror(offset, coarse()));
+
+  PlanContext context;
+  const CgraspGrid built = build(scene, validity, {1, 0});
+  const CgraspGrid mirrored = cgrasp_mirrored(build(scene, validity, {0, 1}), context);
+  REQUIRE(mirrored.status == PlanStatus::Solved);
+  CHECK(mirrored.pairing == std::array<int, 2>{1, 0});
+  CHECK(mirrored.collision_checks == 0);
+  // The same physical configurations: the states agree but for cells on a boundary, where the
+  // two computations of one pose differ in the last bits.
+  long differ = 0;
+  for (long c = 0; c < built.cells(); ++c) {
+    const CellState a = built.state[static_cast<std::size_t>(c)];
+    const CellState b = mirrored.state[static_cast<std::size_t>(c)];
+    if (a != b) {
+      ++differ;
+      continue;
+    }
+    if (a != CellState::Free) continue;
+    const std::array<double, 2> qa = built.arm2_angles(c);
+    const std::array<double, 2> qb = mirrored.arm2_angles(c);
+    CHECK(std::abs(wrap_angle(qa[0] - qb[0])) < 1e-5);
+    CHECK(std::abs(qa[1] - qb[1]) < 1e-5);
+  }
+  CHECK(differ <= built.free_cells / 1000);
+  // and the mirrored cells hold the bar with the second pairing, as cgrasp_config computes them
+  long tested = 0;
+  for (long c = 0; c < mirrored.cells(); c += 97) {
+    if (mirrored.state[static_cast<std::size_t>(c)] != CellState::Free) continue;
+    Config config;
+    REQUIRE(cgrasp_config(scene, mirrored, c, config));
+    for (std::size_t a = 0; a < 2; ++a) {
+      const Vec2 e = effector_point(scene.arms[a], config.arms[a]);
+      CHECK((e - grasp_point(scene.object, config.object, mirrored.pairing[a])).norm() < 1e-9);
+    }
+    ++tested;
+  }
+  CHECK(tested > 10);
+  // components: the same partition up to those boundary cells
+  std::vector<long> a = built.component_sizes;
+  std::vector<long> b = mirrored.component_sizes;
+  std::sort(a.rbegin(), a.rend());
+  std::sort(b.rbegin(), b.rend());
+  REQUIRE_FALSE(a.empty());
+  REQUIRE_FALSE(b.empty());
+  CHECK(std::abs(a.front() - b.front()) <= differ + 1);
+  long sum = 0;
+  for (const long s : b) sum += s;
+  CHECK(sum == mirrored.free_cells);
+}
+
+}  // namespace dualarm

@@ -220,7 +220,9 @@ test('readPlanOptions gives every key normalized, or the options reader\'s messa
   assert.deepEqual(Object.keys(normalized), ['planner', 'grid', 'time_limit_s', 'seed',
     'allow_regrasps', 'arbitration', 'arbitration_epsilon', 'closeness_cells', 'transit_step_deg',
     'bar_margin_m', 'arm_clearance_m', 'closeness_max_turn_deg', 'regrasp_placement',
-    'transit_retries', 'transit_shortcuts', 'progress_interval_s']);
+    'transit_retries', 'transit_shortcuts', 'cgrasp_cells_per_turn', 'closeness_increments',
+    'glue_increments', 'max_jump_points', 'jump_max_expansions', 'successor_order',
+    'progress_interval_s']);
   assert.deepEqual(normalized.grid, [64, 64, 60]);
   assert.equal(normalized.seed, 42);
   assert.equal(normalized.time_limit_s, 60);

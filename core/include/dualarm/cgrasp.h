@@ -86,6 +86,17 @@ struct CgraspGrid {
 CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array<int, 2> pairing,
                         const CgraspSettings& settings, PlanContext& context);
 
+/// Whether the grid of pairing {1, 0} is the grid of {0, 1} turned by half a turn of the passive
+/// angle: the grasp points are symmetric about the bar's middle (p1 = -p0) and the cells per turn
+/// even, so that arm 1 holding one point with passive angle psi puts the bar's segment where
+/// holding the other with psi + pi does, and arm 2 on the same world point.
+bool cgrasp_pairings_mirror(const Scene& scene, const CgraspSettings& settings);
+
+/// The grid of pairing {1, 0} from that of {0, 1} when cgrasp_pairings_mirror holds: the same
+/// states and arm-2 angles with psi's index shifted by n / 2, components numbered again in the
+/// order of their first cell. No cell is tested again (collision_checks 0).
+CgraspGrid cgrasp_mirrored(const CgraspGrid& grid01, PlanContext& context);
+
 /// The configuration of a cell, computed in double: arm 1 at the grid angles (for a limited joint,
 /// the value equivalent modulo 2 pi nearest the middle of its range), the bar from the passive
 /// angle, arm 2 from its inverse kinematics (likewise). False when arm 2 cannot reach (arm 1 and
