@@ -184,6 +184,9 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
   const Arm& arm1 = scene.arms[0];
   const Arm& arm2 = scene.arms[1];
   std::array<ArmPoints, 2> points{};
+  // ik_2link's reach, with its default tolerance
+  const double reach_inner = std::abs(arm2.links[0] - arm2.links[1]) - 1e-12;
+  const double reach_outer = arm2.links[0] + arm2.links[1] + 1e-12;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       const double fraction = 0.8 * static_cast<double>(i * n + j) / static_cast<double>(n * n);
@@ -204,9 +207,19 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
         const long base = (static_cast<long>(i) * n + j) * n + k;
         const Pose pose =
             bar_pose(scene.object, pairing[0], points[0].effector(), phi + grid_angle(g, k));
-        const Ik2Result ik = ik_2link(arm2.base, arm2.links[0], arm2.links[1],
-                                      grasp_point(scene.object, pose, pairing[1]));
-        if (ik.count == 0) {
+        const Vec2 target = grasp_point(scene.object, pose, pairing[1]);
+        // ik_2link's own test of reach, before its trigonometry: a cell out of reach is
+        // unreachable, one whose arm 1 or bar collides is blocked without solving arm 2
+        const double reach = (target - arm2.base).norm();
+        if (!(reach >= reach_inner && reach <= reach_outer)) {
+          g.state[static_cast<std::size_t>(base)] = CellState::Unreachable;
+          g.state[static_cast<std::size_t>(base_cells + base)] = CellState::Unreachable;
+          continue;
+        }
+        // the bar's own pairs, once for both branches (check_collision repeats the same test)
+        if (arm1_blocked || !check_bar_collision(validity.model, pose).free) continue;
+        const Ik2Result ik = ik_2link(arm2.base, arm2.links[0], arm2.links[1], target);
+        if (ik.count == 0) {  // not after the test above; kept for safety
           g.state[static_cast<std::size_t>(base)] = CellState::Unreachable;
           g.state[static_cast<std::size_t>(base_cells + base)] = CellState::Unreachable;
           continue;
@@ -214,8 +227,6 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
         g.arm2[static_cast<std::size_t>(3 * base)] = static_cast<float>(ik.solutions[0].q1);
         g.arm2[static_cast<std::size_t>(3 * base + 1)] = static_cast<float>(ik.solutions[1].q1);
         g.arm2[static_cast<std::size_t>(3 * base + 2)] = static_cast<float>(ik.solutions[0].q2);
-        // the bar's own pairs, once for both branches (check_collision repeats the same test)
-        if (arm1_blocked || !check_bar_collision(validity.model, pose).free) continue;
         for (int b = 0; b < 2; ++b) {
           const Ik2& s = ik.solutions[static_cast<std::size_t>(b)];
           const std::array<double, 2> q2{held_angle(arm2, 0, s.q1), held_angle(arm2, 1, s.q2)};
@@ -244,11 +255,22 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
 
   // Union-find over the free cells, each joined to its +1 neighbour along every axis (in both
   // sub-grids) and, from branch 0, to its own base cell in branch 1.
+  // The forest is over the free cells alone, numbered in cell order (held in `component` until
+  // the ids replace them): the smaller number becomes the root, so a component's root is its
+  // first cell, as over all cells.
   const long cells = g.cells();
-  std::vector<std::int32_t> parent(static_cast<std::size_t>(cells));
-  for (long c = 0; c < cells; ++c)
-    parent[static_cast<std::size_t>(c)] = static_cast<std::int32_t>(c);
   auto is_free = [&](long c) { return g.state[static_cast<std::size_t>(c)] == CellState::Free; };
+  g.component.assign(static_cast<std::size_t>(cells), -1);
+  std::int32_t free_count = 0;
+  for (long c = 0; c < cells; ++c) {
+    if (is_free(c)) g.component[static_cast<std::size_t>(c)] = free_count++;
+  }
+  std::vector<std::int32_t> parent(static_cast<std::size_t>(free_count));
+  for (std::int32_t x = 0; x < free_count; ++x) parent[static_cast<std::size_t>(x)] = x;
+  auto join = [&](long a, long c) {
+    unite(parent, g.component[static_cast<std::size_t>(a)],
+          g.component[static_cast<std::size_t>(c)]);
+  };
   // Arm 2's angles of a cell from its base cell and branch, and whether it is in the glue: the
   // same as close_and_glued, with the indices known (no divisions in the loop).
   auto angles = [&](long base, int branch) {
@@ -280,14 +302,14 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
               if (c == a || !is_free(c)) continue;
               if (nb != b && !(glue_a && in_glue(g, base_c))) continue;
               if (arm2_close(g, qa, angles(base_c, nb))) {
-                unite(parent, static_cast<std::int32_t>(a), static_cast<std::int32_t>(c));
+                join(a, c);
               }
             }
           }
           if (b == 0 && glue_a) {
             const long c = base_cells + base_a;
             if (is_free(c) && arm2_close(g, qa, angles(base_a, 1))) {
-              unite(parent, static_cast<std::int32_t>(a), static_cast<std::int32_t>(c));
+              join(a, c);
             }
           }
         }
@@ -295,17 +317,17 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
     }
   }
   // Ids in order of each component's first cell.
-  g.component.assign(static_cast<std::size_t>(cells), -1);
+  std::vector<std::int32_t> label(static_cast<std::size_t>(free_count), -1);
   for (long c = 0; c < cells; ++c) {
     if (!is_free(c)) continue;
-    const std::size_t root =
-        static_cast<std::size_t>(find_root(parent, static_cast<std::int32_t>(c)));
-    if (g.component[root] < 0) {
-      g.component[root] = static_cast<std::int32_t>(g.component_sizes.size());
+    std::int32_t& id = g.component[static_cast<std::size_t>(c)];
+    std::int32_t& root = label[static_cast<std::size_t>(find_root(parent, id))];
+    if (root < 0) {
+      root = static_cast<std::int32_t>(g.component_sizes.size());
       g.component_sizes.push_back(0);
     }
-    g.component[static_cast<std::size_t>(c)] = g.component[root];
-    ++g.component_sizes[static_cast<std::size_t>(g.component[root])];
+    id = root;
+    ++g.component_sizes[static_cast<std::size_t>(root)];
   }
   g.components_ms = context.elapsed_ms() - t1;
   g.status = PlanStatus::Solved;
@@ -333,7 +355,9 @@ CgraspGrid cgrasp_mirrored(const CgraspGrid& grid01, PlanContext& context) {
   const int half = n / 2;
   g.state.resize(grid01.state.size());
   g.arm2.resize(grid01.arm2.size());
-  std::vector<std::int32_t> old(grid01.state.size());
+  // ids again in the order of each component's first cell
+  std::vector<std::int32_t> renumber(grid01.component_sizes.size(), -1);
+  g.component.resize(grid01.component.size());
   for (int b = 0; b < 2; ++b) {
     for (int i = 0; i < n; ++i) {
       for (int j = 0; j < n; ++j) {
@@ -341,30 +365,27 @@ CgraspGrid cgrasp_mirrored(const CgraspGrid& grid01, PlanContext& context) {
           const long to = g.index(b, i, j, k);
           const long from = grid01.index(b, i, j, (k + half) % n);
           g.state[static_cast<std::size_t>(to)] = grid01.state[static_cast<std::size_t>(from)];
-          old[static_cast<std::size_t>(to)] = grid01.component[static_cast<std::size_t>(from)];
           if (b == 0) {
             for (long m = 0; m < 3; ++m) {
               g.arm2[static_cast<std::size_t>(3 * to + m)] =
                   grid01.arm2[static_cast<std::size_t>(3 * from + m)];
             }
           }
+          const std::int32_t was = grid01.component[static_cast<std::size_t>(from)];
+          std::int32_t now = -1;
+          if (was >= 0) {
+            std::int32_t& id = renumber[static_cast<std::size_t>(was)];
+            if (id < 0) {
+              id = static_cast<std::int32_t>(g.component_sizes.size());
+              g.component_sizes.push_back(0);
+            }
+            now = id;
+            ++g.component_sizes[static_cast<std::size_t>(id)];
+          }
+          g.component[static_cast<std::size_t>(to)] = now;
         }
       }
     }
-  }
-  // ids again in the order of each component's first cell
-  std::vector<std::int32_t> renumber(grid01.component_sizes.size(), -1);
-  g.component.assign(old.size(), -1);
-  for (std::size_t c = 0; c < old.size(); ++c) {
-    const std::int32_t was = old[c];
-    if (was < 0) continue;
-    std::int32_t& now = renumber[static_cast<std::size_t>(was)];
-    if (now < 0) {
-      now = static_cast<std::int32_t>(g.component_sizes.size());
-      g.component_sizes.push_back(0);
-    }
-    g.component[c] = now;
-    ++g.component_sizes[static_cast<std::size_t>(now)];
   }
   g.free_cells = grid01.free_cells;
   g.blocked_cells = grid01.blocked_cells;

@@ -1,6 +1,8 @@
 #include "dualarm/detmath.h"
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 
 namespace dualarm::dm {
 namespace {
@@ -44,14 +46,23 @@ double cos_kernel(double r) {
   return 1.0 - 0.5 * z + z * z * p;
 }
 
+// The series' coefficients (-1)^n / (2n + 1), n = 1..23, divided once at compile time: the
+// same correctly rounded quotients the loop divided at every call.
+constexpr std::array<double, 24> atan_coefficients() {
+  std::array<double, 24> c{};
+  for (int n = 1; n <= 23; ++n) {
+    const double term = 1.0 / static_cast<double>(2 * n + 1);
+    c[static_cast<std::size_t>(n)] = (n % 2) != 0 ? -term : term;
+  }
+  return c;
+}
+constexpr std::array<double, 24> kAtanCoefficients = atan_coefficients();
+
 // atan on [-tan(pi/8), tan(pi/8)] by its series; 24 terms leave less than 1e-19.
 double atan_kernel(double t) {
   const double z = t * t;
   double p = 0.0;
-  for (int n = 23; n >= 1; --n) {
-    const double term = 1.0 / static_cast<double>(2 * n + 1);
-    p = p * z + ((n % 2) != 0 ? -term : term);
-  }
+  for (int n = 23; n >= 1; --n) p = p * z + kAtanCoefficients[static_cast<std::size_t>(n)];
   return t + t * z * p;
 }
 

@@ -540,33 +540,39 @@ class Search {
       const long cell = graph_.members[static_cast<std::size_t>(m)];
       cgrasp_config(scene_, grid, cell, cfg);
       const Pose& pose = cfg.object;
-      const std::array<double, 2> own1{cfg.arms[0][0], cfg.arms[0][1]};
-      // grasp points in the world, and both arms' solutions to each
+      // grasp points in the world, and both arms' solutions to each: to the points the cell
+      // holds, the other posture mirrors the cell's about the line from the base (one atan2);
+      // to the other points, inverse kinematics
       const std::array<Vec2, 2> gp{grasp_point(scene_.object, pose, 0),
                                    grasp_point(scene_.object, pose, 1)};
-      std::array<std::array<Ik2Result, 2>, 2> ik{};  // [arm][grasp point]
+      std::array<std::array<std::array<std::array<double, 2>, 2>, 2>, 2> sol{};  // [arm][pt][e]
+      std::array<std::array<bool, 2>, 2> reach{};
       for (std::size_t a = 0; a < 2; ++a) {
         const Arm& arm = scene_.arms[a];
-        for (std::size_t g = 0; g < 2; ++g) {
-          ik[a][g] = ik_2link(arm.base, arm.links[0], arm.links[1], gp[g]);
+        const std::size_t held = static_cast<std::size_t>(grid.pairing[a]);
+        const Vec2 v = gp[held] - arm.base;
+        const double dir = dm::atan2(v.y(), v.x());
+        const std::array<double, 2> q{wrap_angle(cfg.arms[a][0]), wrap_angle(cfg.arms[a][1])};
+        sol[a][held] = {q, std::array<double, 2>{wrap_angle(2.0 * dir - q[0]), -q[1]}};
+        reach[a][held] = true;
+        const Ik2Result ik = ik_2link(arm.base, arm.links[0], arm.links[1], gp[1 - held]);
+        reach[a][1 - held] = ik.count > 0;
+        for (std::size_t e = 0; e < 2; ++e) {
+          sol[a][1 - held][e] = {ik.solutions[e].q1, ik.solutions[e].q2};
         }
       }
       for (int q = 0; q < 2; ++q) {
         const CgraspGrid& other = graph_.grids[static_cast<std::size_t>(q)];
-        const Ik2Result& s1 = ik[0][static_cast<std::size_t>(other.pairing[0])];
-        const Ik2Result& s2 = ik[1][static_cast<std::size_t>(other.pairing[1])];
-        if (s1.count == 0 || s2.count == 0) continue;
-        for (std::size_t e1 = 0; e1 < 2; ++e1) {
-          const std::array<double, 2> a1{s1.solutions[e1].q1, s1.solutions[e1].q2};
-          // arm 1 as the cell has it: the other cell of its base (arm 2's other branch) is the
-          // only jump point there, found below without inverse kinematics
-          if (q == p && std::abs(wrap_angle(a1[0] - own1[0])) < 1e-6 &&
-              std::abs(wrap_angle(a1[1] - own1[1])) < 1e-6) {
-            continue;
-          }
+        const std::size_t pt1 = static_cast<std::size_t>(other.pairing[0]);
+        const std::size_t pt2 = static_cast<std::size_t>(other.pairing[1]);
+        if (!reach[0][pt1] || !reach[1][pt2]) continue;
+        // in the cell's own grid, arm 1 as the cell has it (e1 = 0) leaves only arm 2's other
+        // branch, the other cell of its base, found below without inverse kinematics
+        for (std::size_t e1 = q == p ? 1 : 0; e1 < 2; ++e1) {
+          const std::array<double, 2>& a1 = sol[0][pt1][e1];
           const double psi = wrap_angle(pose.theta - a1[0] - a1[1]);
           for (std::size_t e2 = 0; e2 < 2; ++e2) {
-            const std::array<double, 2> a2{s2.solutions[e2].q1, s2.solutions[e2].q2};
+            const std::array<double, 2>& a2 = sol[1][pt2][e2];
             const long target_cell = cgrasp_cell_at(other, a1, psi, a2);
             if (target_cell < 0) continue;
             const int target = graph_.node_of(q, target_cell);
