@@ -60,12 +60,17 @@ bool within_limits(const Arm& arm, const std::array<double, 2>& q) {
 }
 
 // The bar pose with grasp point `g` on `effector` and direction theta.
-Pose bar_pose(const Bar& bar, int g, const Vec2& effector, double theta) {
+// `s` and `c` get sin and cos of theta, for the bar's other points at that pose.
+Pose bar_pose(const Bar& bar, int g, const Vec2& effector, double theta, double& s, double& c) {
   const Vec2& p = bar.grasp_points[static_cast<std::size_t>(g)];
-  double s = 0.0;
-  double c = 0.0;
   dm::sincos(theta, s, c);
   return {effector.x() - (c * p.x() - s * p.y()), effector.y() - (s * p.x() + c * p.y()), theta};
+}
+
+Pose bar_pose(const Bar& bar, int g, const Vec2& effector, double theta) {
+  double s = 0.0;
+  double c = 0.0;
+  return bar_pose(bar, g, effector, theta, s, c);
 }
 
 int wrap_index(int v, int n) {
@@ -77,7 +82,7 @@ int nearest_index(const CgraspGrid& g, double a) {
 }
 
 bool in_glue(const CgraspGrid& g, long base) {
-  const double c = g.arm2[static_cast<std::size_t>(3 * base + 2)];
+  const double c = g.arm2_elbow(base);
   return c <= g.glue_rad + kAngleSlack || c >= kPi - g.glue_rad - kAngleSlack;
 }
 
@@ -125,10 +130,10 @@ CgraspGrid refuse(CgraspGrid g, std::string message) {
 
 std::array<double, 2> CgraspGrid::arm2_angles(long cell) const {
   const long base_cells = static_cast<long>(n) * n * n;
-  const long base = cell % base_cells;
+  const long base = stored(cell % base_cells);
   const bool minus = cell / base_cells == 1;
-  const double q1 = arm2[static_cast<std::size_t>(3 * base + (minus ? 1 : 0))];
-  const double c = arm2[static_cast<std::size_t>(3 * base + 2)];
+  const double q1 = data->arm2[static_cast<std::size_t>(3 * base + (minus ? 1 : 0))];
+  const double c = data->arm2[static_cast<std::size_t>(3 * base + 2)];
   return {q1, minus ? -c : c};
 }
 
@@ -177,8 +182,11 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
   g.closeness_rad = settings.closeness_increments * g.step;
   g.glue_rad = settings.glue_increments * g.step;
   const long base_cells = static_cast<long>(n) * n * n;
-  g.state.assign(static_cast<std::size_t>(2 * base_cells), CellState::Blocked);
-  g.arm2.assign(static_cast<std::size_t>(3 * base_cells), 0.0f);
+  auto storage = std::make_shared<CgraspCells>();
+  CgraspCells& d = *storage;
+  g.data = storage;  // read through g as it fills (psi_shift is 0)
+  d.state.assign(static_cast<std::size_t>(2 * base_cells), CellState::Blocked);
+  d.arm2.assign(static_cast<std::size_t>(3 * base_cells), 0.0f);
 
   const double t0 = context.elapsed_ms();
   const Arm& arm1 = scene.arms[0];
@@ -205,37 +213,41 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
       bool arm1_blocked = false;
       for (int k = 0; k < n; ++k) {
         const long base = (static_cast<long>(i) * n + j) * n + k;
-        const Pose pose =
-            bar_pose(scene.object, pairing[0], points[0].effector(), phi + grid_angle(g, k));
-        const Vec2 target = grasp_point(scene.object, pose, pairing[1]);
+        // one sine and cosine of the bar's angle serve its pose, its axis and arm 2's target
+        double st = 0.0;
+        double ct = 0.0;
+        const Pose pose = bar_pose(scene.object, pairing[0], points[0].effector(),
+                                   phi + grid_angle(g, k), st, ct);
+        const Vec2 target = grasp_point(scene.object, pose, pairing[1], st, ct);
         // ik_2link's own test of reach, before its trigonometry: a cell out of reach is
         // unreachable, one whose arm 1 or bar collides is blocked without solving arm 2
         const double reach = (target - arm2.base).norm();
         if (!(reach >= reach_inner && reach <= reach_outer)) {
-          g.state[static_cast<std::size_t>(base)] = CellState::Unreachable;
-          g.state[static_cast<std::size_t>(base_cells + base)] = CellState::Unreachable;
+          d.state[static_cast<std::size_t>(base)] = CellState::Unreachable;
+          d.state[static_cast<std::size_t>(base_cells + base)] = CellState::Unreachable;
           continue;
         }
         // the bar's own pairs, once for both branches (check_collision repeats the same test)
-        if (arm1_blocked || !check_bar_collision(validity.model, pose).free) continue;
+        const Segment axis = bar_segment(scene.object, pose, st, ct);
+        if (arm1_blocked || !check_bar_collision(validity.model, axis).free) continue;
         const Ik2Result ik = ik_2link(arm2.base, arm2.links[0], arm2.links[1], target);
         if (ik.count == 0) {  // not after the test above; kept for safety
-          g.state[static_cast<std::size_t>(base)] = CellState::Unreachable;
-          g.state[static_cast<std::size_t>(base_cells + base)] = CellState::Unreachable;
+          d.state[static_cast<std::size_t>(base)] = CellState::Unreachable;
+          d.state[static_cast<std::size_t>(base_cells + base)] = CellState::Unreachable;
           continue;
         }
-        g.arm2[static_cast<std::size_t>(3 * base)] = static_cast<float>(ik.solutions[0].q1);
-        g.arm2[static_cast<std::size_t>(3 * base + 1)] = static_cast<float>(ik.solutions[1].q1);
-        g.arm2[static_cast<std::size_t>(3 * base + 2)] = static_cast<float>(ik.solutions[0].q2);
+        d.arm2[static_cast<std::size_t>(3 * base)] = static_cast<float>(ik.solutions[0].q1);
+        d.arm2[static_cast<std::size_t>(3 * base + 1)] = static_cast<float>(ik.solutions[1].q1);
+        d.arm2[static_cast<std::size_t>(3 * base + 2)] = static_cast<float>(ik.solutions[0].q2);
         for (int b = 0; b < 2; ++b) {
           const Ik2& s = ik.solutions[static_cast<std::size_t>(b)];
           const std::array<double, 2> q2{held_angle(arm2, 0, s.q1), held_angle(arm2, 1, s.q2)};
           if (!within_limits(arm2, q2)) continue;
           forward_kinematics(arm2, q2, points[1]);
           ++g.collision_checks;
-          const CollisionResult r = check_collision(validity.model, points, pose);
+          const CollisionResult r = check_collision(validity.model, points, axis, true);
           if (r.free) {
-            g.state[static_cast<std::size_t>(b * base_cells + base)] = CellState::Free;
+            d.state[static_cast<std::size_t>(b * base_cells + base)] = CellState::Free;
           } else if (r.a.kind == BodyKind::Link && r.a.arm == 0 &&
                      (r.b.kind == BodyKind::Wall || r.b.kind == BodyKind::Obstacle)) {
             arm1_blocked = true;
@@ -245,7 +257,7 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
       }
     }
   }
-  for (const CellState s : g.state) {
+  for (const CellState s : d.state) {
     if (s == CellState::Free) ++g.free_cells;
     if (s == CellState::Blocked) ++g.blocked_cells;
     if (s == CellState::Unreachable) ++g.unreachable_cells;
@@ -259,23 +271,23 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
   // the ids replace them): the smaller number becomes the root, so a component's root is its
   // first cell, as over all cells.
   const long cells = g.cells();
-  auto is_free = [&](long c) { return g.state[static_cast<std::size_t>(c)] == CellState::Free; };
-  g.component.assign(static_cast<std::size_t>(cells), -1);
+  auto is_free = [&](long c) { return d.state[static_cast<std::size_t>(c)] == CellState::Free; };
+  d.component.assign(static_cast<std::size_t>(cells), -1);
   std::int32_t free_count = 0;
   for (long c = 0; c < cells; ++c) {
-    if (is_free(c)) g.component[static_cast<std::size_t>(c)] = free_count++;
+    if (is_free(c)) d.component[static_cast<std::size_t>(c)] = free_count++;
   }
   std::vector<std::int32_t> parent(static_cast<std::size_t>(free_count));
   for (std::int32_t x = 0; x < free_count; ++x) parent[static_cast<std::size_t>(x)] = x;
   auto join = [&](long a, long c) {
-    unite(parent, g.component[static_cast<std::size_t>(a)],
-          g.component[static_cast<std::size_t>(c)]);
+    unite(parent, d.component[static_cast<std::size_t>(a)],
+          d.component[static_cast<std::size_t>(c)]);
   };
   // Arm 2's angles of a cell from its base cell and branch, and whether it is in the glue: the
   // same as close_and_glued, with the indices known (no divisions in the loop).
   auto angles = [&](long base, int branch) {
-    const double q1 = g.arm2[static_cast<std::size_t>(3 * base + branch)];
-    const double c = g.arm2[static_cast<std::size_t>(3 * base + 2)];
+    const double q1 = d.arm2[static_cast<std::size_t>(3 * base + branch)];
+    const double c = d.arm2[static_cast<std::size_t>(3 * base + 2)];
     return std::array<double, 2>{q1, branch == 1 ? -c : c};
   };
   for (int b = 0; b < 2; ++b) {
@@ -320,7 +332,7 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
   std::vector<std::int32_t> label(static_cast<std::size_t>(free_count), -1);
   for (long c = 0; c < cells; ++c) {
     if (!is_free(c)) continue;
-    std::int32_t& id = g.component[static_cast<std::size_t>(c)];
+    std::int32_t& id = d.component[static_cast<std::size_t>(c)];
     std::int32_t& root = label[static_cast<std::size_t>(find_root(parent, id))];
     if (root < 0) {
       root = static_cast<std::int32_t>(g.component_sizes.size());
@@ -341,56 +353,13 @@ bool cgrasp_pairings_mirror(const Scene& scene, const CgraspSettings& settings) 
 }
 
 CgraspGrid cgrasp_mirrored(const CgraspGrid& grid01, PlanContext& context) {
-  CgraspGrid g;
+  CgraspGrid g = grid01;  // shares the cells
+  (void)context;
   g.pairing = {1, 0};
-  g.n = grid01.n;
-  g.step = grid01.step;
-  g.closeness_rad = grid01.closeness_rad;
-  g.glue_rad = grid01.glue_rad;
-  g.status = grid01.status;
-  g.message = grid01.message;
-  if (grid01.status != PlanStatus::Solved) return g;
-  const double t0 = context.elapsed_ms();
-  const int n = g.n;
-  const int half = n / 2;
-  g.state.resize(grid01.state.size());
-  g.arm2.resize(grid01.arm2.size());
-  // ids again in the order of each component's first cell
-  std::vector<std::int32_t> renumber(grid01.component_sizes.size(), -1);
-  g.component.resize(grid01.component.size());
-  for (int b = 0; b < 2; ++b) {
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) {
-        for (int k = 0; k < n; ++k) {
-          const long to = g.index(b, i, j, k);
-          const long from = grid01.index(b, i, j, (k + half) % n);
-          g.state[static_cast<std::size_t>(to)] = grid01.state[static_cast<std::size_t>(from)];
-          if (b == 0) {
-            for (long m = 0; m < 3; ++m) {
-              g.arm2[static_cast<std::size_t>(3 * to + m)] =
-                  grid01.arm2[static_cast<std::size_t>(3 * from + m)];
-            }
-          }
-          const std::int32_t was = grid01.component[static_cast<std::size_t>(from)];
-          std::int32_t now = -1;
-          if (was >= 0) {
-            std::int32_t& id = renumber[static_cast<std::size_t>(was)];
-            if (id < 0) {
-              id = static_cast<std::int32_t>(g.component_sizes.size());
-              g.component_sizes.push_back(0);
-            }
-            now = id;
-            ++g.component_sizes[static_cast<std::size_t>(id)];
-          }
-          g.component[static_cast<std::size_t>(to)] = now;
-        }
-      }
-    }
-  }
-  g.free_cells = grid01.free_cells;
-  g.blocked_cells = grid01.blocked_cells;
-  g.unreachable_cells = grid01.unreachable_cells;
-  g.components_ms = context.elapsed_ms() - t0;
+  g.psi_shift = (grid01.psi_shift + grid01.n / 2) % std::max(grid01.n, 1);
+  g.collision_checks = 0;
+  g.grid_ms = 0.0;
+  g.components_ms = 0.0;
   return g;
 }
 
@@ -416,8 +385,7 @@ bool cgrasp_config(const Scene& scene, const CgraspGrid& grid, long cell, Config
 
 bool cgrasp_adjacent(const CgraspGrid& grid, long a, long b) {
   if (a == b || a < 0 || b < 0 || a >= grid.cells() || b >= grid.cells()) return false;
-  if (grid.state[static_cast<std::size_t>(a)] != CellState::Free ||
-      grid.state[static_cast<std::size_t>(b)] != CellState::Free) {
+  if (grid.state(a) != CellState::Free || grid.state(b) != CellState::Free) {
     return false;
   }
   const CellCoords x = decode(grid, a);
@@ -445,7 +413,7 @@ long cgrasp_cell_at(const CgraspGrid& grid, const std::array<double, 2>& arm1, d
   const std::array<double, 2> own{wrap_angle(arm2[0]), wrap_angle(arm2[1])};
   for (int b = 0; b < 2; ++b) {
     const long id = grid.index(b, i, j, k);
-    if (grid.state[static_cast<std::size_t>(id)] != CellState::Free) continue;
+    if (grid.state(id) != CellState::Free) continue;
     if (arm2_close(grid, own, grid.arm2_angles(id))) return id;
   }
   return -1;
@@ -482,7 +450,7 @@ int cgrasp_component_of(const Scene& scene, const Validity& validity, const Cgra
                                        wrap_index(centre[1] + dj, grid.n),
                                        wrap_index(centre[2] + dk, grid.n)};
           const long id = grid.index(b, idx[0], idx[1], idx[2]);
-          if (grid.state[static_cast<std::size_t>(id)] != CellState::Free) continue;
+          if (grid.state(id) != CellState::Free) continue;
           const std::array<double, 2> other = grid.arm2_angles(id);
           if (!arm2_close(grid, own, other)) continue;
           double d =
@@ -500,7 +468,7 @@ int cgrasp_component_of(const Scene& scene, const Validity& validity, const Cgra
   }
   if (best < 0) return -1;
   if (cell != nullptr) *cell = best;
-  return grid.component[static_cast<std::size_t>(best)];
+  return grid.component(best);
 }
 
 }  // namespace dualarm

@@ -140,12 +140,20 @@ CollisionResult check_collision(const CollisionModel& model, const Config& c) {
 CollisionResult check_collision(const CollisionModel& model, const std::array<ArmPoints, 2>& arms,
                                 const Pose& object) {
   assert(model.scene != nullptr);
+  return check_collision(model, arms, bar_segment(model.scene->object, object), false);
+}
+
+CollisionResult check_collision(const CollisionModel& model, const std::array<ArmPoints, 2>& arms,
+                                const Segment& bar_axis, bool bar_known_free) {
+  assert(model.scene != nullptr);
   const Scene& scene = *model.scene;
   assert(model.obstacle_boxes.size() == scene.obstacles.size());
 
   // The bar collides with the wall and the obstacles in both layers.
-  const Capsule bar = make_capsule(bar_segment(scene.object, object), scene.object.radius);
-  if (const CollisionResult r = bar_collision(model, bar); !r.free) return r;
+  const Capsule bar = make_capsule(bar_axis, scene.object.radius);
+  if (!bar_known_free) {
+    if (const CollisionResult r = bar_collision(model, bar); !r.free) return r;
+  }
 
   // Every link as a capsule, computed once.
   std::array<std::array<Capsule, kMaxLinks>, 2> links;
@@ -187,8 +195,13 @@ CollisionResult check_collision(const CollisionModel& model, const std::array<Ar
 CollisionResult check_bar_collision(const CollisionModel& model, const Pose& object,
                                     double margin_m) {
   assert(model.scene != nullptr);
-  const Bar& bar = model.scene->object;
-  return bar_collision(model, make_capsule(bar_segment(bar, object), bar.radius + margin_m));
+  return check_bar_collision(model, bar_segment(model.scene->object, object), margin_m);
+}
+
+CollisionResult check_bar_collision(const CollisionModel& model, const Segment& bar_axis,
+                                    double margin_m) {
+  assert(model.scene != nullptr);
+  return bar_collision(model, make_capsule(bar_axis, model.scene->object.radius + margin_m));
 }
 
 bool within_joint_limits(const Scene& scene, const Config& c, int* arm, int* joint) {

@@ -275,8 +275,7 @@ struct Graph {
 
   int grid_of(int node) const { return node >= offset[1] ? 1 : 0; }
   int node_of(int grid, long cell) const {
-    const std::int32_t c =
-        grids[static_cast<std::size_t>(grid)].component[static_cast<std::size_t>(cell)];
+    const std::int32_t c = grids[static_cast<std::size_t>(grid)].component(cell);
     return c < 0 ? -1 : offset[static_cast<std::size_t>(grid)] + c;
   }
   long size(int node) const {
@@ -582,7 +581,7 @@ class Search {
         }
       }
       const long twin = cell < base_cells ? cell + base_cells : cell - base_cells;
-      if (grid.state[static_cast<std::size_t>(twin)] == CellState::Free) {
+      if (grid.state(twin) == CellState::Free) {
         const int target = graph_.node_of(p, twin);
         if (target != node && !reached[static_cast<std::size_t>(target)]) {
           Config t;

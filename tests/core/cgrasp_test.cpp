@@ -83,7 +83,7 @@ TEST_CASE("cgrasp cells agree with Validity and hold the bar", "[cgrasp]") {
     CHECK(sum == g.free_cells);
     long checked_blocked = 0;
     for (long cell = 0; cell < g.cells(); ++cell) {
-      const CellState s = g.state[static_cast<std::size_t>(cell)];
+      const CellState s = g.state(cell);
       Config c;
       const bool reachable = cgrasp_config(scene, g, cell, c);
       if (s == CellState::Unreachable) {
@@ -108,7 +108,7 @@ TEST_CASE("cgrasp cells agree with Validity and hold the bar", "[cgrasp]") {
         continue;
       }
       if (!validity.is_free(c)) FAIL("cell " << cell << " is free but Validity finds it blocked");
-      REQUIRE(g.component[static_cast<std::size_t>(cell)] >= 0);
+      REQUIRE(g.component(cell) >= 0);
       for (std::size_t a = 0; a < 2; ++a) {
         const Vec2 e = effector_point(scene.arms[a], c.arms[a]);
         const Vec2 gp = grasp_point(scene.object, c.object, pairing[a]);
@@ -142,10 +142,10 @@ TEST_CASE("cgrasp keeps the chain over a block apart from the chain under it", "
   long over = -1;
   long under = -1;
   for (long cell = 0; cell < g.cells(); ++cell) {
-    const int comp = g.component[static_cast<std::size_t>(cell)];
+    const int comp = g.component(cell);
     if (comp < 0) continue;
     // every cell free with the block is free without it
-    REQUIRE(open.state[static_cast<std::size_t>(cell)] == CellState::Free);
+    REQUIRE(open.state(cell) == CellState::Free);
     const int w = winding(scene, config_of(scene, g, cell), centre);
     int& known = winding_of[static_cast<std::size_t>(comp)];
     if (known == 99) known = w;
@@ -153,8 +153,7 @@ TEST_CASE("cgrasp keeps the chain over a block apart from the chain under it", "
     ++cells_by_class[w != 0 ? 0 : 1];
     const long size = g.component_sizes[static_cast<std::size_t>(comp)];
     long& pick = w != 0 ? over : under;
-    if (pick < 0 || size > g.component_sizes[static_cast<std::size_t>(
-                               g.component[static_cast<std::size_t>(pick)])])
+    if (pick < 0 || size > g.component_sizes[static_cast<std::size_t>(g.component(pick))])
       pick = cell;
   }
   // Both classes exist, so at least two components; the largest of each differ with the block
@@ -163,10 +162,8 @@ TEST_CASE("cgrasp keeps the chain over a block apart from the chain under it", "
   REQUIRE(cells_by_class[1] > 0);
   REQUIRE(over >= 0);
   REQUIRE(under >= 0);
-  CHECK(g.component[static_cast<std::size_t>(over)] !=
-        g.component[static_cast<std::size_t>(under)]);
-  CHECK(open.component[static_cast<std::size_t>(over)] ==
-        open.component[static_cast<std::size_t>(under)]);
+  CHECK(g.component(over) != g.component(under));
+  CHECK(open.component(over) == open.component(under));
   CHECK(g.free_cells < open.free_cells);
   // The scene's start holds the bar over the block; a grasp of the bar under it, between the
   // block and the shoulders, falls in another component, with the winding of its class.
@@ -200,8 +197,8 @@ TEST_CASE("cgrasp ignores an obstacle out of everything's reach", "[cgrasp]") {
   const CgraspGrid a = build(base, base_validity, {0, 1});
   const CgraspGrid b = build(scene, validity, {0, 1});
   REQUIRE(b.status == PlanStatus::Solved);
-  CHECK(a.state == b.state);
-  CHECK(a.component == b.component);
+  CHECK(a.data->state == b.data->state);
+  CHECK(a.data->component == b.data->component);
   CHECK(a.component_sizes == b.component_sizes);
 }
 
@@ -211,10 +208,10 @@ TEST_CASE("cgrasp gives the same grid twice", "[cgrasp]") {
   const CgraspGrid a = build(scene, validity, {1, 0});
   const CgraspGrid b = build(scene, validity, {1, 0});
   REQUIRE(a.status == PlanStatus::Solved);
-  CHECK(a.state == b.state);
-  CHECK(a.component == b.component);
+  CHECK(a.data->state == b.data->state);
+  CHECK(a.data->component == b.data->component);
   CHECK(a.component_sizes == b.component_sizes);
-  CHECK(a.arm2 == b.arm2);
+  CHECK(a.data->arm2 == b.data->arm2);
   CHECK(a.collision_checks == b.collision_checks);
 }
 
@@ -263,7 +260,7 @@ TEST_CASE("cgrasp maps a grasp configuration to its component", "[cgrasp]") {
   REQUIRE(g.status == PlanStatus::Solved);
   int mapped = 0;
   for (long cell = 0; cell < g.cells(); cell += 7) {
-    const int comp = g.component[static_cast<std::size_t>(cell)];
+    const int comp = g.component(cell);
     if (comp < 0) continue;
     // a grasp configuration off the grid: arm 1 and the passive angle moved by a third of a step
     Config c = config_of(scene, g, cell);
@@ -286,8 +283,8 @@ TEST_CASE("cgrasp maps a grasp configuration to its component", "[cgrasp]") {
     if (got < 0) continue;  // no free cell near enough with arm 2 alike: allowed, counted below
     ++mapped;
     INFO("cell " << cell << " found " << found);
-    CHECK(g.state[static_cast<std::size_t>(found)] == CellState::Free);
-    CHECK(got == g.component[static_cast<std::size_t>(found)]);
+    CHECK(g.state(found) == CellState::Free);
+    CHECK(got == g.component(found));
     if (found == cell) CHECK(got == comp);
     // exactly on the grid, a cell maps to itself
     long self = -1;
@@ -314,7 +311,7 @@ TEST_CASE("cgrasp glues arm 2's elbow branches where its links align", "[cgrasp]
     std::vector<int> seen(g.component_sizes.size(), 0);
     glued_pairs = 0;
     for (long cell = 0; cell < g.cells(); ++cell) {
-      const int comp = g.component[static_cast<std::size_t>(cell)];
+      const int comp = g.component(cell);
       if (comp < 0) continue;
       seen[static_cast<std::size_t>(comp)] |= cell < half ? 1 : 2;
       if (cell < half && cgrasp_adjacent(g, cell, cell + half)) {
@@ -340,7 +337,7 @@ TEST_CASE("cgrasp glues arm 2's elbow branches where its links align", "[cgrasp]
   CHECK(u.component_sizes.size() > g.component_sizes.size());
   // the adjacency is the grid's: not between cells two steps apart, nor a cell and itself
   for (long cell = 0; cell < g.cells(); ++cell) {
-    if (g.component[static_cast<std::size_t>(cell)] < 0) continue;
+    if (g.component(cell) < 0) continue;
     CHECK_FALSE(cgrasp_adjacent(g, cell, cell));
     const long two_on = (cell / g.n) * g.n + (cell % g.n + 2) % g.n;
     CHECK_FALSE(cgrasp_adjacent(g, cell, two_on));
@@ -365,9 +362,8 @@ TEST_CASE("cgrasp grid digest", "[cgrasp]") {
     }
   };
   for (long cell = 0; cell < g.cells(); ++cell) {
-    mix(static_cast<std::uint64_t>(g.state[static_cast<std::size_t>(cell)]));
-    mix(static_cast<std::uint64_t>(
-        static_cast<std::int64_t>(g.component[static_cast<std::size_t>(cell)])));
+    mix(static_cast<std::uint64_t>(g.state(cell)));
+    mix(static_cast<std::uint64_t>(static_cast<std::int64_t>(g.component(cell))));
   }
   INFO("free " << g.free_cells << " components " << g.component_sizes.size() << " digest " << h);
   CHECK(g.free_cells == 1105);
@@ -399,8 +395,8 @@ TEST_CASE("cgrasp turns the first pairing's grid into the second's for symmetric
   // two computations of one pose differ in the last bits.
   long differ = 0;
   for (long c = 0; c < built.cells(); ++c) {
-    const CellState a = built.state[static_cast<std::size_t>(c)];
-    const CellState b = mirrored.state[static_cast<std::size_t>(c)];
+    const CellState a = built.state(c);
+    const CellState b = mirrored.state(c);
     if (a != b) {
       ++differ;
       continue;
@@ -415,7 +411,7 @@ TEST_CASE("cgrasp turns the first pairing's grid into the second's for symmetric
   // and the mirrored cells hold the bar with the second pairing, as cgrasp_config computes them
   long tested = 0;
   for (long c = 0; c < mirrored.cells(); c += 97) {
-    if (mirrored.state[static_cast<std::size_t>(c)] != CellState::Free) continue;
+    if (mirrored.state(c) != CellState::Free) continue;
     Config config;
     REQUIRE(cgrasp_config(scene, mirrored, c, config));
     for (std::size_t a = 0; a < 2; ++a) {

@@ -29,6 +29,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,13 @@ struct CgraspSettings {
 
 enum class CellState : std::uint8_t { Unreachable, Blocked, Free };
 
+/// The cells of a grid, shared with the grid of pairing {1, 0} when it is the mirror of {0, 1}'s.
+struct CgraspCells {
+  std::vector<CellState> state;         // per cell
+  std::vector<std::int32_t> component;  // per cell, -1 when not free
+  std::vector<float> arm2;  // per base cell (i, j, k): arm 2's q1 (elbow +1), q1 (elbow -1), |q2|
+};
+
 /// The grid of one pairing. Cell index: ((branch * n + i) * n + j) * n + k, branch 0 for arm 2's
 /// elbow +1 and 1 for elbow -1; i, j, k index q1, q2, psi at the angle wrap_angle(index * step).
 struct CgraspGrid {
@@ -59,10 +67,9 @@ struct CgraspGrid {
   double step = 0.0;                       // rad
   double closeness_rad = 0.0;
   double glue_rad = 0.0;
-  std::vector<CellState> state;         // per cell
-  std::vector<std::int32_t> component;  // per cell, -1 when not free
-  std::vector<long> component_sizes;    // per component; ids in order of their first cell
-  std::vector<float> arm2;  // per base cell (i, j, k): arm 2's q1 (elbow +1), q1 (elbow -1), |q2|
+  std::shared_ptr<const CgraspCells> data;  // the cells, stored with psi's index shifted
+  int psi_shift = 0;                        // cell k is stored at k + psi_shift (mod n)
+  std::vector<long> component_sizes;  // per component; ids in order of their first stored cell
   // counts and phase times
   long free_cells = 0;
   long blocked_cells = 0;
@@ -75,8 +82,23 @@ struct CgraspGrid {
   long index(int branch, int i, int j, int k) const {
     return ((static_cast<long>(branch) * n + i) * n + j) * n + k;
   }
+  /// Where a cell (or a base cell: psi's index is the last digit of both) is stored.
+  long stored(long cell) const {
+    if (psi_shift == 0) return cell;
+    const long k = cell % n;
+    return cell - k + (k + psi_shift) % n;
+  }
+  CellState state(long cell) const { return data->state[static_cast<std::size_t>(stored(cell))]; }
+  /// The component of a cell, -1 when it is not free.
+  std::int32_t component(long cell) const {
+    return data->component[static_cast<std::size_t>(stored(cell))];
+  }
   /// Arm 2's wrapped joint angles at a cell, as stored (float).
   std::array<double, 2> arm2_angles(long cell) const;
+  /// Arm 2's |q2| at a base cell (float).
+  double arm2_elbow(long base) const {
+    return data->arm2[static_cast<std::size_t>(3 * stored(base) + 2)];
+  }
 };
 
 /// Builds the grid of `pairing` ({0,1} or {1,0}) for `scene` with `validity` (of that scene).
@@ -92,9 +114,9 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
 /// holding the other with psi + pi does, and arm 2 on the same world point.
 bool cgrasp_pairings_mirror(const Scene& scene, const CgraspSettings& settings);
 
-/// The grid of pairing {1, 0} from that of {0, 1} when cgrasp_pairings_mirror holds: the same
-/// states and arm-2 angles with psi's index shifted by n / 2, components numbered again in the
-/// order of their first cell. No cell is tested again (collision_checks 0).
+/// The grid of pairing {1, 0} from that of {0, 1} when cgrasp_pairings_mirror holds: its cells
+/// are the other's, shared, with psi's index shifted by n / 2, and its components the other's
+/// (the same ids). No cell is tested again (collision_checks 0) and nothing is copied.
 CgraspGrid cgrasp_mirrored(const CgraspGrid& grid01, PlanContext& context);
 
 /// The configuration of a cell, computed in double: arm 1 at the grid angles (for a limited joint,

@@ -46,10 +46,19 @@ CollisionResult check_collision(const CollisionModel& model, const Config& c);
 CollisionResult check_collision(const CollisionModel& model, const std::array<ArmPoints, 2>& arms,
                                 const Pose& object);
 
+/// The same with the bar's segment given (bar_segment of the pose, the same bits), and, when
+/// `bar_known_free`, its pairs with the wall and the obstacles already found free (by
+/// check_bar_collision with margin 0): for callers that test many arms at one bar pose.
+CollisionResult check_collision(const CollisionModel& model, const std::array<ArmPoints, 2>& arms,
+                                const Segment& bar, bool bar_known_free);
+
 /// The bar's pairs of check_collision alone: the bar, its radius grown by `margin_m`, at `object`
 /// against the wall, then the obstacles. check_collision uses the same test (margin 0), so grids of
 /// the bar's configurations built with it agree with the full query.
 CollisionResult check_bar_collision(const CollisionModel& model, const Pose& object,
+                                    double margin_m = 0.0);
+/// The same with the bar's segment given.
+CollisionResult check_bar_collision(const CollisionModel& model, const Segment& bar,
                                     double margin_m = 0.0);
 
 /// True when every limited joint of both arms satisfies lo <= q <= hi. On failure, sets arm and

@@ -75,7 +75,11 @@ struct Scene {
 
 /// Bar end points A and B at a pose.
 Segment bar_segment(const Bar& bar, const Pose& pose);
+/// The same with sin and cos of pose.theta given (dm::sincos's, for the same bits).
+Segment bar_segment(const Bar& bar, const Pose& pose, double sin_theta, double cos_theta);
 /// Grasp point j (0 or 1) in the world at a pose.
 Vec2 grasp_point(const Bar& bar, const Pose& pose, int j);
+/// The same with sin and cos of pose.theta given (dm::sincos's, for the same bits).
+Vec2 grasp_point(const Bar& bar, const Pose& pose, int j, double sin_theta, double cos_theta);
 
 }  // namespace dualarm
