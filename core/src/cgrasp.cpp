@@ -67,11 +67,6 @@ Pose bar_pose(const Bar& bar, int g, const Vec2& effector, double theta, double&
   return {effector.x() - (c * p.x() - s * p.y()), effector.y() - (s * p.x() + c * p.y()), theta};
 }
 
-Pose bar_pose(const Bar& bar, int g, const Vec2& effector, double theta) {
-  double s = 0.0;
-  double c = 0.0;
-  return bar_pose(bar, g, effector, theta, s, c);
-}
 
 int wrap_index(int v, int n) {
   return ((v % n) + n) % n;
@@ -363,23 +358,35 @@ CgraspGrid cgrasp_mirrored(const CgraspGrid& grid01, PlanContext& context) {
   return g;
 }
 
-bool cgrasp_config(const Scene& scene, const CgraspGrid& grid, long cell, Config& out) {
+Pose cgrasp_cell_pose(const Scene& scene, const CgraspGrid& grid, long cell,
+                      CgraspSliceCache& cache, double& s, double& c) {
   assert(cell >= 0 && cell < grid.cells());
-  const CellCoords c = decode(grid, cell);
-  const Arm& arm1 = scene.arms[0];
+  const CellCoords at = decode(grid, cell);
+  const long slice = cell / grid.n;
+  if (cache.slice != slice) {
+    const Arm& arm1 = scene.arms[0];
+    cache.arm1 = {held_angle(arm1, 0, grid_angle(grid, at.i)),
+                  held_angle(arm1, 1, grid_angle(grid, at.j))};
+    cache.effector = forward_kinematics(arm1, cache.arm1).effector();
+    cache.slice = slice;
+  }
+  return bar_pose(scene.object, grid.pairing[0], cache.effector,
+                  cache.arm1[0] + cache.arm1[1] + grid_angle(grid, at.k), s, c);
+}
+
+bool cgrasp_config(const Scene& scene, const CgraspGrid& grid, long cell, Config& out) {
+  CgraspSliceCache cache;
+  double s = 0.0;
+  double c = 0.0;
+  out.object = cgrasp_cell_pose(scene, grid, cell, cache, s, c);
+  out.arms[0] = {cache.arm1[0], cache.arm1[1]};
   const Arm& arm2 = scene.arms[1];
-  const std::array<double, 2> q1{held_angle(arm1, 0, grid_angle(grid, c.i)),
-                                 held_angle(arm1, 1, grid_angle(grid, c.j))};
-  out.arms[0] = {q1[0], q1[1]};
-  const ArmPoints p1 = forward_kinematics(arm1, q1);
-  const Pose pose =
-      bar_pose(scene.object, grid.pairing[0], p1.effector(), q1[0] + q1[1] + grid_angle(grid, c.k));
-  out.object = pose;
   const Ik2Result ik = ik_2link(arm2.base, arm2.links[0], arm2.links[1],
-                                grasp_point(scene.object, pose, grid.pairing[1]));
+                                grasp_point(scene.object, out.object, grid.pairing[1], s, c));
   if (ik.count == 0) return false;
-  const Ik2& s = ik.solutions[static_cast<std::size_t>(c.branch)];
-  out.arms[1] = {held_angle(arm2, 0, s.q1), held_angle(arm2, 1, s.q2)};
+  const long branch = cell / (static_cast<long>(grid.n) * grid.n * grid.n);
+  const Ik2& sol = ik.solutions[static_cast<std::size_t>(branch)];
+  out.arms[1] = {held_angle(arm2, 0, sol.q1), held_angle(arm2, 1, sol.q2)};
   return true;
 }
 

@@ -300,12 +300,22 @@ void index_members(Graph& g) {
   }
   g.members.assign(static_cast<std::size_t>(g.member_start.back()), 0);
   std::vector<long> fill(g.member_start.begin(), g.member_start.end() - 1);
+  // in cell order, row by row of psi, with the rows' stored places computed once
   for (int p = 0; p < 2; ++p) {
     const CgraspGrid& grid = g.grids[static_cast<std::size_t>(p)];
-    for (long cell = 0; cell < grid.cells(); ++cell) {
-      const int node = g.node_of(p, cell);
-      if (node >= 0)
-        g.members[static_cast<std::size_t>(fill[static_cast<std::size_t>(node)]++)] = cell;
+    const long n = grid.n;
+    std::vector<long> shifted(static_cast<std::size_t>(n));
+    for (long k = 0; k < n; ++k) shifted[static_cast<std::size_t>(k)] = grid.stored(k);
+    const std::vector<std::int32_t>& component = grid.data->component;
+    const int offset = g.offset[static_cast<std::size_t>(p)];
+    for (long row = 0; row < grid.cells(); row += n) {
+      for (long k = 0; k < n; ++k) {
+        const std::int32_t c =
+            component[static_cast<std::size_t>(row + shifted[static_cast<std::size_t>(k)])];
+        if (c < 0) continue;
+        const std::size_t node = static_cast<std::size_t>(offset + c);
+        g.members[static_cast<std::size_t>(fill[node]++)] = row + k;
+      }
     }
   }
 }
@@ -533,31 +543,42 @@ class Search {
     const long first = graph_.member_start[static_cast<std::size_t>(node)];
     const long last = graph_.member_start[static_cast<std::size_t>(node) + 1];
     const long base_cells = static_cast<long>(grid.n) * grid.n * grid.n;
-    Config cfg;
+    CgraspSliceCache slice;
+    double dir1 = 0.0;  // direction of arm 1's effector from its base, per slice
+    long dir1_slice = -1;
     for (long m = first; m < last; ++m) {
       if (((m - first) & 4095) == 0 && !context_.keep_going(0.6, "jump points")) return false;
       const long cell = graph_.members[static_cast<std::size_t>(m)];
-      cgrasp_config(scene_, grid, cell, cfg);
-      const Pose& pose = cfg.object;
-      // grasp points in the world, and both arms' solutions to each: to the points the cell
-      // holds, the other posture mirrors the cell's about the line from the base (one atan2);
-      // to the other points, inverse kinematics
-      const std::array<Vec2, 2> gp{grasp_point(scene_.object, pose, 0),
-                                   grasp_point(scene_.object, pose, 1)};
+      double st = 0.0;
+      double ct = 0.0;
+      const Pose pose = cgrasp_cell_pose(scene_, grid, cell, slice, st, ct);
+      if (dir1_slice != slice.slice) {
+        const Vec2 v = slice.effector - scene_.arms[0].base;
+        dir1 = dm::atan2(v.y(), v.x());
+        dir1_slice = slice.slice;
+      }
+      // grasp points in the world, and both arms' solutions to each: arm 1's other posture at
+      // the point it holds mirrors the cell's about the line from its base; the rest by inverse
+      // kinematics
+      const std::array<Vec2, 2> gp{grasp_point(scene_.object, pose, 0, st, ct),
+                                   grasp_point(scene_.object, pose, 1, st, ct)};
       std::array<std::array<std::array<std::array<double, 2>, 2>, 2>, 2> sol{};  // [arm][pt][e]
       std::array<std::array<bool, 2>, 2> reach{};
+      {
+        const std::size_t held = static_cast<std::size_t>(grid.pairing[0]);
+        const std::array<double, 2> q{wrap_angle(slice.arm1[0]), wrap_angle(slice.arm1[1])};
+        sol[0][held] = {q, std::array<double, 2>{wrap_angle(2.0 * dir1 - q[0]), -q[1]}};
+        reach[0][held] = true;
+      }
       for (std::size_t a = 0; a < 2; ++a) {
         const Arm& arm = scene_.arms[a];
-        const std::size_t held = static_cast<std::size_t>(grid.pairing[a]);
-        const Vec2 v = gp[held] - arm.base;
-        const double dir = dm::atan2(v.y(), v.x());
-        const std::array<double, 2> q{wrap_angle(cfg.arms[a][0]), wrap_angle(cfg.arms[a][1])};
-        sol[a][held] = {q, std::array<double, 2>{wrap_angle(2.0 * dir - q[0]), -q[1]}};
-        reach[a][held] = true;
-        const Ik2Result ik = ik_2link(arm.base, arm.links[0], arm.links[1], gp[1 - held]);
-        reach[a][1 - held] = ik.count > 0;
-        for (std::size_t e = 0; e < 2; ++e) {
-          sol[a][1 - held][e] = {ik.solutions[e].q1, ik.solutions[e].q2};
+        for (std::size_t pt = 0; pt < 2; ++pt) {
+          if (a == 0 && pt == static_cast<std::size_t>(grid.pairing[0])) continue;
+          const Ik2Result ik = ik_2link(arm.base, arm.links[0], arm.links[1], gp[pt]);
+          reach[a][pt] = ik.count > 0;
+          for (std::size_t e = 0; e < 2; ++e) {
+            sol[a][pt][e] = {ik.solutions[e].q1, ik.solutions[e].q2};
+          }
         }
       }
       for (int q = 0; q < 2; ++q) {
@@ -852,13 +873,15 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
   double components_ms = 0.0;
   for (std::size_t p = 0; p < 2; ++p) {
     // with grasp points symmetric about the bar's middle, the second grid is the first turned
+    const double t_build = context.elapsed_ms();
     graph.grids[p] = p == 1 && cgrasp_pairings_mirror(scene, settings.cgrasp)
                          ? cgrasp_mirrored(graph.grids[0], context)
                          : build_cgrasp(scene, validity, pairings[p], settings.cgrasp, context);
     const CgraspGrid& g = graph.grids[p];
     if (g.status == PlanStatus::InvalidScene) return finish(PlanStatus::InvalidScene, g.message);
     if (g.status != PlanStatus::Solved) return stopped("C_grasp grid construction");
-    grid_ms += g.grid_ms;
+    // the grid's time is all of the build but the grouping (its memory included)
+    grid_ms += context.elapsed_ms() - t_build - g.components_ms;
     components_ms += g.components_ms;
     const std::string key = p == 0 ? "p01" : "p10";
     plan.stats["components_" + key] = static_cast<double>(g.component_sizes.size());
@@ -869,9 +892,11 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
                                                                           g.component_sizes.end()));
     plan.stats["collision_checks_" + key] = static_cast<double>(g.collision_checks);
   }
+  const double t_index = context.elapsed_ms();
+  index_members(graph);
+  components_ms += context.elapsed_ms() - t_index;  // the nodes' cells, listed
   plan.stats["grid_ms"] = grid_ms;
   plan.stats["components_ms"] = components_ms;
-  index_members(graph);
   plan.stats["components"] = graph.components;
 
   const double t_graph = context.elapsed_ms();

@@ -125,6 +125,19 @@ CgraspGrid cgrasp_mirrored(const CgraspGrid& grid01, PlanContext& context);
 /// the bar are set all the same).
 bool cgrasp_config(const Scene& scene, const CgraspGrid& grid, long cell, Config& out);
 
+/// What cgrasp_cell_pose keeps between the cells of one (q1, q2) slice: arm 1's kinematics.
+struct CgraspSliceCache {
+  long slice = -1;               // cell / n of the slice cached
+  std::array<double, 2> arm1{};  // rad, arm 1's joints as held
+  Vec2 effector{0.0, 0.0};       // m, arm 1's effector
+};
+
+/// Arm 1's joints and the bar's pose of a cell as cgrasp_config computes them (the same bits),
+/// with the sine and cosine of the bar's angle; arm 2 is not solved. For scans over many cells,
+/// in order, of one slice after another.
+Pose cgrasp_cell_pose(const Scene& scene, const CgraspGrid& grid, long cell,
+                      CgraspSliceCache& cache, double& sin_theta, double& cos_theta);
+
 /// The paper's adjacency of two free cells a != b: grid neighbours along one axis (or the same
 /// base cell), in one sub-grid or both in the glue, arm 2's joints within closeness.
 bool cgrasp_adjacent(const CgraspGrid& grid, long a, long b);
