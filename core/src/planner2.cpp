@@ -862,11 +862,52 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
     return finish(context.stop_status(), stop_message(context.stop_status(), context, phase));
   };
 
+  // The checker certifies the plan: solved only if it accepts it.
+  auto certify = [&]() {
+    if (!context.keep_going(0.95, "check")) return stopped("check");
+    const double t_check = context.elapsed_ms();
+    plan.status = PlanStatus::Solved;
+    CheckSettings check_settings;
+    check_settings.keep_going = [&] { return context.keep_going(0.95, "check"); };
+    const CheckReport report = check_plan(scene, plan, check_settings);
+    plan.stats["check_ms"] = context.elapsed_ms() - t_check;
+    plan.stats["check_samples"] = static_cast<double>(report.samples);
+    if (report.stopped) return stopped("check");
+    if (report.valid) return finish(PlanStatus::Solved, "");
+    return finish(PlanStatus::Failed,
+                  "the checker rejected the plan: " + (report.violations.empty()
+                                                           ? std::string("no reason given")
+                                                           : report.violations.front().message));
+  };
+
   if (const auto why = broken_assumption(scene)) return finish(PlanStatus::InvalidScene, *why);
   if (const auto why = bad_settings(settings)) return finish(PlanStatus::Failed, *why);
   if (!context.keep_going(0.0, "cgrasp grid")) return stopped("C_grasp grid construction");
 
   const Validity validity(scene);
+  // A bar that ends where it starts may need no grasp: first a transit of the arms to their goal.
+  const Pose& p0 = scene.start.object;
+  const Pose& p1 = scene.goal.object;
+  if (p0.x == p1.x && p0.y == p1.y && std::abs(wrap_angle(p1.theta - p0.theta)) <= 1e-12) {
+    TransitSettings transit;
+    transit.step_rad = settings.transit_step_rad;
+    transit.max_expansions = settings.transit_max_expansions;
+    transit.shortcuts = settings.transit_shortcuts;
+    Config to = scene.goal;
+    to.object = p0;
+    const TransitResult r = plan_transit(validity, scene.start, to, transit, context);
+    plan.stats["transit_expansions"] = static_cast<double>(r.expanded);
+    if (context.stop_status() != PlanStatus::Solved) return stopped("transit search");
+    if (r.found) {
+      PlanSegment seg;
+      seg.kind = SegmentKind::TwoArmTransit;
+      seg.waypoints = r.waypoints;
+      if (seg.waypoints.size() < 2) seg.waypoints.push_back(seg.waypoints.back());
+      plan.segments.push_back(std::move(seg));
+      return certify();
+    }
+    // else the arms may have to carry the bar out of their way and back: the graph decides
+  }
   Graph graph;
   const std::array<std::array<int, 2>, 2> pairings{{{0, 1}, {1, 0}}};
   double grid_ms = 0.0;
@@ -1022,20 +1063,7 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
   }
   plan.stats["regrasps"] = regrasps;
 
-  if (!context.keep_going(0.95, "check")) return stopped("check");
-  const double t_check = context.elapsed_ms();
-  plan.status = PlanStatus::Solved;
-  CheckSettings check_settings;
-  check_settings.keep_going = [&] { return context.keep_going(0.95, "check"); };
-  const CheckReport report = check_plan(scene, plan, check_settings);
-  plan.stats["check_ms"] = context.elapsed_ms() - t_check;
-  plan.stats["check_samples"] = static_cast<double>(report.samples);
-  if (report.stopped) return stopped("check");
-  if (report.valid) return finish(PlanStatus::Solved, "");
-  return finish(PlanStatus::Failed,
-                "the checker rejected the plan: " + (report.violations.empty()
-                                                         ? std::string("no reason given")
-                                                         : report.violations.front().message));
+  return certify();
 }
 
 }  // namespace dualarm

@@ -196,6 +196,17 @@ TEST_CASE("planner 2 fails, naming the components reached, when no transit joins
   CHECK(plan.stats.at("nodes_reached") < plan.stats.at("components"));
 }
 
+TEST_CASE("planner 2 moves only the arms when the bar ends where it starts", "[planner2]") {
+  Scene scene = load("tests/data/scenes/p2-block.json");
+  scene.goal.arms = {std::vector<double>{2.4, -0.9}, std::vector<double>{0.7, 0.9}};
+  REQUIRE(Validity(scene).is_free(scene.goal));
+  const Plan plan = run(scene);
+  require_accepted(scene, plan);
+  REQUIRE(plan.segments.size() == 1);
+  CHECK(plan.segments[0].kind == SegmentKind::TwoArmTransit);
+  CHECK(plan.stats.count("grid_ms") == 0);  // no grid was needed
+}
+
 TEST_CASE("planner 2 refuses scenes outside the paper's assumptions", "[planner2]") {
   const auto [path, reason] = GENERATE(table<std::string, std::string>({
       {"scenes/figure-2.json", "planner 2 needs the arms in the bar's plane"},
