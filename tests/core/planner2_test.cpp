@@ -173,6 +173,13 @@ TEST_CASE("planner 2 transfers through the glue, arm 2 passing its straight post
   require_accepted(scene, apart);
   CHECK(count_kind(apart, SegmentKind::Transfer) >= 2);
   CHECK(apart.stats.at("regrasps") >= 1.0);
+  // arm 2 lets go and takes its other posture while arm 1 holds the bar: a one-arm transit
+  const auto one = std::find_if(apart.segments.begin(), apart.segments.end(),
+                                [](const auto& s) { return s.kind == SegmentKind::OneArmTransit; });
+  REQUIRE(one != apart.segments.end());
+  CHECK(one->arm == 1);
+  for (const Config& w : one->waypoints) CHECK(w.arms[0] == one->waypoints.front().arms[0]);
+  CHECK(one->waypoints.front().arms[1][1] * one->waypoints.back().arms[1][1] < 0.0);
 }
 
 TEST_CASE("planner 2 fails, naming the components reached, when no transit joins start and goal",
