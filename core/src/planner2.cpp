@@ -227,19 +227,53 @@ struct Chain {
     return true;
   }
 
+  // `c` with each effector drawn back along its last link by three quarters of the checker's
+  // tolerance at waypoints (1e-6 of the workspace diagonal), so that the stray of the straight
+  // motion to the next waypoint must first cover that gap before a thin link crosses the bar.
+  Config drawn_back(const Config& c) const {
+    const double gap = 0.75e-6 * scene.diagonal();
+    Config out = c;
+    for (std::size_t i = 0; i < 2; ++i) {
+      // arm 2 exactly straight is the glue's crossing (through_glue): it stays exact
+      if (c.arms[i][1] == 0.0) continue;
+      const Arm& arm = scene.arms[i];
+      const double phi = c.arms[i][0] + c.arms[i][1];
+      double s = 0.0;
+      double co = 0.0;
+      dm::sincos(phi, s, co);
+      const Vec2 target = grasp_point(scene.object, c.object, pairing[i]) - gap * Vec2{co, s};
+      const Ik2Result ik = ik_2link(arm.base, arm.links[0], arm.links[1], target);
+      if (ik.count == 0) continue;
+      const int k = c.arms[i][1] >= 0.0 ? 0 : 1;  // the same elbow
+      const Ik2& sol = ik.solutions[static_cast<std::size_t>(k)];
+      const std::vector<double> q{nearest_equivalent(sol.q1, c.arms[i][0]),
+                                  nearest_equivalent(sol.q2, c.arms[i][1])};
+      bool within = true;  // a joint at its stop stays exact rather than step past it
+      for (std::size_t j = 0; j < 2 && j < arm.limits.size(); ++j) {
+        const JointLimit& l = arm.limits[j];
+        within = within && (!l.limited || (l.lo <= q[j] && q[j] <= l.hi));
+      }
+      if (within) out.arms[i] = q;
+    }
+    return out;
+  }
+
   // Appends the motion from out.back() to `b` (unwrapped near it by the caller): free and closed
   // within the checker's tolerance, or false with `out` as it may have grown.
-  bool append(const Config& b, std::vector<Config>& out, int depth = 0) const {
+  bool append(const Config& exact, std::vector<Config>& out, int depth = 0,
+              bool draw_back = true) const {
     const Config a = out.back();
+    const Config b = draw_back ? drawn_back(exact) : exact;
     if (Config glue; depth < kMaxDensifyDepth && through_glue(a, b, glue)) {
-      return validity.is_free(glue) && append(glue, out, depth + 1) && append(b, out, depth + 1);
+      return validity.is_free(glue) && append(glue, out, depth + 1) &&
+             append(exact, out, depth + 1, draw_back);
     }
     const double tol = kCheckClosureFraction * scene.object.length;
     const double d = deviation(a, b);
     if (d > kDensifyFraction * tol) {
       Config mid;
       if (depth >= kMaxDensifyDepth || !midpoint(a, b, mid)) return false;
-      return append(mid, out, depth + 1) && append(b, out, depth + 1);
+      return append(mid, out, depth + 1) && append(exact, out, depth + 1, draw_back);
     }
     if (!validity.is_motion_free(a, b)) {
       // The effectors stray from the bar's line between waypoints by the square of the step, and
@@ -250,7 +284,7 @@ struct Chain {
       if (depth >= kMaxRefineDepth || !midpoint(a, b, mid) || !validity.is_free(mid)) {
         return false;
       }
-      return append(mid, out, depth + 1) && append(b, out, depth + 1);
+      return append(mid, out, depth + 1) && append(exact, out, depth + 1, draw_back);
     }
     out.push_back(b);
     return true;
@@ -798,12 +832,14 @@ TransferResult transfer(const Scene& scene, const Chain& chain, const CgraspGrid
       at = c;
     }
     if (!all_free) continue;
-    for (const long c : cells) {
+    // the last waypoint exact, where a transit starts
+    for (std::size_t m = 0; m < cells.size(); ++m) {
       Config to;
-      cgrasp_config(scene, grid, c, to);
-      if (!chain.append(unwrapped_near(to, out.back(), scene), out)) return result;  // tested
+      cgrasp_config(scene, grid, cells[m], to);
+      const bool end = exit == nullptr && m + 1 == cells.size();
+      if (!chain.append(unwrapped_near(to, out.back(), scene), out, 0, !end)) return result;
     }
-    if (exit != nullptr && !chain.append(unwrapped_near(*exit, out.back(), scene), out)) {
+    if (exit != nullptr && !chain.append(unwrapped_near(*exit, out.back(), scene), out, 0, false)) {
       return result;
     }
     result.found = true;
