@@ -67,7 +67,6 @@ Pose bar_pose(const Bar& bar, int g, const Vec2& effector, double theta, double&
   return {effector.x() - (c * p.x() - s * p.y()), effector.y() - (s * p.x() + c * p.y()), theta};
 }
 
-
 int wrap_index(int v, int n) {
   return ((v % n) + n) % n;
 }
@@ -127,8 +126,8 @@ std::array<double, 2> CgraspGrid::arm2_angles(long cell) const {
   const long base_cells = static_cast<long>(n) * n * n;
   const long base = stored(cell % base_cells);
   const bool minus = cell / base_cells == 1;
-  const double q1 = data->arm2[static_cast<std::size_t>(3 * base + (minus ? 1 : 0))];
-  const double c = data->arm2[static_cast<std::size_t>(3 * base + 2)];
+  const double q1 = data->arm2_at(base, minus ? 1 : 0);
+  const double c = data->arm2_at(base, 2);
   return {q1, minus ? -c : c};
 }
 
@@ -181,7 +180,9 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
   CgraspCells& d = *storage;
   g.data = storage;  // read through g as it fills (psi_shift is 0)
   d.state.assign(static_cast<std::size_t>(2 * base_cells), CellState::Blocked);
-  d.arm2.assign(static_cast<std::size_t>(3 * base_cells), 0.0f);
+  const std::size_t blocks = static_cast<std::size_t>((2 * base_cells + 63) / 64);
+  const std::size_t base_blocks = static_cast<std::size_t>((base_cells + 63) / 64);
+  d.base_bits.assign(base_blocks, 0);
 
   const double t0 = context.elapsed_ms();
   const Arm& arm1 = scene.arms[0];
@@ -231,9 +232,7 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
           d.state[static_cast<std::size_t>(base_cells + base)] = CellState::Unreachable;
           continue;
         }
-        d.arm2[static_cast<std::size_t>(3 * base)] = static_cast<float>(ik.solutions[0].q1);
-        d.arm2[static_cast<std::size_t>(3 * base + 1)] = static_cast<float>(ik.solutions[1].q1);
-        d.arm2[static_cast<std::size_t>(3 * base + 2)] = static_cast<float>(ik.solutions[0].q2);
+        bool any_free = false;
         for (int b = 0; b < 2; ++b) {
           const Ik2& s = ik.solutions[static_cast<std::size_t>(b)];
           const std::array<double, 2> q2{held_angle(arm2, 0, s.q1), held_angle(arm2, 1, s.q2)};
@@ -243,14 +242,38 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
           const CollisionResult r = check_collision(validity.model, points, axis, true);
           if (r.free) {
             d.state[static_cast<std::size_t>(b * base_cells + base)] = CellState::Free;
+            any_free = true;
           } else if (r.a.kind == BodyKind::Link && r.a.arm == 0 &&
                      (r.b.kind == BodyKind::Wall || r.b.kind == BodyKind::Obstacle)) {
             arm1_blocked = true;
             break;
           }
         }
+        if (any_free) {  // bases come in increasing order: the arm-2 table stays in rank order
+          d.base_bits[static_cast<std::size_t>(base >> 6)] |= std::uint64_t{1} << (base & 63);
+          d.arm2.push_back(static_cast<float>(ik.solutions[0].q1));
+          d.arm2.push_back(static_cast<float>(ik.solutions[1].q1));
+          d.arm2.push_back(static_cast<float>(ik.solutions[0].q2));
+        }
       }
     }
+  }
+  // the ranks of the bits, block by block
+  d.base_rank.assign(base_blocks, 0);
+  for (std::size_t b = 1; b < base_blocks; ++b) {
+    d.base_rank[b] =
+        d.base_rank[b - 1] + static_cast<std::uint32_t>(std::popcount(d.base_bits[b - 1]));
+  }
+  d.free_bits.assign(blocks, 0);
+  for (long c = 0; c < 2 * base_cells; ++c) {
+    if (d.state[static_cast<std::size_t>(c)] == CellState::Free) {
+      d.free_bits[static_cast<std::size_t>(c >> 6)] |= std::uint64_t{1} << (c & 63);
+    }
+  }
+  d.free_rank.assign(blocks, 0);
+  for (std::size_t b = 1; b < blocks; ++b) {
+    d.free_rank[b] =
+        d.free_rank[b - 1] + static_cast<std::uint32_t>(std::popcount(d.free_bits[b - 1]));
   }
   for (const CellState s : d.state) {
     if (s == CellState::Free) ++g.free_cells;
@@ -262,27 +285,21 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
 
   // Union-find over the free cells, each joined to its +1 neighbour along every axis (in both
   // sub-grids) and, from branch 0, to its own base cell in branch 1.
-  // The forest is over the free cells alone, numbered in cell order (held in `component` until
-  // the ids replace them): the smaller number becomes the root, so a component's root is its
-  // first cell, as over all cells.
-  const long cells = g.cells();
+  // The forest is over the free cells alone, numbered in cell order (their rank): the smaller
+  // number becomes the root, so a component's root is its first cell, as over all cells.
   auto is_free = [&](long c) { return d.state[static_cast<std::size_t>(c)] == CellState::Free; };
-  d.component.assign(static_cast<std::size_t>(cells), -1);
-  std::int32_t free_count = 0;
-  for (long c = 0; c < cells; ++c) {
-    if (is_free(c)) d.component[static_cast<std::size_t>(c)] = free_count++;
-  }
+  auto number = [&](long c) {
+    return static_cast<std::int32_t>(CgraspCells::rank(d.free_bits, d.free_rank, c));
+  };
+  const std::int32_t free_count = static_cast<std::int32_t>(g.free_cells);
   std::vector<std::int32_t> parent(static_cast<std::size_t>(free_count));
   for (std::int32_t x = 0; x < free_count; ++x) parent[static_cast<std::size_t>(x)] = x;
-  auto join = [&](long a, long c) {
-    unite(parent, d.component[static_cast<std::size_t>(a)],
-          d.component[static_cast<std::size_t>(c)]);
-  };
+  auto join = [&](long a, long c) { unite(parent, number(a), number(c)); };
   // Arm 2's angles of a cell from its base cell and branch, and whether it is in the glue: the
   // same as close_and_glued, with the indices known (no divisions in the loop).
   auto angles = [&](long base, int branch) {
-    const double q1 = d.arm2[static_cast<std::size_t>(3 * base + branch)];
-    const double c = d.arm2[static_cast<std::size_t>(3 * base + 2)];
+    const double q1 = d.arm2_at(base, branch);
+    const double c = d.arm2_at(base, 2);
     return std::array<double, 2>{q1, branch == 1 ? -c : c};
   };
   for (int b = 0; b < 2; ++b) {
@@ -325,15 +342,14 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
   }
   // Ids in order of each component's first cell.
   std::vector<std::int32_t> label(static_cast<std::size_t>(free_count), -1);
-  for (long c = 0; c < cells; ++c) {
-    if (!is_free(c)) continue;
-    std::int32_t& id = d.component[static_cast<std::size_t>(c)];
-    std::int32_t& root = label[static_cast<std::size_t>(find_root(parent, id))];
+  d.free_component.assign(static_cast<std::size_t>(free_count), -1);
+  for (std::int32_t x = 0; x < free_count; ++x) {  // the free cells in cell order
+    std::int32_t& root = label[static_cast<std::size_t>(find_root(parent, x))];
     if (root < 0) {
       root = static_cast<std::int32_t>(g.component_sizes.size());
       g.component_sizes.push_back(0);
     }
-    id = root;
+    d.free_component[static_cast<std::size_t>(x)] = root;
     ++g.component_sizes[static_cast<std::size_t>(root)];
   }
   g.components_ms = context.elapsed_ms() - t1;

@@ -340,12 +340,11 @@ void index_members(Graph& g) {
     const long n = grid.n;
     std::vector<long> shifted(static_cast<std::size_t>(n));
     for (long k = 0; k < n; ++k) shifted[static_cast<std::size_t>(k)] = grid.stored(k);
-    const std::vector<std::int32_t>& component = grid.data->component;
+    const CgraspCells& cells = *grid.data;
     const int offset = g.offset[static_cast<std::size_t>(p)];
     for (long row = 0; row < grid.cells(); row += n) {
       for (long k = 0; k < n; ++k) {
-        const std::int32_t c =
-            component[static_cast<std::size_t>(row + shifted[static_cast<std::size_t>(k)])];
+        const std::int32_t c = cells.component_at(row + shifted[static_cast<std::size_t>(k)]);
         if (c < 0) continue;
         const std::size_t node = static_cast<std::size_t>(offset + c);
         g.members[static_cast<std::size_t>(fill[node]++)] = row + k;

@@ -198,7 +198,7 @@ TEST_CASE("cgrasp ignores an obstacle out of everything's reach", "[cgrasp]") {
   const CgraspGrid b = build(scene, validity, {0, 1});
   REQUIRE(b.status == PlanStatus::Solved);
   CHECK(a.data->state == b.data->state);
-  CHECK(a.data->component == b.data->component);
+  CHECK(a.data->free_component == b.data->free_component);
   CHECK(a.component_sizes == b.component_sizes);
 }
 
@@ -209,7 +209,7 @@ TEST_CASE("cgrasp gives the same grid twice", "[cgrasp]") {
   const CgraspGrid b = build(scene, validity, {1, 0});
   REQUIRE(a.status == PlanStatus::Solved);
   CHECK(a.data->state == b.data->state);
-  CHECK(a.data->component == b.data->component);
+  CHECK(a.data->free_component == b.data->free_component);
   CHECK(a.component_sizes == b.component_sizes);
   CHECK(a.data->arm2 == b.data->arm2);
   CHECK(a.collision_checks == b.collision_checks);

@@ -28,6 +28,7 @@
 #include "dualarm/validity.h"
 
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -51,10 +52,36 @@ struct CgraspSettings {
 enum class CellState : std::uint8_t { Unreachable, Blocked, Free };
 
 /// The cells of a grid, shared with the grid of pairing {1, 0} when it is the mirror of {0, 1}'s.
+/// Only the state is kept per cell; the rest per free cell (components) or per base cell with a
+/// free cell (arm 2's angles), found by rank over a bit per cell: a few bytes a cell in all, so
+/// that a grid of millions of cells is quick to allocate and stays in cache.
 struct CgraspCells {
-  std::vector<CellState> state;         // per cell
-  std::vector<std::int32_t> component;  // per cell, -1 when not free
-  std::vector<float> arm2;  // per base cell (i, j, k): arm 2's q1 (elbow +1), q1 (elbow -1), |q2|
+  std::vector<CellState> state;  // per cell
+  // free cells: a bit each, and the number of free cells before each block of 64
+  std::vector<std::uint64_t> free_bits;
+  std::vector<std::uint32_t> free_rank;
+  std::vector<std::int32_t> free_component;  // per free cell, in cell order
+  // base cells (i, j, k) with a free cell in either sub-grid, likewise
+  std::vector<std::uint64_t> base_bits;
+  std::vector<std::uint32_t> base_rank;
+  std::vector<float> arm2;  // per such base cell: arm 2's q1 (elbow +1), q1 (elbow -1), |q2|
+
+  /// The number of set bits before `index`.
+  static std::uint32_t rank(const std::vector<std::uint64_t>& bits,
+                            const std::vector<std::uint32_t>& ranks, long index) {
+    const std::size_t block = static_cast<std::size_t>(index >> 6);
+    const std::uint64_t below = bits[block] & ((std::uint64_t{1} << (index & 63)) - 1);
+    return ranks[block] + static_cast<std::uint32_t>(std::popcount(below));
+  }
+  std::int32_t component_at(long stored) const {
+    if (state[static_cast<std::size_t>(stored)] != CellState::Free) return -1;
+    return free_component[rank(free_bits, free_rank, stored)];
+  }
+  /// Arm 2's value `m` (0, 1: q1 of each elbow; 2: |q2|) at a base cell with a free cell.
+  float arm2_at(long stored_base, int m) const {
+    return arm2[3 * static_cast<std::size_t>(rank(base_bits, base_rank, stored_base)) +
+                static_cast<std::size_t>(m)];
+  }
 };
 
 /// The grid of one pairing. Cell index: ((branch * n + i) * n + j) * n + k, branch 0 for arm 2's
@@ -90,15 +117,11 @@ struct CgraspGrid {
   }
   CellState state(long cell) const { return data->state[static_cast<std::size_t>(stored(cell))]; }
   /// The component of a cell, -1 when it is not free.
-  std::int32_t component(long cell) const {
-    return data->component[static_cast<std::size_t>(stored(cell))];
-  }
-  /// Arm 2's wrapped joint angles at a cell, as stored (float).
+  std::int32_t component(long cell) const { return data->component_at(stored(cell)); }
+  /// Arm 2's wrapped joint angles at a free cell, as stored (float).
   std::array<double, 2> arm2_angles(long cell) const;
-  /// Arm 2's |q2| at a base cell (float).
-  double arm2_elbow(long base) const {
-    return data->arm2[static_cast<std::size_t>(3 * stored(base) + 2)];
-  }
+  /// Arm 2's |q2| at a base cell with a free cell (float).
+  double arm2_elbow(long base) const { return data->arm2_at(stored(base), 2); }
 };
 
 /// Builds the grid of `pairing` ({0,1} or {1,0}) for `scene` with `validity` (of that scene).
