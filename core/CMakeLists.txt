@@ -4,6 +4,7 @@ add_library(dualarm_core STATIC
   src/api_plan.cpp
   src/bar_grid.cpp
   src/cgrasp.cpp
+  src/chain3.cpp
   src/check.cpp
   src/collision.cpp
   src/detmath.cpp
