@@ -482,6 +482,31 @@ class Search {
     return w;
   }
 
+  // A jump point's arm 2 solved exactly at its bar pose, the solution nearest the scan's (which
+  // may come from the grid's float table); false when arm 2 cannot reach.
+  bool exact_jump(int grid, Config& y) const {
+    const Arm& arm2 = scene_.arms[1];
+    const int point = graph_.grids[static_cast<std::size_t>(grid)].pairing[1];
+    const Ik2Result ik = ik_2link(arm2.base, arm2.links[0], arm2.links[1],
+                                  grasp_point(scene_.object, y.object, point));
+    if (ik.count == 0) return false;
+    const std::array<double, 2> near{wrap_angle(y.arms[1][0]), wrap_angle(y.arms[1][1])};
+    int chosen = 0;
+    double best = 0.0;
+    for (int k = 0; k < 2; ++k) {
+      const Ik2& sol = ik.solutions[static_cast<std::size_t>(k)];
+      const double d =
+          std::abs(wrap_angle(sol.q1 - near[0])) + std::abs(wrap_angle(sol.q2 - near[1]));
+      if (k == 0 || d < best) {
+        best = d;
+        chosen = k;
+      }
+    }
+    const Ik2& sol = ik.solutions[static_cast<std::size_t>(chosen)];
+    y.arms[1] = {cgrasp_held_angle(arm2, 0, sol.q1), cgrasp_held_angle(arm2, 1, sol.q2)};
+    return true;
+  }
+
   // Tries the goal from a node just reached; true when it links.
   bool try_goal(int node) {
     for (const Anchor& a : goal_anchors) {
@@ -603,10 +628,21 @@ class Search {
         sol[0][held] = {q, std::array<double, 2>{wrap_angle(2.0 * dir1 - q[0]), -q[1]}};
         reach[0][held] = true;
       }
+      {
+        // arm 2 at the point it holds: both branches from the grid's table (float); a jump point
+        // kept has its arm 2 solved exactly when it is tried (exact_jump)
+        const std::size_t held = static_cast<std::size_t>(grid.pairing[1]);
+        const std::array<double, 2> own = grid.arm2_angles(cell);
+        const std::array<double, 2> twin_q =
+            grid.arm2_angles(cell < base_cells ? cell + base_cells : cell - base_cells);
+        const bool plus = cell < base_cells;
+        sol[1][held] = {plus ? own : twin_q, plus ? twin_q : own};
+        reach[1][held] = true;
+      }
       for (std::size_t a = 0; a < 2; ++a) {
         const Arm& arm = scene_.arms[a];
         for (std::size_t pt = 0; pt < 2; ++pt) {
-          if (a == 0 && pt == static_cast<std::size_t>(grid.pairing[0])) continue;
+          if (pt == static_cast<std::size_t>(grid.pairing[a])) continue;  // above
           const Ik2Result ik = ik_2link(arm.base, arm.links[0], arm.links[1], gp[pt]);
           reach[a][pt] = ik.count > 0;
           for (std::size_t e = 0; e < 2; ++e) {
@@ -664,10 +700,13 @@ class Search {
     for (const int target : order) {
       const Reservoir& r = found[static_cast<std::size_t>(target)];
       const int q = graph_.grid_of(target);
-      for (const JumpPoint& jp : r.kept) {
+      for (JumpPoint jp : r.kept) {
         if (!context_.keep_going(0.6, "graph search")) return false;
         ++stats.jump_points_tried;
-        if (!validity_.is_free(jp.to.config) || !joins_cell(q, jp.to.config, jp.to.cell)) continue;
+        if (!exact_jump(q, jp.to.config) || !validity_.is_free(jp.to.config) ||
+            !joins_cell(q, jp.to.config, jp.to.cell)) {
+          continue;
+        }
         Config from;
         cgrasp_config(scene_, grid, jp.from_cell, from);
         auto w = transit(from, jp.to.config);
