@@ -115,7 +115,7 @@ struct ArmEntry {
 std::vector<ArmEntry> enumerate_arm(const Arm& arm, const Vec2& target, const Chain3Grid& g) {
   std::vector<ArmEntry> out;
   for (int k = 0; k < g.n; ++k) {
-    const Ik3Result ik = ik_3link(arm, target, std::remainder(k * g.step_rad, kTwoPi));
+    const Ik3Result ik = ik_3link(arm, target, wrap_angle(k * g.step_rad));
     if (ik.count == 0) continue;
     for (std::size_t b = 0; b < 2; ++b) {
       ArmEntry e{k, b == 0 ? +1 : -1, ik.solutions[b]};

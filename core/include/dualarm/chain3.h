@@ -42,10 +42,11 @@ struct Chain3Settings {
   // 127 x 101 points over figure-1's 10 x 8 m).
   double translation_step_m = 0.0;
   // Every joint of both arms may differ by this many angular steps between adjacent points, as in
-  // Planner 2 (cgrasp.h) and for its reason: a step of the bar's pose swings the arms by one or
-  // two increments over most of the grid (more than one, the paper's "about one", which splits
-  // free space into dust), while near a singular posture a joint jumps by many, which is what
-  // closeness must refuse.
+  // Planner 2 (cgrasp.h) and for its reason: a step of the bar or of a phi swings the other joints
+  // by more than one increment over much of the grid, so the paper's "about one" splits free space
+  // into dust, while near a singular posture a joint jumps by many, which closeness must refuse.
+  // Measured natively on figure-1 (grid neighbours, both reachable): the largest joint change is
+  // at most 1 increment for 53 % of them, 2 for 94 %, 3 for 98 %.
   double closeness_increments = 3.0;
   double glue_increments = 1.0;  // an arm may change elbow where its elbow is this near 0 or pi
 };
