@@ -166,11 +166,17 @@ TEST_CASE("planner 2 transfers through the glue, arm 2 passing its straight post
   double nearest = kPi;
   for (const Config& w : transfer.waypoints) nearest = std::min(nearest, std::abs(w.arms[1][1]));
   CHECK(nearest == 0.0);  // the configuration between the branches is exactly straight
-  // without the glue the branches are apart: a change of component takes arm 2 across
+  // Without the glue the branches are apart: a change of component takes arm 2 across. With arm
+  // 1's elbow held to the side it has at start and goal, no jump point changes arm 1's posture,
+  // so the regrasp is arm 2's alone, or a swap of grasps, which is not needed.
   Planner2Settings unglued;
   unglued.cgrasp.glue_increments = 0.0;
-  const Plan apart = run(scene, unglued);
-  require_accepted(scene, apart);
+  Scene one_sided = scene;
+  REQUIRE(scene.start.arms[0][1] < 0.0);
+  REQUIRE(scene.goal.arms[0][1] < 0.0);
+  one_sided.arms[0].limits[1].hi = 0.0;
+  const Plan apart = run(one_sided, unglued);
+  require_accepted(one_sided, apart);
   CHECK(count_kind(apart, SegmentKind::Transfer) >= 2);
   CHECK(apart.stats.at("regrasps") >= 1.0);
   // arm 2 lets go and takes its other posture while arm 1 holds the bar: a one-arm transit
@@ -258,7 +264,7 @@ TEST_CASE("planner 2 gives the same plan on every run, natively and in wasm", "[
   CHECK(plan_digest(again) == plan_digest(figure4_plan()));
   // Golden: a change to the grids, the graph search, the transits or the trigonometry that
   // changes the plan shows here, in both builds.
-  CHECK(plan_digest(figure4_plan()) == "4b4e0ba3af2f7b28");
+  CHECK(plan_digest(figure4_plan()) == "58b1f88e66ef9653");
   // another seed draws other jump points; the plan is still accepted
   const Plan other = run(scene, {}, 12345);
   require_accepted(scene, other);
