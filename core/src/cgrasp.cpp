@@ -125,9 +125,11 @@ CgraspGrid refuse(CgraspGrid g, std::string message) {
 std::array<double, 2> CgraspGrid::arm2_angles(long cell) const {
   const long base_cells = static_cast<long>(n) * n * n;
   const long base = stored(cell % base_cells);
-  const bool minus = cell / base_cells == 1;
-  const double q1 = data->arm2_at(base, minus ? 1 : 0);
-  const double c = data->arm2_at(base, 2);
+  const bool minus = cell >= base_cells;
+  const std::size_t at =
+      3 * static_cast<std::size_t>(CgraspCells::rank(data->base_bits, data->base_rank, base));
+  const double q1 = data->arm2[at + (minus ? 1 : 0)];
+  const double c = data->arm2[at + 2];
   return {q1, minus ? -c : c};
 }
 
