@@ -459,6 +459,52 @@ TEST_CASE("chain3 cross-sections agree with Validity and find a constructed free
   }
 }
 
+TEST_CASE("chain3 scans the bar turned by half a turn with the other pairing alike", "[chain3]") {
+  // grasp points symmetric about the bar's middle: the pose turned by pi puts grasp point 1
+  // where grasp point 0 was, so pairing {1, 0} there grasps as {0, 1} here
+  const Scene scene = scene_file("scenes/figure-1.json");
+  const Validity validity(scene);
+  const Chain3Grid g = grid_of(scene);
+  const Pose pose{4.6, 3.0, 0.2};
+  const Pose turned{pose.x, pose.y, pose.theta - kPi};
+  const Chain3Scan a = chain3_scan_pair(scene, validity, g, pose, {0, 1});
+  const Chain3Scan b = chain3_scan_pair(scene, validity, g, turned, {1, 0});
+  REQUIRE(a.found.size() > 100);
+  // the same configurations but for a few on a boundary, whose bits differ
+  const long differ =
+      std::abs(static_cast<long>(a.found.size()) - static_cast<long>(b.found.size()));
+  CHECK(differ <= static_cast<long>(a.found.size()) / 100);
+  CHECK(a.tested == b.tested);
+  // the position of a found configuration in the scan order
+  auto key = [&](const Chain3Found& f) {
+    auto digit = [](int elbow) { return elbow > 0 ? 0L : 1L; };
+    return ((f.iphi[0] * 2L + digit(f.elbow[0])) * g.n + f.iphi[1]) * 2L + digit(f.elbow[1]);
+  };
+  std::size_t j = 0;
+  long matched = 0;
+  for (const Chain3Found& f : a.found) {
+    while (j < b.found.size() && key(b.found[j]) < key(f)) ++j;
+    if (j == b.found.size()) break;
+    if (b.found[j].iphi != f.iphi || b.found[j].elbow != f.elbow) continue;
+    for (std::size_t arm = 0; arm < 2; ++arm) {
+      for (std::size_t q = 0; q < 3; ++q) {
+        CHECK_THAT(b.found[j].config.arms[arm][q],
+                   Catch::Matchers::WithinAbs(f.config.arms[arm][q], 1e-9));
+      }
+    }
+    ++matched;
+  }
+  CHECK(matched * 100 >= 99 * static_cast<long>(a.found.size()));
+  // a midpoint outside the workspace has no grid point
+  Config outside = a.found.front().config;
+  Chain3Coords p;
+  REQUIRE(chain3_coords_of(scene, g, outside, {0, 1}, p));
+  outside.object.x += 20.0;
+  Scene shifted = scene;  // the same arms 20 m to the right hold it
+  for (Arm& arm : shifted.arms) arm.base.x() += 20.0;
+  CHECK_FALSE(chain3_coords_of(shifted, g, outside, {0, 1}, p));
+}
+
 TEST_CASE("chain3 cross-sections find nothing where the bar cannot be grasped", "[chain3]") {
   const Scene scene = scene_file("scenes/figure-1.json");
   const Validity validity(scene);
