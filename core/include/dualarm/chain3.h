@@ -43,12 +43,15 @@ struct Chain3Settings {
   double translation_step_m = 0.0;
   // Every joint of both arms may differ by this many angular steps between adjacent points, as in
   // Planner 2 (cgrasp.h) and for its reason: a step of the bar or of a phi swings the other joints
-  // by more than one increment over much of the grid, so the paper's "about one" splits free space
-  // into dust, while near a singular posture a joint jumps by many, which closeness must refuse.
+  // by more than one increment over much of the grid, so the paper's "about one" would refuse
+  // half the steps (in Planner 2 it split free space into dust), while near a singular posture a
+  // joint jumps by many, which closeness must refuse.
   // Measured natively on figure-1 (grid neighbours, both reachable): the largest joint change is
   // at most 1 increment for 53 % of them, 2 for 94 %, 3 for 98 %.
   double closeness_increments = 3.0;
-  double glue_increments = 1.0;  // an arm may change elbow where its elbow is this near 0 or pi
+  // An arm may change elbow where its elbow is this near 0 or pi (paper: one increment). The two
+  // branches' elbows differ by twice that, so above half of closeness they are not close.
+  double glue_increments = 1.0;
 };
 
 /// A grid point of the closed chain: bar pose indices, each arm's phi index and elbow branch, and
