@@ -7,13 +7,13 @@
 #include "dualarm/transit.h"
 #include "dualarm/validity.h"
 #include "dualarm/workspace_potential.h"
+#include "planner_run.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <optional>
 #include <queue>
 #include <string>
@@ -52,11 +52,7 @@ constexpr double kMinReach = 1e-9;  // m
 constexpr double kClosureFraction = 0.005 * 0.25;
 constexpr int kMaxDensifyDepth = 8;  // at most 2^8 pieces per grid step
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+using detail::number_text;
 
 std::string arm_label(const Scene& scene, int i) {
   const std::string& name = scene.arms[static_cast<std::size_t>(i)].name;
@@ -73,11 +69,11 @@ std::string arm_label(const Scene& scene, int i) {
 
 std::string pose_text(const Pose& p) {
   std::string s = "(";
-  s += num(p.x);
+  s += number_text(p.x);
   s += ", ";
-  s += num(p.y);
+  s += number_text(p.y);
   s += ", ";
-  s += num(p.theta);
+  s += number_text(p.theta);
   s += ")";
   return s;
 }
@@ -109,9 +105,9 @@ std::optional<std::string> broken_assumption(const Scene& scene) {
       m += " joint ";
       m += std::to_string(j + 1);
       m += " is limited to [";
-      m += num(arm.limits[j].lo);
+      m += number_text(arm.limits[j].lo);
       m += ", ";
-      m += num(arm.limits[j].hi);
+      m += number_text(arm.limits[j].hi);
       m += "]";
       return m;
     }
@@ -1077,10 +1073,8 @@ Assembly assemble(const Scene& scene, const ArmsModel& arms, const Validity& val
                   const std::vector<Run>& runs, const Planner1Settings& settings,
                   PlanContext& context, std::vector<PlanSegment>& segments) {
   Assembly result;
-  TransitSettings transit;
-  transit.step_rad = settings.transit_step_rad;
-  transit.max_expansions = settings.transit_max_expansions;
-  transit.shortcuts = settings.transit_shortcuts;
+  TransitSettings transit = detail::transit_settings(
+      settings.transit_step_rad, settings.transit_max_expansions, settings.transit_shortcuts);
   Config arms_now = scene.start;  // where the arms are, joint values as reached
 
   // Moves the arms from arms_now to `to` (bar fixed), appending a transit segment.
@@ -1159,55 +1153,16 @@ Assembly assemble(const Scene& scene, const ArmsModel& arms, const Validity& val
   return result;
 }
 
-std::string stop_message(PlanStatus status, const PlanContext& context, const char* phase) {
-  std::string m;
-  if (status == PlanStatus::Cancelled) {
-    m = "cancelled during the ";
-    m += phase;
-  } else {
-    m = "the time limit of ";
-    m += num(context.time_limit_s());
-    m += " s was reached during the ";
-    m += phase;
-  }
-  return m;
-}
-
 }  // namespace
 
 Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanContext& context) {
-  Plan plan;
-  plan.scene = scene.name;
-  plan.planner = "planner1";
-  plan.seed = context.seed();
-  plan.stats["regrasps"] = 0.0;
-  const double t0 = context.elapsed_ms();
+  detail::PlanRun run(scene, "planner1", context);
+  Plan& plan = run.plan();
   auto finish = [&](PlanStatus status, std::string message) {
-    plan.status = status;
-    plan.message = std::move(message);
-    if (status != PlanStatus::Solved) plan.segments.clear();
-    plan.stats["time_ms"] = context.elapsed_ms() - t0;
-    return plan;
+    return run.finish(status, std::move(message));
   };
-  auto stopped = [&](const char* phase) {
-    return finish(context.stop_status(), stop_message(context.stop_status(), context, phase));
-  };
-  // The checker certifies the plan: solved only if it accepts it.
-  auto certify = [&]() {
-    const double t_check = context.elapsed_ms();
-    plan.status = PlanStatus::Solved;
-    CheckSettings check_settings;
-    check_settings.keep_going = [&] { return context.keep_going(0.95, "check"); };
-    const CheckReport report = check_plan(scene, plan, check_settings);
-    plan.stats["check_ms"] = context.elapsed_ms() - t_check;
-    plan.stats["check_samples"] = static_cast<double>(report.samples);
-    if (report.stopped) return stopped("check");
-    if (report.valid) return finish(PlanStatus::Solved, "");
-    std::string m = "the checker rejected the plan: ";
-    m += report.violations.empty() ? std::string("no reason given")
-                                   : report.violations.front().message;
-    return finish(PlanStatus::Failed, m);
-  };
+  auto stopped = [&](const char* phase) { return run.stopped(phase); };
+  auto certify = [&]() { return run.certify(); };
 
   if (const auto why = broken_assumption(scene)) return finish(PlanStatus::InvalidScene, *why);
   if (const auto why = bad_settings(settings)) return finish(PlanStatus::Failed, *why);
@@ -1220,10 +1175,8 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
     const Validity validity(scene);
     Config to = scene.goal;
     to.object = p0;
-    TransitSettings transit;
-    transit.step_rad = settings.transit_step_rad;
-    transit.max_expansions = settings.transit_max_expansions;
-    transit.shortcuts = settings.transit_shortcuts;
+    const TransitSettings transit = detail::transit_settings(
+        settings.transit_step_rad, settings.transit_max_expansions, settings.transit_shortcuts);
     const TransitResult r = plan_transit(validity, scene.start, to, transit, context);
     plan.stats["transit_expansions"] = static_cast<double>(r.expanded);
     if (context.stop_status() != PlanStatus::Solved) return stopped("transit search");
@@ -1374,21 +1327,6 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
     return finish(PlanStatus::Failed, m);
   }
 
-  int transfers_seen = 0;
-  int regrasps = 0;
-  int pending = 0;
-  for (const PlanSegment& seg : plan.segments) {
-    if (seg.kind == SegmentKind::Transfer) {
-      if (transfers_seen > 0) regrasps += pending;
-      pending = 0;
-      ++transfers_seen;
-    } else {
-      ++pending;
-    }
-  }
-  plan.stats["regrasps"] = regrasps;
-
-  if (!context.keep_going(0.95, "check")) return stopped("check");
   return certify();
 }
 

@@ -6,13 +6,13 @@
 #include "dualarm/random.h"
 #include "dualarm/transit.h"
 #include "dualarm/validity.h"
+#include "planner_run.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <optional>
 #include <queue>
 #include <set>
@@ -33,14 +33,16 @@ constexpr int kMaxDensifyDepth = 14;
 // Halvings of a step whose straight motion is blocked, before it is given up.
 constexpr int kMaxRefineDepth = 12;
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
-
+// Built by +=: GCC 12 warns falsely (-Wrestrict) on a literal + a string temporary.
 std::string pose_text(const Pose& p) {
-  return "(" + num(p.x) + ", " + num(p.y) + ", " + num(p.theta * 180.0 / kPi) + " deg)";
+  std::string s = "(";
+  s += detail::number_text(p.x);
+  s += ", ";
+  s += detail::number_text(p.y);
+  s += ", ";
+  s += detail::number_text(p.theta * 180.0 / kPi);
+  s += " deg)";
+  return s;
 }
 
 std::optional<std::string> broken_assumption(const Scene& scene) {
@@ -289,14 +291,6 @@ struct Chain {
     out.push_back(b);
     return true;
   }
-
-  // Like append, leaving `out` as it was on failure.
-  bool try_append(const Config& b, std::vector<Config>& out) const {
-    const std::size_t size = out.size();
-    if (append(b, out)) return true;
-    out.resize(size);
-    return false;
-  }
 };
 
 // Node ids of the manipulation graph: the components of grid 0, then those of grid 1.
@@ -400,9 +394,8 @@ class Search {
         context_(context),
         graph_(graph),
         random_(derive_seed(context.seed(), 2)) {
-    transit_.step_rad = settings.transit_step_rad;
-    transit_.max_expansions = settings.transit_max_expansions;
-    transit_.shortcuts = settings.transit_shortcuts;
+    transit_ = detail::transit_settings(settings.transit_step_rad, settings.transit_max_expansions,
+                                        settings.transit_shortcuts);
   }
 
   Stats stats;
@@ -911,48 +904,16 @@ std::vector<Config> moved_transit(const std::vector<Config>& w, const Config& fr
   return out;
 }
 
-std::string stop_message(PlanStatus status, const PlanContext& context, const char* phase) {
-  if (status == PlanStatus::Cancelled) return std::string("cancelled during the ") + phase;
-  return "the time limit of " + num(context.time_limit_s()) + " s was reached during the " + phase;
-}
-
 }  // namespace
 
 Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanContext& context) {
-  Plan plan;
-  plan.scene = scene.name;
-  plan.planner = "planner2";
-  plan.seed = context.seed();
-  plan.stats["regrasps"] = 0.0;
-  const double t0 = context.elapsed_ms();
+  detail::PlanRun run(scene, "planner2", context);
+  Plan& plan = run.plan();
   auto finish = [&](PlanStatus status, std::string message) {
-    plan.status = status;
-    plan.message = std::move(message);
-    if (status != PlanStatus::Solved) plan.segments.clear();
-    plan.stats["time_ms"] = context.elapsed_ms() - t0;
-    return plan;
+    return run.finish(status, std::move(message));
   };
-  auto stopped = [&](const char* phase) {
-    return finish(context.stop_status(), stop_message(context.stop_status(), context, phase));
-  };
-
-  // The checker certifies the plan: solved only if it accepts it.
-  auto certify = [&]() {
-    if (!context.keep_going(0.95, "check")) return stopped("check");
-    const double t_check = context.elapsed_ms();
-    plan.status = PlanStatus::Solved;
-    CheckSettings check_settings;
-    check_settings.keep_going = [&] { return context.keep_going(0.95, "check"); };
-    const CheckReport report = check_plan(scene, plan, check_settings);
-    plan.stats["check_ms"] = context.elapsed_ms() - t_check;
-    plan.stats["check_samples"] = static_cast<double>(report.samples);
-    if (report.stopped) return stopped("check");
-    if (report.valid) return finish(PlanStatus::Solved, "");
-    return finish(PlanStatus::Failed,
-                  "the checker rejected the plan: " + (report.violations.empty()
-                                                           ? std::string("no reason given")
-                                                           : report.violations.front().message));
-  };
+  auto stopped = [&](const char* phase) { return run.stopped(phase); };
+  auto certify = [&]() { return run.certify(); };
 
   if (const auto why = broken_assumption(scene)) return finish(PlanStatus::InvalidScene, *why);
   if (const auto why = bad_settings(settings)) return finish(PlanStatus::Failed, *why);
@@ -963,10 +924,8 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
   const Pose& p0 = scene.start.object;
   const Pose& p1 = scene.goal.object;
   if (p0.x == p1.x && p0.y == p1.y && std::abs(wrap_angle(p1.theta - p0.theta)) <= 1e-12) {
-    TransitSettings transit;
-    transit.step_rad = settings.transit_step_rad;
-    transit.max_expansions = settings.transit_max_expansions;
-    transit.shortcuts = settings.transit_shortcuts;
+    const TransitSettings transit = detail::transit_settings(
+        settings.transit_step_rad, settings.transit_max_expansions, settings.transit_shortcuts);
     Config to = scene.goal;
     to.object = p0;
     const TransitResult r = plan_transit(validity, scene.start, to, transit, context);
@@ -1045,11 +1004,16 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
     } else if (goal_nodes.empty()) {
       m += "no free grasp of the bar at its goal pose lies in a component of C_grasp";
     } else {
-      m += "the start reached " + std::to_string(search.reached_count()) + " of " +
-           std::to_string(graph.components) + " components (its grasps lie in " +
-           std::to_string(start_nodes.size()) + "), the goal's grasps lie in " +
-           std::to_string(goal_nodes.size()) + " component" + (goal_nodes.size() == 1 ? "" : "s") +
-           " and the goal was not reached from any";
+      m += "the start reached ";
+      m += std::to_string(search.reached_count());
+      m += " of ";
+      m += std::to_string(graph.components);
+      m += " components (its grasps lie in ";
+      m += std::to_string(start_nodes.size());
+      m += "), the goal's grasps lie in ";
+      m += std::to_string(goal_nodes.size());
+      m += goal_nodes.size() == 1 ? " component" : " components";
+      m += " and the goal was not reached from any";
     }
     return finish(PlanStatus::Failed, m);
   }
@@ -1107,10 +1071,14 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
     if (!r.found) {
       plan.stats["transfer_expansions"] = static_cast<double>(transfer_expansions);
       if (context.stop_status() != PlanStatus::Solved) return stopped("transfer search");
-      return finish(PlanStatus::Failed, "no transfer path inside component " +
-                                            std::to_string(node) + " from " +
-                                            pose_text(in.entry.config.object) + " after " +
-                                            std::to_string(r.expanded) + " expansions");
+      std::string m = "no transfer path inside component ";
+      m += std::to_string(node);
+      m += " from ";
+      m += pose_text(in.entry.config.object);
+      m += " after ";
+      m += std::to_string(r.expanded);
+      m += " expansions";
+      return finish(PlanStatus::Failed, m);
     }
     if (seg.waypoints.size() >= 2) {
       arms_now = seg.waypoints.back();
@@ -1122,20 +1090,6 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
   plan.stats["transfer_ms"] = context.elapsed_ms() - t_transfer;
   plan.stats["transfer_expansions"] = static_cast<double>(transfer_expansions);
   plan.stats["components_used"] = static_cast<double>(nodes.size());
-
-  int transfers_seen = 0;
-  int regrasps = 0;
-  int pending = 0;
-  for (const PlanSegment& seg : plan.segments) {
-    if (seg.kind == SegmentKind::Transfer) {
-      if (transfers_seen > 0) regrasps += pending;
-      pending = 0;
-      ++transfers_seen;
-    } else {
-      ++pending;
-    }
-  }
-  plan.stats["regrasps"] = regrasps;
 
   return certify();
 }

@@ -1,0 +1,88 @@
+#include "planner_run.h"
+
+#include "dualarm/check.h"
+
+#include <cstdio>
+#include <utility>
+
+namespace dualarm::detail {
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+int count_regrasps(const std::vector<PlanSegment>& segments) {
+  int transfers_seen = 0;
+  int regrasps = 0;
+  int pending = 0;
+  for (const PlanSegment& seg : segments) {
+    if (seg.kind == SegmentKind::Transfer) {
+      if (transfers_seen > 0) regrasps += pending;
+      pending = 0;
+      ++transfers_seen;
+    } else {
+      ++pending;
+    }
+  }
+  return regrasps;
+}
+
+TransitSettings transit_settings(double step_rad, long max_expansions, bool shortcuts) {
+  TransitSettings t;
+  t.step_rad = step_rad;
+  t.max_expansions = max_expansions;
+  t.shortcuts = shortcuts;
+  return t;
+}
+
+PlanRun::PlanRun(const Scene& scene, const char* planner, PlanContext& context)
+    : scene_(scene), context_(context), t0_(context.elapsed_ms()) {
+  plan_.scene = scene.name;
+  plan_.planner = planner;
+  plan_.seed = context.seed();
+  plan_.stats["regrasps"] = 0.0;
+}
+
+Plan PlanRun::finish(PlanStatus status, std::string message) {
+  plan_.status = status;
+  plan_.message = std::move(message);
+  if (status != PlanStatus::Solved) plan_.segments.clear();
+  plan_.stats["time_ms"] = context_.elapsed_ms() - t0_;
+  return plan_;
+}
+
+Plan PlanRun::stopped(const char* phase) {
+  const PlanStatus status = context_.stop_status();
+  std::string m;
+  if (status == PlanStatus::Cancelled) {
+    m = std::string("cancelled during the ") + phase;
+  } else {
+    m = "the time limit of ";  // by +=: see pose_text in planner2.cpp
+    m += number_text(context_.time_limit_s());
+    m += " s was reached during the ";
+    m += phase;
+  }
+  return finish(status, std::move(m));
+}
+
+Plan PlanRun::certify() {
+  plan_.stats["regrasps"] = count_regrasps(plan_.segments);
+  if (!context_.keep_going(0.95, "check")) return stopped("check");
+  const double t_check = context_.elapsed_ms();
+  plan_.status = PlanStatus::Solved;
+  CheckSettings check_settings;
+  check_settings.keep_going = [this] { return context_.keep_going(0.95, "check"); };
+  const CheckReport report = check_plan(scene_, plan_, check_settings);
+  plan_.stats["check_ms"] = context_.elapsed_ms() - t_check;
+  plan_.stats["check_samples"] = static_cast<double>(report.samples);
+  if (report.stopped) return stopped("check");
+  if (report.valid) return finish(PlanStatus::Solved, "");
+  std::string m = "the checker rejected the plan: ";
+  m += report.violations.empty() ? std::string("no reason given")
+                                 : report.violations.front().message;
+  return finish(PlanStatus::Failed, m);
+}
+
+}  // namespace dualarm::detail

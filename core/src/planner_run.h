@@ -1,0 +1,46 @@
+#pragma once
+// What every planner's run does around its own search: the plan's header, its total time, the
+// statuses and sentences of a stop, the regrasp count, and the checker's certificate, so that a
+// planner is solved only when the checker accepts it. Internal to the core.
+
+#include "dualarm/plan.h"
+#include "dualarm/plan_context.h"
+#include "dualarm/scene.h"
+#include "dualarm/transit.h"
+
+#include <string>
+#include <vector>
+
+namespace dualarm::detail {
+
+/// A number for a person's sentence: "1e-06", "0.25", "60".
+std::string number_text(double v);
+
+/// Transits between the first and the last transfer (the plan format's `regrasps`).
+int count_regrasps(const std::vector<PlanSegment>& segments);
+
+/// Transit search settings from a planner's three.
+TransitSettings transit_settings(double step_rad, long max_expansions, bool shortcuts);
+
+class PlanRun {
+ public:
+  PlanRun(const Scene& scene, const char* planner, PlanContext& context);
+
+  Plan& plan() { return plan_; }
+
+  /// The plan with `status` and `message`, its total time, and segments only when solved.
+  Plan finish(PlanStatus status, std::string message);
+  /// The plan stopped by the context (timeout or cancelled) during `phase`.
+  Plan stopped(const char* phase);
+  /// Counts the regrasps, then runs the checker (stopped by the context like the rest): solved
+  /// when it accepts the plan, else failed with its first violation.
+  Plan certify();
+
+ private:
+  const Scene& scene_;
+  PlanContext& context_;
+  Plan plan_;
+  double t0_ = 0.0;
+};
+
+}  // namespace dualarm::detail
