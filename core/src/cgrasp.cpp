@@ -44,21 +44,6 @@ double grid_angle(const CgraspGrid& g, int index) {
   return wrap_angle(static_cast<double>(index) * g.step);
 }
 
-// A grid or inverse-kinematics angle as the arm holds it: for a limited joint, the value equal
-// modulo 2 pi nearest the middle of its range (a range [0, pi] holds pi, not -pi).
-double held_angle(const Arm& arm, std::size_t joint, double q) {
-  if (joint >= arm.limits.size() || !arm.limits[joint].limited) return q;
-  return nearest_equivalent(q, 0.5 * (arm.limits[joint].lo + arm.limits[joint].hi));
-}
-
-bool within_limits(const Arm& arm, const std::array<double, 2>& q) {
-  for (std::size_t j = 0; j < 2 && j < arm.limits.size(); ++j) {
-    const JointLimit& l = arm.limits[j];
-    if (l.limited && !(l.lo <= q[j] && q[j] <= l.hi)) return false;
-  }
-  return true;
-}
-
 // The bar pose with grasp point `g` on `effector` and direction theta.
 // `s` and `c` get sin and cos of theta, for the bar's other points at that pose.
 Pose bar_pose(const Bar& bar, int g, const Vec2& effector, double theta, double& s, double& c) {
@@ -201,10 +186,10 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
         g.message = "stopped while testing the C_grasp cells";
         return g;
       }
-      const std::array<double, 2> q1{held_angle(arm1, 0, grid_angle(g, i)),
-                                     held_angle(arm1, 1, grid_angle(g, j))};
-      if (!within_limits(arm1, q1)) continue;   // the slice stays blocked
-      forward_kinematics(arm1, q1, points[0]);  // shared by the whole slice
+      const std::array<double, 2> q1{held_joint_angle(arm1, 0, grid_angle(g, i)),
+                                     held_joint_angle(arm1, 1, grid_angle(g, j))};
+      if (!joints_within_limits(arm1, q1)) continue;  // the slice stays blocked
+      forward_kinematics(arm1, q1, points[0]);        // shared by the whole slice
       const double phi = q1[0] + q1[1];
       // Set once check_collision blames arm 1 against the wall or an obstacle: that does not
       // depend on psi or arm 2, so the rest of the slice is blocked without testing.
@@ -237,8 +222,9 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
         bool any_free = false;
         for (int b = 0; b < 2; ++b) {
           const Ik2& s = ik.solutions[static_cast<std::size_t>(b)];
-          const std::array<double, 2> q2{held_angle(arm2, 0, s.q1), held_angle(arm2, 1, s.q2)};
-          if (!within_limits(arm2, q2)) continue;
+          const std::array<double, 2> q2{held_joint_angle(arm2, 0, s.q1),
+                                         held_joint_angle(arm2, 1, s.q2)};
+          if (!joints_within_limits(arm2, q2)) continue;
           forward_kinematics(arm2, q2, points[1]);
           ++g.collision_checks;
           const CollisionResult r = check_collision(validity.model, points, axis, true);
@@ -383,8 +369,8 @@ Pose cgrasp_cell_pose(const Scene& scene, const CgraspGrid& grid, long cell,
   const long slice = cell / grid.n;
   if (cache.slice != slice) {
     const Arm& arm1 = scene.arms[0];
-    cache.arm1 = {held_angle(arm1, 0, grid_angle(grid, at.i)),
-                  held_angle(arm1, 1, grid_angle(grid, at.j))};
+    cache.arm1 = {held_joint_angle(arm1, 0, grid_angle(grid, at.i)),
+                  held_joint_angle(arm1, 1, grid_angle(grid, at.j))};
     cache.effector = forward_kinematics(arm1, cache.arm1).effector();
     cache.slice = slice;
   }
@@ -404,7 +390,7 @@ bool cgrasp_config(const Scene& scene, const CgraspGrid& grid, long cell, Config
   if (ik.count == 0) return false;
   const long branch = cell / (static_cast<long>(grid.n) * grid.n * grid.n);
   const Ik2& sol = ik.solutions[static_cast<std::size_t>(branch)];
-  out.arms[1] = {held_angle(arm2, 0, sol.q1), held_angle(arm2, 1, sol.q2)};
+  out.arms[1] = {held_joint_angle(arm2, 0, sol.q1), held_joint_angle(arm2, 1, sol.q2)};
   return true;
 }
 
@@ -442,10 +428,6 @@ long cgrasp_cell_at(const CgraspGrid& grid, const std::array<double, 2>& arm1, d
     if (arm2_close(grid, own, grid.arm2_angles(id))) return id;
   }
   return -1;
-}
-
-double cgrasp_held_angle(const Arm& arm, std::size_t joint, double q) {
-  return held_angle(arm, joint, q);
 }
 
 int cgrasp_component_of(const Scene& scene, const Validity& validity, const CgraspGrid& grid,

@@ -54,21 +54,6 @@ std::size_t branch_of(int elbow) {
   return elbow > 0 ? 0 : 1;
 }
 
-// A joint as the grid holds it: a limited joint at the value equal modulo 2 pi nearest the middle
-// of its range (a range [0, pi] holds pi, not -pi), as cgrasp does.
-double held_angle(const Arm& arm, std::size_t joint, double q) {
-  if (joint >= arm.limits.size() || !arm.limits[joint].limited) return q;
-  return nearest_equivalent(q, 0.5 * (arm.limits[joint].lo + arm.limits[joint].hi));
-}
-
-bool within_limits(const Arm& arm, const std::array<double, 3>& q) {
-  for (std::size_t j = 0; j < 3 && j < arm.limits.size(); ++j) {
-    const JointLimit& l = arm.limits[j];
-    if (l.limited && !(l.lo <= q[j] && q[j] <= l.hi)) return false;
-  }
-  return true;
-}
-
 // Solves `arm` to `target` with its last link at `phi`: both branches, held and limit-checked.
 ArmSolve solve_arm(const Arm& arm, const Vec2& target, double phi) {
   ArmSolve s;
@@ -77,8 +62,8 @@ ArmSolve solve_arm(const Arm& arm, const Vec2& target, double phi) {
   s.reached = true;
   s.elbow_abs = std::abs(ik.solutions[0][1]);
   for (std::size_t b = 0; b < 2; ++b) {
-    for (std::size_t j = 0; j < 3; ++j) s.q[b][j] = held_angle(arm, j, ik.solutions[b][j]);
-    s.within[b] = within_limits(arm, s.q[b]);
+    for (std::size_t j = 0; j < 3; ++j) s.q[b][j] = held_joint_angle(arm, j, ik.solutions[b][j]);
+    s.within[b] = joints_within_limits(arm, s.q[b]);
   }
   return s;
 }

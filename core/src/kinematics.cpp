@@ -131,4 +131,17 @@ double nearest_equivalent(double a, double reference) {
   return a + std::round((reference - a) / kTwoPi) * kTwoPi;
 }
 
+double held_joint_angle(const Arm& arm, std::size_t joint, double q) {
+  if (joint >= arm.limits.size() || !arm.limits[joint].limited) return q;
+  return nearest_equivalent(q, 0.5 * (arm.limits[joint].lo + arm.limits[joint].hi));
+}
+
+bool joints_within_limits(const Arm& arm, std::span<const double> q) {
+  for (std::size_t j = 0; j < q.size() && j < arm.limits.size(); ++j) {
+    const JointLimit& l = arm.limits[j];
+    if (l.limited && !(l.lo <= q[j] && q[j] <= l.hi)) return false;
+  }
+  return true;
+}
+
 }  // namespace dualarm

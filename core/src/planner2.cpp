@@ -421,8 +421,8 @@ class Search {
         Anchor a;
         a.config.object = pose;
         for (std::size_t i = 0; i < 2; ++i) {
-          a.config.arms[i] = {cgrasp_held_angle(scene_.arms[i], 0, gc.q[i][0]),
-                              cgrasp_held_angle(scene_.arms[i], 1, gc.q[i][1])};
+          a.config.arms[i] = {held_joint_angle(scene_.arms[i], 0, gc.q[i][0]),
+                              held_joint_angle(scene_.arms[i], 1, gc.q[i][1])};
         }
         if (!validity_.is_free(a.config)) continue;
         long cell = -1;
@@ -496,7 +496,7 @@ class Search {
       }
     }
     const Ik2& sol = ik.solutions[static_cast<std::size_t>(chosen)];
-    y.arms[1] = {cgrasp_held_angle(arm2, 0, sol.q1), cgrasp_held_angle(arm2, 1, sol.q2)};
+    y.arms[1] = {held_joint_angle(arm2, 0, sol.q1), held_joint_angle(arm2, 1, sol.q2)};
     return true;
   }
 
@@ -581,8 +581,8 @@ class Search {
       jp.to.config.object = pose;
       for (std::size_t i = 0; i < 2; ++i) {
         const std::array<double, 2>& q = i == 0 ? arm1 : arm2;
-        jp.to.config.arms[i] = {cgrasp_held_angle(scene_.arms[i], 0, q[0]),
-                                cgrasp_held_angle(scene_.arms[i], 1, q[1])};
+        jp.to.config.arms[i] = {held_joint_angle(scene_.arms[i], 0, q[0]),
+                                held_joint_angle(scene_.arms[i], 1, q[1])};
       }
       if (slot == r.kept.size()) {
         r.kept.push_back(std::move(jp));

@@ -65,8 +65,8 @@ std::set<std::pair<int, int>> grasp_components(const Scene& scene, const Validit
       Config c;
       c.object = pose;
       for (std::size_t i = 0; i < 2; ++i) {
-        c.arms[i] = {cgrasp_held_angle(scene.arms[i], 0, gc.q[i][0]),
-                     cgrasp_held_angle(scene.arms[i], 1, gc.q[i][1])};
+        c.arms[i] = {held_joint_angle(scene.arms[i], 0, gc.q[i][0]),
+                     held_joint_angle(scene.arms[i], 1, gc.q[i][1])};
       }
       const int comp = cgrasp_component_of(scene, validity, g, c);
       if (comp >= 0) out.insert({p, comp});

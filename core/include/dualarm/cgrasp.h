@@ -179,8 +179,4 @@ int cgrasp_component_of(const Scene& scene, const Validity& validity, const Cgra
 long cgrasp_cell_at(const CgraspGrid& grid, const std::array<double, 2>& arm1, double psi,
                     const std::array<double, 2>& arm2);
 
-/// A joint value as the grid holds it: for a limited joint, the value equal modulo 2 pi nearest
-/// the middle of its range; others unchanged.
-double cgrasp_held_angle(const Arm& arm, std::size_t joint, double q);
-
 }  // namespace dualarm

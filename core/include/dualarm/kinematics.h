@@ -73,4 +73,11 @@ std::vector<GraspConfig> grasp_configurations(const Scene& scene, const Pose& po
 /// The value equal to `a` modulo 2 pi that is nearest to `reference`.
 double nearest_equivalent(double a, double reference);
 
+/// A joint value as the planners' grids hold it: for a limited joint, the value equal modulo 2 pi
+/// nearest the middle of its range (a range [0, pi] holds pi, not -pi); others unchanged.
+double held_joint_angle(const Arm& arm, std::size_t joint, double q);
+
+/// Whether the values `q` of the arm's first q.size() joints are within their limits.
+bool joints_within_limits(const Arm& arm, std::span<const double> q);
+
 }  // namespace dualarm
