@@ -1158,38 +1158,28 @@ Assembly assemble(const Scene& scene, const ArmsModel& arms, const Validity& val
 Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanContext& context) {
   detail::PlanRun run(scene, "planner1", context);
   Plan& plan = run.plan();
-  auto finish = [&](PlanStatus status, std::string message) {
-    return run.finish(status, std::move(message));
-  };
-  auto stopped = [&](const char* phase) { return run.stopped(phase); };
-  auto certify = [&]() { return run.certify(); };
 
-  if (const auto why = broken_assumption(scene)) return finish(PlanStatus::InvalidScene, *why);
-  if (const auto why = bad_settings(settings)) return finish(PlanStatus::Failed, *why);
-  if (!context.keep_going(0.0, "grid")) return stopped("grid");
+  if (const auto why = broken_assumption(scene)) return run.finish(PlanStatus::InvalidScene, *why);
+  if (const auto why = bad_settings(settings)) return run.finish(PlanStatus::Failed, *why);
+  if (!context.keep_going(0.0, "grid")) return run.stopped("grid");
 
   // A bar that ends where it starts needs no grasp: one transit takes the arms to their goal.
-  const Pose& p0 = scene.start.object;
-  const Pose& p1 = scene.goal.object;
-  if (p0.x == p1.x && p0.y == p1.y && std::abs(wrap_angle(p1.theta - p0.theta)) <= 1e-12) {
+  {
     const Validity validity(scene);
-    Config to = scene.goal;
-    to.object = p0;
-    const TransitSettings transit = detail::transit_settings(
-        settings.transit_step_rad, settings.transit_max_expansions, settings.transit_shortcuts);
-    const TransitResult r = plan_transit(validity, scene.start, to, transit, context);
-    plan.stats["transit_expansions"] = static_cast<double>(r.expanded);
-    if (context.stop_status() != PlanStatus::Solved) return stopped("transit search");
-    if (!r.found) {
-      return finish(PlanStatus::Failed, "no transit path of the arms to the goal configuration");
+    switch (run.transit_arms_only(
+        validity,
+        detail::transit_settings(settings.transit_step_rad, settings.transit_max_expansions,
+                                 settings.transit_shortcuts))) {
+      case detail::PlanRun::ArmsOnly::Found:
+        return run.certify();
+      case detail::PlanRun::ArmsOnly::NotFound:
+        return run.finish(PlanStatus::Failed,
+                          "no transit path of the arms to the goal configuration");
+      case detail::PlanRun::ArmsOnly::Stopped:
+        return run.stopped("transit search");
+      case detail::PlanRun::ArmsOnly::NotApplicable:
+        break;
     }
-    PlanSegment seg;
-    seg.kind = SegmentKind::TwoArmTransit;
-    seg.waypoints = r.waypoints;
-    if (seg.waypoints.empty()) seg.waypoints.push_back(scene.start);
-    if (seg.waypoints.size() < 2) seg.waypoints.push_back(seg.waypoints.back());
-    plan.segments.push_back(std::move(seg));
-    return certify();
   }
 
   // C_obj grid, its margin making every step between adjacent free cells free
@@ -1208,8 +1198,8 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
   const double t_grid = context.elapsed_ms();
   const BarGrid grid = build_bar_grid(scene, spec, [&] { return context.keep_going(0.0, "grid"); });
   plan.stats["grid_ms"] = context.elapsed_ms() - t_grid;
-  if (grid.stopped) return stopped("grid construction");
-  if (!context.keep_going(0.2, "potential")) return stopped("grid construction");
+  if (grid.stopped) return run.stopped("grid construction");
+  if (!context.keep_going(0.2, "potential")) return run.stopped("grid construction");
 
   // NF1 of the control points A and B towards their goal positions
   const double t_pot = context.elapsed_ms();
@@ -1237,18 +1227,20 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
   const SearchEnd end = search_bar_path(search, path);
   plan.stats["bar_search_ms"] = context.elapsed_ms() - t_bar;
   plan.stats["cells_expanded"] = static_cast<double>(path.expanded);
-  if (end == SearchEnd::Stopped) return stopped("bar search");
+  if (end == SearchEnd::Stopped) return run.stopped("bar search");
   if (end != SearchEnd::Found) {
     GraspSet set;
     compute_grasp_set(arms, scene.start.object, set);
     if (present_types(arms, set, 0xFF) == 0) {
-      return finish(PlanStatus::Failed,
-                    "the arms cannot grasp the bar at its start pose without touching each other");
+      return run.finish(
+          PlanStatus::Failed,
+          "the arms cannot grasp the bar at its start pose without touching each other");
     }
     compute_grasp_set(arms, scene.goal.object, set);
     if (present_types(arms, set, 0xFF) == 0) {
-      return finish(PlanStatus::Failed,
-                    "the arms cannot grasp the bar at its goal pose without touching each other");
+      return run.finish(
+          PlanStatus::Failed,
+          "the arms cannot grasp the bar at its goal pose without touching each other");
     }
     std::string m = "no bar path at ";
     m += grid_text(settings);
@@ -1267,7 +1259,7 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
       m += std::to_string(std::count(grid.free.begin(), grid.free.end(), 1));
       m += " free cells without reaching the goal";
     }
-    return finish(PlanStatus::Failed, m);
+    return run.finish(PlanStatus::Failed, m);
   }
   plan.stats["bar_path_cells"] = static_cast<double>(path.poses.size() - 2);
 
@@ -1298,7 +1290,8 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
             : runs_with_room(arms, continues, sets, forbidden);
     if (runs.empty()) {
       if (forbidden.empty()) {
-        return finish(PlanStatus::Failed, "internal: the bar path has a step no type continues");
+        return run.finish(PlanStatus::Failed,
+                          "internal: the bar path has a step no type continues");
       }
       break;  // no other placement: the last failure stands
     }
@@ -1316,7 +1309,7 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
   plan.stats["transit_ms"] = context.elapsed_ms() - t_transit;
   plan.stats["transit_expansions"] = static_cast<double>(transit_expansions);
   plan.stats["grasp_placements"] = tried;
-  if (context.stop_status() != PlanStatus::Solved) return stopped("transit search");
+  if (context.stop_status() != PlanStatus::Solved) return run.stopped("transit search");
   if (!built.ok) {
     std::string m = built.failure;
     if (tried > 1) {
@@ -1324,10 +1317,10 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
       m += std::to_string(tried);
       m += " placements of the grasps tried)";
     }
-    return finish(PlanStatus::Failed, m);
+    return run.finish(PlanStatus::Failed, m);
   }
 
-  return certify();
+  return run.certify();
 }
 
 }  // namespace dualarm

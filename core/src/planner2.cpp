@@ -909,37 +909,24 @@ std::vector<Config> moved_transit(const std::vector<Config>& w, const Config& fr
 Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanContext& context) {
   detail::PlanRun run(scene, "planner2", context);
   Plan& plan = run.plan();
-  auto finish = [&](PlanStatus status, std::string message) {
-    return run.finish(status, std::move(message));
-  };
-  auto stopped = [&](const char* phase) { return run.stopped(phase); };
-  auto certify = [&]() { return run.certify(); };
 
-  if (const auto why = broken_assumption(scene)) return finish(PlanStatus::InvalidScene, *why);
-  if (const auto why = bad_settings(settings)) return finish(PlanStatus::Failed, *why);
-  if (!context.keep_going(0.0, "cgrasp grid")) return stopped("C_grasp grid construction");
+  if (const auto why = broken_assumption(scene)) return run.finish(PlanStatus::InvalidScene, *why);
+  if (const auto why = bad_settings(settings)) return run.finish(PlanStatus::Failed, *why);
+  if (!context.keep_going(0.0, "cgrasp grid")) return run.stopped("C_grasp grid construction");
 
   const Validity validity(scene);
-  // A bar that ends where it starts may need no grasp: first a transit of the arms to their goal.
-  const Pose& p0 = scene.start.object;
-  const Pose& p1 = scene.goal.object;
-  if (p0.x == p1.x && p0.y == p1.y && std::abs(wrap_angle(p1.theta - p0.theta)) <= 1e-12) {
-    const TransitSettings transit = detail::transit_settings(
-        settings.transit_step_rad, settings.transit_max_expansions, settings.transit_shortcuts);
-    Config to = scene.goal;
-    to.object = p0;
-    const TransitResult r = plan_transit(validity, scene.start, to, transit, context);
-    plan.stats["transit_expansions"] = static_cast<double>(r.expanded);
-    if (context.stop_status() != PlanStatus::Solved) return stopped("transit search");
-    if (r.found) {
-      PlanSegment seg;
-      seg.kind = SegmentKind::TwoArmTransit;
-      seg.waypoints = r.waypoints;
-      if (seg.waypoints.size() < 2) seg.waypoints.push_back(seg.waypoints.back());
-      plan.segments.push_back(std::move(seg));
-      return certify();
-    }
-    // else the arms may have to carry the bar out of their way and back: the graph decides
+  // A bar that ends where it starts may need no grasp: first a transit of the arms to their goal;
+  // if there is none, the arms may have to carry the bar out of their way and back (the graph).
+  switch (run.transit_arms_only(
+      validity, detail::transit_settings(settings.transit_step_rad, settings.transit_max_expansions,
+                                         settings.transit_shortcuts))) {
+    case detail::PlanRun::ArmsOnly::Found:
+      return run.certify();
+    case detail::PlanRun::ArmsOnly::Stopped:
+      return run.stopped("transit search");
+    case detail::PlanRun::ArmsOnly::NotFound:
+    case detail::PlanRun::ArmsOnly::NotApplicable:
+      break;
   }
   Graph graph;
   const std::array<std::array<int, 2>, 2> pairings{{{0, 1}, {1, 0}}};
@@ -952,8 +939,9 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
                          ? cgrasp_mirrored(graph.grids[0], context)
                          : build_cgrasp(scene, validity, pairings[p], settings.cgrasp, context);
     const CgraspGrid& g = graph.grids[p];
-    if (g.status == PlanStatus::InvalidScene) return finish(PlanStatus::InvalidScene, g.message);
-    if (g.status != PlanStatus::Solved) return stopped("C_grasp grid construction");
+    if (g.status == PlanStatus::InvalidScene)
+      return run.finish(PlanStatus::InvalidScene, g.message);
+    if (g.status != PlanStatus::Solved) return run.stopped("C_grasp grid construction");
     // the grid's time is all of the build but the grouping (its memory included)
     grid_ms += context.elapsed_ms() - t_build - g.components_ms;
     components_ms += g.components_ms;
@@ -984,7 +972,7 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
   plan.stats["jump_points_tried"] = static_cast<double>(search.stats.jump_points_tried);
   plan.stats["transit_searches"] = static_cast<double>(search.stats.transit_searches);
   plan.stats["transit_expansions"] = static_cast<double>(search.stats.transit_expansions);
-  if (context.stop_status() != PlanStatus::Solved) return stopped("graph search");
+  if (context.stop_status() != PlanStatus::Solved) return run.stopped("graph search");
   if (!found) {
     std::vector<int> goal_nodes;
     for (const Anchor& a : search.goal_anchors) {
@@ -1015,7 +1003,7 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
       m += goal_nodes.size() == 1 ? " component" : " components";
       m += " and the goal was not reached from any";
     }
-    return finish(PlanStatus::Failed, m);
+    return run.finish(PlanStatus::Failed, m);
   }
 
   // The node path, start to goal, then the segments.
@@ -1070,7 +1058,7 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
     transfer_expansions += r.expanded;
     if (!r.found) {
       plan.stats["transfer_expansions"] = static_cast<double>(transfer_expansions);
-      if (context.stop_status() != PlanStatus::Solved) return stopped("transfer search");
+      if (context.stop_status() != PlanStatus::Solved) return run.stopped("transfer search");
       std::string m = "no transfer path inside component ";
       m += std::to_string(node);
       m += " from ";
@@ -1078,7 +1066,7 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
       m += " after ";
       m += std::to_string(r.expanded);
       m += " expansions";
-      return finish(PlanStatus::Failed, m);
+      return run.finish(PlanStatus::Failed, m);
     }
     if (seg.waypoints.size() >= 2) {
       arms_now = seg.waypoints.back();
@@ -1091,7 +1079,7 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
   plan.stats["transfer_expansions"] = static_cast<double>(transfer_expansions);
   plan.stats["components_used"] = static_cast<double>(nodes.size());
 
-  return certify();
+  return run.certify();
 }
 
 }  // namespace dualarm

@@ -1,6 +1,9 @@
 #include "planner_run.h"
 
 #include "dualarm/check.h"
+#include "dualarm/geometry.h"
+
+#include <cmath>
 
 #include <cstdio>
 #include <utility>
@@ -65,6 +68,28 @@ Plan PlanRun::stopped(const char* phase) {
     m += phase;
   }
   return finish(status, std::move(m));
+}
+
+PlanRun::ArmsOnly PlanRun::transit_arms_only(const Validity& validity,
+                                             const TransitSettings& transit) {
+  const Pose& p0 = scene_.start.object;
+  const Pose& p1 = scene_.goal.object;
+  if (!(p0.x == p1.x && p0.y == p1.y && std::abs(wrap_angle(p1.theta - p0.theta)) <= 1e-12)) {
+    return ArmsOnly::NotApplicable;
+  }
+  Config to = scene_.goal;
+  to.object = p0;
+  const TransitResult r = plan_transit(validity, scene_.start, to, transit, context_);
+  plan_.stats["transit_expansions"] = static_cast<double>(r.expanded);
+  if (context_.stop_status() != PlanStatus::Solved) return ArmsOnly::Stopped;
+  if (!r.found) return ArmsOnly::NotFound;
+  PlanSegment seg;
+  seg.kind = SegmentKind::TwoArmTransit;
+  seg.waypoints = r.waypoints;
+  if (seg.waypoints.empty()) seg.waypoints.push_back(scene_.start);
+  if (seg.waypoints.size() < 2) seg.waypoints.push_back(seg.waypoints.back());
+  plan_.segments.push_back(std::move(seg));
+  return ArmsOnly::Found;
 }
 
 Plan PlanRun::certify() {

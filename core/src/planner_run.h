@@ -7,6 +7,7 @@
 #include "dualarm/plan_context.h"
 #include "dualarm/scene.h"
 #include "dualarm/transit.h"
+#include "dualarm/validity.h"
 
 #include <string>
 #include <vector>
@@ -32,6 +33,11 @@ class PlanRun {
   Plan finish(PlanStatus status, std::string message);
   /// The plan stopped by the context (timeout or cancelled) during `phase`.
   Plan stopped(const char* phase);
+  /// When the bar ends where it starts: a transit of the arms from the start to the goal, the
+  /// plan's one segment. NotApplicable when the bar moves; NotFound leaves the plan empty.
+  enum class ArmsOnly { NotApplicable, Found, NotFound, Stopped };
+  ArmsOnly transit_arms_only(const Validity& validity, const TransitSettings& transit);
+
   /// Counts the regrasps, then runs the checker (stopped by the context like the rest): solved
   /// when it accepts the plan, else failed with its first violation.
   Plan certify();
