@@ -191,9 +191,9 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
       if (!joints_within_limits(arm1, q1)) continue;  // the slice stays blocked
       forward_kinematics(arm1, q1, points[0]);        // shared by the whole slice
       const double phi = q1[0] + q1[1];
-      // Set once check_collision blames arm 1 against the wall or an obstacle: that does not
-      // depend on psi or arm 2, so the rest of the slice is blocked without testing.
-      bool arm1_blocked = false;
+      // Arm 1 against the wall and the obstacles does not depend on psi or arm 2: tested once
+      // for the slice, which is blocked without further tests when it collides.
+      const bool arm1_blocked = !arm_clear_of_scene(validity.model, 0, points[0]);
       for (int k = 0; k < n; ++k) {
         const long base = (static_cast<long>(i) * n + j) * n + k;
         // one sine and cosine of the bar's angle serve its pose, its axis and arm 2's target
@@ -227,14 +227,9 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
           if (!joints_within_limits(arm2, q2)) continue;
           forward_kinematics(arm2, q2, points[1]);
           ++g.collision_checks;
-          const CollisionResult r = check_collision(validity.model, points, axis, true);
-          if (r.free) {
+          if (check_collision(validity.model, points, axis, true, true).free) {
             d.state[static_cast<std::size_t>(b * base_cells + base)] = CellState::Free;
             any_free = true;
-          } else if (r.a.kind == BodyKind::Link && r.a.arm == 0 &&
-                     (r.b.kind == BodyKind::Wall || r.b.kind == BodyKind::Obstacle)) {
-            arm1_blocked = true;
-            break;
           }
         }
         if (any_free) {  // bases come in increasing order: the arm-2 table stays in rank order
@@ -415,19 +410,27 @@ bool cgrasp_adjacent(const CgraspGrid& grid, long a, long b) {
   return close_and_glued(grid, a, b);
 }
 
-long cgrasp_cell_at(const CgraspGrid& grid, const std::array<double, 2>& arm1, double psi,
-                    const std::array<double, 2>& arm2) {
+long cgrasp_base_at(const CgraspGrid& grid, const std::array<double, 2>& arm1, double psi) {
   if (grid.status != PlanStatus::Solved) return -1;
-  const int i = nearest_index(grid, arm1[0]);
-  const int j = nearest_index(grid, arm1[1]);
-  const int k = nearest_index(grid, psi);
+  return grid.index(0, nearest_index(grid, arm1[0]), nearest_index(grid, arm1[1]),
+                    nearest_index(grid, psi));
+}
+
+long cgrasp_cell_at_base(const CgraspGrid& grid, long base, const std::array<double, 2>& arm2) {
+  if (base < 0) return -1;
+  const long base_cells = static_cast<long>(grid.n) * grid.n * grid.n;
   const std::array<double, 2> own{wrap_angle(arm2[0]), wrap_angle(arm2[1])};
   for (int b = 0; b < 2; ++b) {
-    const long id = grid.index(b, i, j, k);
+    const long id = b * base_cells + base;
     if (grid.state(id) != CellState::Free) continue;
     if (arm2_close(grid, own, grid.arm2_angles(id))) return id;
   }
   return -1;
+}
+
+long cgrasp_cell_at(const CgraspGrid& grid, const std::array<double, 2>& arm1, double psi,
+                    const std::array<double, 2>& arm2) {
+  return cgrasp_cell_at_base(grid, cgrasp_base_at(grid, arm1, psi), arm2);
 }
 
 int cgrasp_component_of(const Scene& scene, const Validity& validity, const CgraspGrid& grid,

@@ -144,7 +144,8 @@ CollisionResult check_collision(const CollisionModel& model, const std::array<Ar
 }
 
 CollisionResult check_collision(const CollisionModel& model, const std::array<ArmPoints, 2>& arms,
-                                const Segment& bar_axis, bool bar_known_free) {
+                                const Segment& bar_axis, bool bar_known_free,
+                                bool arm1_known_clear) {
   assert(model.scene != nullptr);
   const Scene& scene = *model.scene;
   assert(model.obstacle_boxes.size() == scene.obstacles.size());
@@ -168,9 +169,11 @@ CollisionResult check_collision(const CollisionModel& model, const std::array<Ar
       const ArmPoints& points = arms[static_cast<std::size_t>(i)];
       for (int k = 0; k < points.n; ++k) {
         const Capsule& link = links[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)];
-        if (outside_wall(link, scene.workspace)) return collision(link_ref(i, k), kWall);
-        if (const int o = first_obstacle_hit(model, link); o >= 0) {
-          return collision(link_ref(i, k), obstacle_ref(o));
+        if (!(i == 0 && arm1_known_clear)) {
+          if (outside_wall(link, scene.workspace)) return collision(link_ref(i, k), kWall);
+          if (const int o = first_obstacle_hit(model, link); o >= 0) {
+            return collision(link_ref(i, k), obstacle_ref(o));
+          }
         }
         Capsule part;
         if (bar_facing_part(model, i, points, k, part) && hits_capsule(part, bar)) {
@@ -190,6 +193,17 @@ CollisionResult check_collision(const CollisionModel& model, const std::array<Ar
     }
   }
   return {};
+}
+
+bool arm_clear_of_scene(const CollisionModel& model, int arm, const ArmPoints& points) {
+  assert(model.scene != nullptr);
+  const Scene& scene = *model.scene;
+  const double radius = scene.arms[static_cast<std::size_t>(arm)].radius;
+  for (int k = 0; k < points.n; ++k) {
+    const Capsule link = make_capsule(points.link(k), radius);
+    if (outside_wall(link, scene.workspace) || first_obstacle_hit(model, link) >= 0) return false;
+  }
+  return true;
 }
 
 CollisionResult check_bar_collision(const CollisionModel& model, const Pose& object,

@@ -653,9 +653,10 @@ class Search {
         for (std::size_t e1 = q == p ? 1 : 0; e1 < 2; ++e1) {
           const std::array<double, 2>& a1 = sol[0][pt1][e1];
           const double psi = wrap_angle(pose.theta - a1[0] - a1[1]);
+          const long target_base = cgrasp_base_at(other, a1, psi);
           for (std::size_t e2 = 0; e2 < 2; ++e2) {
             const std::array<double, 2>& a2 = sol[1][pt2][e2];
-            const long target_cell = cgrasp_cell_at(other, a1, psi, a2);
+            const long target_cell = cgrasp_cell_at_base(other, target_base, a2);
             if (target_cell < 0) continue;
             const int target = graph_.node_of(q, target_cell);
             if (target == node || reached[static_cast<std::size_t>(target)]) continue;

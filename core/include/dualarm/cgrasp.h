@@ -178,5 +178,10 @@ int cgrasp_component_of(const Scene& scene, const Validity& validity, const Cgra
 /// tests the one it uses.
 long cgrasp_cell_at(const CgraspGrid& grid, const std::array<double, 2>& arm1, double psi,
                     const std::array<double, 2>& arm2);
+/// cgrasp_cell_at in two steps, for a caller trying several arm-2 solutions at one arm 1: the
+/// base cell (i, j, k) nearest arm 1 and psi (-1 when the grid is not complete), then the free
+/// cell of that base whose arm 2 is within closeness of `arm2` (-1 when none, or base < 0).
+long cgrasp_base_at(const CgraspGrid& grid, const std::array<double, 2>& arm1, double psi);
+long cgrasp_cell_at_base(const CgraspGrid& grid, long base, const std::array<double, 2>& arm2);
 
 }  // namespace dualarm

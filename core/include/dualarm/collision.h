@@ -49,8 +49,15 @@ CollisionResult check_collision(const CollisionModel& model, const std::array<Ar
 /// The same with the bar's segment given (bar_segment of the pose, the same bits), and, when
 /// `bar_known_free`, its pairs with the wall and the obstacles already found free (by
 /// check_bar_collision with margin 0): for callers that test many arms at one bar pose.
+/// `arm1_known_clear` skips arm 1's links against the wall and the obstacles too (layer "same"),
+/// for callers that have found them clear with arm_clear_of_scene.
 CollisionResult check_collision(const CollisionModel& model, const std::array<ArmPoints, 2>& arms,
-                                const Segment& bar, bool bar_known_free);
+                                const Segment& bar, bool bar_known_free,
+                                bool arm1_known_clear = false);
+
+/// Whether arm `arm`'s links at `points` are clear of the wall and the obstacles: their pairs of
+/// check_collision, which hold in both layers' sense for layer "same".
+bool arm_clear_of_scene(const CollisionModel& model, int arm, const ArmPoints& points);
 
 /// The bar's pairs of check_collision alone: the bar, its radius grown by `margin_m`, at `object`
 /// against the wall, then the obstacles. check_collision uses the same test (margin 0), so grids of
