@@ -344,16 +344,17 @@ Verb add_plan(CLI::App& app) {
                                           "Planner to run: 1 (the paper's first, arms above the "
                                           "bar) or 2 (its second, arms in the bar's plane)")
                              ->check(planner_validator());
-  CLI::Option* grid =
-      command->add_option("--grid", options->grid, "Bar grid NXxNYxNTHETA (default 128x128x120)")
-          ->check(grid_validator());
+  CLI::Option* grid = command
+                          ->add_option("--grid", options->grid,
+                                       "Planner 1's bar grid NXxNYxNTHETA (default 128x128x120)")
+                          ->check(grid_validator());
   CLI::Option* time_limit =
       command->add_option("--time-limit", options->time_limit_s, "Seconds before status timeout")
           ->check(positive_validator());
   CLI::Option* seed = command->add_option("--seed", options->seed, "Random seed (default 1)")
                           ->check(seed_validator());
   command->add_flag("--no-regrasps", options->no_regrasps,
-                    "Keep one grasp type along the whole bar path");
+                    "Planner 1: keep one grasp type along the whole bar path");
   command->add_option("--options", options->options_file,
                       "Options file (JSON object, see docs/api.md), in place of a link's "
                       "settings; the flags above override it");
