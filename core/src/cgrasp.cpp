@@ -244,8 +244,7 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
   // the ranks of the bits, block by block
   d.base_rank.assign(base_blocks, 0);
   for (std::size_t b = 1; b < base_blocks; ++b) {
-    d.base_rank[b] =
-        d.base_rank[b - 1] + static_cast<std::uint32_t>(std::popcount(d.base_bits[b - 1]));
+    d.base_rank[b] = d.base_rank[b - 1] + CgraspCells::ones(d.base_bits[b - 1]);
   }
   d.free_bits.assign(blocks, 0);
   for (long c = 0; c < 2 * base_cells; ++c) {
@@ -255,8 +254,7 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
   }
   d.free_rank.assign(blocks, 0);
   for (std::size_t b = 1; b < blocks; ++b) {
-    d.free_rank[b] =
-        d.free_rank[b - 1] + static_cast<std::uint32_t>(std::popcount(d.free_bits[b - 1]));
+    d.free_rank[b] = d.free_rank[b - 1] + CgraspCells::ones(d.free_bits[b - 1]);
   }
   for (const CellState s : d.state) {
     if (s == CellState::Free) ++g.free_cells;

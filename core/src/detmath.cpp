@@ -14,8 +14,6 @@ constexpr double kPio2Lo = 2.02226624871116645580e-21;
 constexpr double kTwoOverPi = 6.36619772367581382433e-01;
 constexpr double kPi = 3.14159265358979311600e+00;
 constexpr double kPio2 = 1.57079632679489655800e+00;
-constexpr double kPio4 = 7.85398163397448278999e-01;
-constexpr double kTanPio8 = 4.14213562373095034e-01;  // sqrt(2) - 1
 
 // Taylor kernels on [-pi/4, pi/4]: the first omitted term is below 1e-19.
 double sin_kernel(double r) {
@@ -46,24 +44,39 @@ double cos_kernel(double r) {
   return 1.0 - 0.5 * z + z * z * p;
 }
 
-// The series' coefficients (-1)^n / (2n + 1), n = 1..23, divided once at compile time: the
-// same correctly rounded quotients the loop divided at every call.
-constexpr std::array<double, 24> atan_coefficients() {
-  std::array<double, 24> c{};
-  for (int n = 1; n <= 23; ++n) {
-    const double term = 1.0 / static_cast<double>(2 * n + 1);
-    c[static_cast<std::size_t>(n)] = (n % 2) != 0 ? -term : term;
-  }
-  return c;
-}
-constexpr std::array<double, 24> kAtanCoefficients = atan_coefficients();
+// atan(i / 8), i = 0..8, correctly rounded (computed to 60 digits).
+constexpr std::array<double, 9> kAtanEighths = {
+    0.0,
+    0x1.fd5ba9aac2f6ep-4,
+    0x1.f5b75f92c80ddp-3,
+    0x1.6f61941e4def1p-2,
+    0x1.dac670561bb4fp-2,
+    0x1.1e00babdefeb4p-1,
+    0x1.4978fa3269ee1p-1,
+    0x1.700a7c5784634p-1,
+    0x1.921fb54442d18p-1,
+};
 
-// atan on [-tan(pi/8), tan(pi/8)] by its series; 24 terms leave less than 1e-19.
-double atan_kernel(double t) {
-  const double z = t * t;
-  double p = 0.0;
-  for (int n = 23; n >= 1; --n) p = p * z + kAtanCoefficients[static_cast<std::size_t>(n)];
-  return t + t * z * p;
+// atan on [-1/16, 1/16] by its series; 9 terms leave less than 1e-21.
+double atan_kernel(double u) {
+  const double z = u * u;
+  double p = 1.0 / 17.0;
+  p = p * z - 1.0 / 15.0;
+  p = p * z + 1.0 / 13.0;
+  p = p * z - 1.0 / 11.0;
+  p = p * z + 1.0 / 9.0;
+  p = p * z - 1.0 / 7.0;
+  p = p * z + 1.0 / 5.0;
+  p = p * z - 1.0 / 3.0;
+  return u + u * z * p;
+}
+
+// atan on [0, 1]: from the nearest eighth c, atan t = atan c + atan((t - c) / (1 + t c)), the
+// second argument within 1/16 (t - c is exact there, by Sterbenz, and t c too, c being dyadic).
+double atan_unit(double t) {
+  const int i = static_cast<int>(t * 8.0 + 0.5);
+  const double c = 0.125 * static_cast<double>(i);
+  return kAtanEighths[static_cast<std::size_t>(i)] + atan_kernel((t - c) / (1.0 + t * c));
 }
 
 }  // namespace
@@ -115,17 +128,10 @@ double atan2(double y, double x) {
   if (y == 0.0 && x == 0.0) return 0.0;
   const double ax = std::fabs(x);
   const double ay = std::fabs(y);
-  // atan of ay/ax in [0, pi/2], reduced to the kernel's interval.
-  double a = 0.0;
-  if (ay <= ax) {
-    const double t = ay / ax;  // [0, 1]
-    a = t <= kTanPio8 ? atan_kernel(t) : kPio4 + atan_kernel((ay - ax) / (ay + ax));
-  } else {
-    const double t = ax / ay;  // [0, 1)
-    a = t <= kTanPio8 ? kPio2 - atan_kernel(t) : kPio4 - atan_kernel((ax - ay) / (ax + ay));
-  }
-  if (x < 0.0) a = kPi - a;
-  return y < 0.0 ? -a : a;
+  // atan of ay/ax in [0, pi/2], from the atan of a ratio in [0, 1].
+  const double a = ay <= ax ? atan_unit(ay / ax) : kPio2 - atan_unit(ax / ay);
+  const double b = x < 0.0 ? kPi - a : a;
+  return y < 0.0 ? -b : b;
 }
 
 double acos(double x) {

@@ -92,5 +92,5 @@ TEST_CASE("deterministic trigonometry gives pinned bits on every build", "[detma
       }
     }
   }
-  CHECK(digest == 0x2e6d1ba1b80a95dfull);
+  CHECK(digest == 0xe6444f29dab883f7ull);
 }

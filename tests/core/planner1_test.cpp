@@ -284,15 +284,15 @@ TEST_CASE("planner 1 gives the same plan on every run, natively and in wasm", "[
   CHECK(plan_digest(a) == plan_digest(b));
   // Golden: these tests run natively and under Node, so both builds must give this plan. A change
   // to the planner, the grid, the transits or the trigonometry that moves it updates this value.
-  CHECK(plan_digest(a) == "b7cf20cde7a487eb");
+  CHECK(plan_digest(a) == "b4a3c22e459af151");
 }
 
 TEST_CASE("planner 1 solves figures 2 and 3 with two regrasps, as in the paper", "[planner1]") {
   // Golden digests too: a change to the planner, the grid, the transits or the trigonometry that
   // moves these plans updates them (the wasm build runs this test as well).
   const auto [name, digest] = GENERATE(table<std::string, std::string>({
-      {"figure-2", "de42ce4c885ee568"},
-      {"figure-3", "ba8de2c7499d6fb2"},
+      {"figure-2", "4ddb43c8f4cd0567"},
+      {"figure-3", "d25f8c0fa4291e86"},
   }));
   INFO(name);
   const Scene scene = test_scene("scenes/" + name);

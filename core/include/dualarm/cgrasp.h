@@ -28,7 +28,6 @@
 #include "dualarm/validity.h"
 
 #include <array>
-#include <bit>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -71,7 +70,15 @@ struct CgraspCells {
                             const std::vector<std::uint32_t>& ranks, long index) {
     const std::size_t block = static_cast<std::size_t>(index >> 6);
     const std::uint64_t below = bits[block] & ((std::uint64_t{1} << (index & 63)) - 1);
-    return ranks[block] + static_cast<std::uint32_t>(std::popcount(below));
+    return ranks[block] + ones(below);
+  }
+  /// Set bits of x, in a dozen operations: std::popcount calls a library routine on x86-64
+  /// builds without a popcnt instruction (the default target).
+  static std::uint32_t ones(std::uint64_t x) {
+    x = x - ((x >> 1) & 0x5555555555555555ULL);
+    x = (x & 0x3333333333333333ULL) + ((x >> 2) & 0x3333333333333333ULL);
+    x = (x + (x >> 4)) & 0x0F0F0F0F0F0F0F0FULL;
+    return static_cast<std::uint32_t>((x * 0x0101010101010101ULL) >> 56);
   }
   std::int32_t component_at(long stored) const {
     if (state[static_cast<std::size_t>(stored)] != CellState::Free) return -1;
