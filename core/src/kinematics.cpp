@@ -64,9 +64,9 @@ Ik2Result ik_2link(const Vec2& base, double l1, double l2, const Vec2& target,
   const double direction = d == 0.0 ? 0.0 : dm::atan2(v.y(), v.x());
 
   // The shoulder-to-effector vector is (l1 + l2 cos q2, l2 sin q2) in link 1's frame; when it is
-  // zero (l1 == l2, target on the base) any q1 works and we choose 0. The branch -q2 has the
-  // offset negated: dm's sine and atan2 are odd bit for bit, so this is what computing it gives.
-  // sin q2 and cos q2 from the cosine the law gave, without the sine's series
+  // zero (l1 == l2, target on the base) any q1 works and we choose 0. sin q2 and cos q2 come from
+  // the cosine the law gave, without a series; the branch -q2 has the offset negated (dm's
+  // atan2 is odd bit for bit, so this is what computing it gives).
   const double sin_q2 = std::sqrt((1.0 - c2) * (1.0 + c2));
   const double cos_q2 = c2;
   const double offset = dc == 0.0 ? 0.0 : dm::atan2(l2 * sin_q2, l1 + l2 * cos_q2);

@@ -1007,30 +1007,13 @@ std::vector<Run> runs_with_room(const ArmsModel& m, const std::vector<TypeMask>&
   return runs;
 }
 
-// Largest distance between an effector and its grasp point along the straight motion a -> b,
-// at a few points inside it.
-double closure_deviation(const Scene& scene, const Config& a, const Config& b, int type) {
-  double worst = 0.0;
-  for (double t : {0.25, 0.5, 0.75}) {
-    const Pose pose{std::lerp(a.object.x, b.object.x, t), std::lerp(a.object.y, b.object.y, t),
-                    std::lerp(a.object.theta, b.object.theta, t)};
-    for (std::size_t i = 0; i < 2; ++i) {
-      const std::array<double, 2> q{std::lerp(a.arms[i][0], b.arms[i][0], t),
-                                    std::lerp(a.arms[i][1], b.arms[i][1], t)};
-      const Vec2 e = effector_point(scene.arms[i], q);
-      const Vec2 g = grasp_point(scene.object, pose, held_point(type, static_cast<int>(i)));
-      worst = std::max(worst, (e - g).norm());
-    }
-  }
-  return worst;
-}
-
 // Appends the motion a -> b of a transfer (a already in `out`), with IK midpoints inserted where
 // the effectors would stray from their grasp points.
 void append_transfer_motion(const Scene& scene, const ArmsModel& m, const Config& a,
                             const Config& b, int type, int depth, std::vector<Config>& out) {
   const double tolerance = kClosureFraction * scene.object.length;
-  if (depth < kMaxDensifyDepth && closure_deviation(scene, a, b, type) > tolerance) {
+  if (depth < kMaxDensifyDepth &&
+      detail::closure_deviation(scene, a, b, pairing_of(type)) > tolerance) {
     const Pose mid{std::lerp(a.object.x, b.object.x, 0.5), std::lerp(a.object.y, b.object.y, 0.5),
                    std::lerp(a.object.theta, b.object.theta, 0.5)};
     GraspSet set;
@@ -1046,15 +1029,6 @@ void append_transfer_motion(const Scene& scene, const ArmsModel& m, const Config
     }
   }
   out.push_back(b);
-}
-
-bool same_joints(const Config& a, const Config& b) {
-  for (std::size_t i = 0; i < 2; ++i) {
-    for (std::size_t k = 0; k < a.arms[i].size(); ++k) {
-      if (std::abs(wrap_angle(a.arms[i][k] - b.arms[i][k])) > 1e-9) return false;
-    }
-  }
-  return true;
 }
 
 // What building the segments along the runs found.
@@ -1087,7 +1061,7 @@ Assembly assemble(const Scene& scene, const ArmsModel& arms, const Validity& val
       }
     }
     to.object = arms_now.object;
-    if (same_joints(arms_now, to)) return true;
+    if (detail::same_joints(arms_now, to)) return true;
     transit.moving = moving;
     const TransitResult r = plan_transit(validity, arms_now, to, transit, context);
     result.expansions += r.expanded;

@@ -85,21 +85,8 @@ Config unwrapped_near(Config c, const Config& ref, const Scene& scene) {
   return c;
 }
 
-bool same_joints(const Config& a, const Config& b) {
-  for (std::size_t i = 0; i < 2; ++i) {
-    for (std::size_t k = 0; k < a.arms[i].size(); ++k) {
-      if (std::abs(wrap_angle(a.arms[i][k] - b.arms[i][k])) > 1e-9) return false;
-    }
-  }
-  return true;
-}
-
-bool same_arm(const Config& a, const Config& b, std::size_t arm) {
-  for (std::size_t k = 0; k < a.arms[arm].size(); ++k) {
-    if (std::abs(wrap_angle(a.arms[arm][k] - b.arms[arm][k])) > 1e-9) return false;
-  }
-  return true;
-}
+using detail::same_arm;
+using detail::same_joints;
 
 // The closed chain of one pairing: straight motions between its configurations, densified by
 // inverse kinematics until the effectors stay on their grasp points, each tested by Validity.
@@ -109,19 +96,7 @@ struct Chain {
   std::array<int, 2> pairing;
 
   double deviation(const Config& a, const Config& b) const {
-    double worst = 0.0;
-    for (double t : {0.25, 0.5, 0.75}) {
-      const Pose pose{std::lerp(a.object.x, b.object.x, t), std::lerp(a.object.y, b.object.y, t),
-                      std::lerp(a.object.theta, b.object.theta, t)};
-      for (std::size_t i = 0; i < 2; ++i) {
-        const std::array<double, 2> q{std::lerp(a.arms[i][0], b.arms[i][0], t),
-                                      std::lerp(a.arms[i][1], b.arms[i][1], t)};
-        const Vec2 e = effector_point(scene.arms[i], q);
-        const Vec2 g = grasp_point(scene.object, pose, pairing[i]);
-        worst = std::max(worst, (e - g).norm());
-      }
-    }
-    return worst;
+    return detail::closure_deviation(scene, a, b, pairing);
   }
 
   // The configuration halfway, led by one arm: its joints and the passive angle at its contact

@@ -2,7 +2,9 @@
 
 #include "dualarm/check.h"
 #include "dualarm/geometry.h"
+#include "dualarm/kinematics.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <cstdio>
@@ -30,6 +32,34 @@ int count_regrasps(const std::vector<PlanSegment>& segments) {
     }
   }
   return regrasps;
+}
+
+bool same_arm(const Config& a, const Config& b, std::size_t arm) {
+  for (std::size_t k = 0; k < a.arms[arm].size(); ++k) {
+    if (std::abs(wrap_angle(a.arms[arm][k] - b.arms[arm][k])) > 1e-9) return false;
+  }
+  return true;
+}
+
+bool same_joints(const Config& a, const Config& b) {
+  return same_arm(a, b, 0) && same_arm(a, b, 1);
+}
+
+double closure_deviation(const Scene& scene, const Config& a, const Config& b,
+                         std::array<int, 2> pairing) {
+  double worst = 0.0;
+  for (double t : {0.25, 0.5, 0.75}) {
+    const Pose pose{std::lerp(a.object.x, b.object.x, t), std::lerp(a.object.y, b.object.y, t),
+                    std::lerp(a.object.theta, b.object.theta, t)};
+    for (std::size_t i = 0; i < 2; ++i) {
+      const std::array<double, 2> q{std::lerp(a.arms[i][0], b.arms[i][0], t),
+                                    std::lerp(a.arms[i][1], b.arms[i][1], t)};
+      const Vec2 e = effector_point(scene.arms[i], q);
+      const Vec2 g = grasp_point(scene.object, pose, pairing[i]);
+      worst = std::max(worst, (e - g).norm());
+    }
+  }
+  return worst;
 }
 
 TransitSettings transit_settings(double step_rad, long max_expansions, bool shortcuts) {

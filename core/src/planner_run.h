@@ -9,6 +9,8 @@
 #include "dualarm/transit.h"
 #include "dualarm/validity.h"
 
+#include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,16 @@ std::string number_text(double v);
 
 /// Transits between the first and the last transfer (the plan format's `regrasps`).
 int count_regrasps(const std::vector<PlanSegment>& segments);
+
+/// Whether arm `arm` has the same joint values in a and b (within 1e-9 rad, modulo 2 pi).
+bool same_arm(const Config& a, const Config& b, std::size_t arm);
+/// The same for both arms.
+bool same_joints(const Config& a, const Config& b);
+
+/// The largest distance between an effector and its grasp point (arm i holds pairing[i]) along
+/// the straight motion a -> b, at a quarter, half and three quarters of the way.
+double closure_deviation(const Scene& scene, const Config& a, const Config& b,
+                         std::array<int, 2> pairing);
 
 /// Transit search settings from a planner's three.
 TransitSettings transit_settings(double step_rad, long max_expansions, bool shortcuts);
