@@ -17,6 +17,7 @@ add_library(dualarm_core STATIC
   src/plan_io.cpp
   src/planner1.cpp
   src/planner2.cpp
+  src/planner3.cpp
   src/planner_run.cpp
   src/render_svg.cpp
   src/scene.cpp
