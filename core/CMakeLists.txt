@@ -22,6 +22,7 @@ add_library(dualarm_core STATIC
   src/render_svg.cpp
   src/scene.cpp
   src/scene_io.cpp
+  src/scene_gen.cpp
   src/transit.cpp
   src/validity.cpp
   src/workspace_potential.cpp

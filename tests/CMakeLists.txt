@@ -16,6 +16,7 @@ set(DUALARM_TEST_SOURCES
   core/planner2_test.cpp
   core/render_svg_test.cpp
   core/scene_io_test.cpp
+  core/scene_gen_test.cpp
   core/scenes_test.cpp
   core/transit_test.cpp
   core/validity_test.cpp

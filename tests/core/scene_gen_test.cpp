@@ -1,0 +1,97 @@
+// Random scenes of Planner 3's kind (scene_gen.h): the same seed gives the same scene, every
+// scene is valid with a free start and goal at which the arms hold the bar, and scenes differ
+// between k and between seeds.
+
+#include "dualarm/scene_gen.h"
+
+#include "dualarm/chain3.h"
+#include "dualarm/scene_io.h"
+#include "dualarm/validity.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+namespace dualarm {
+namespace {
+
+TEST_CASE("the same seed and k give the same scene", "[scene_gen]") {
+  for (const std::uint64_t seed : {std::uint64_t{1}, std::uint64_t{42}}) {
+    for (int k = 1; k <= 2; ++k) {
+      INFO("seed " << seed << ", k " << k);
+      CHECK(write_scene(generate_scene(seed, k)) == write_scene(generate_scene(seed, k)));
+    }
+  }
+}
+
+TEST_CASE("generated scenes are valid, held and free at start and goal", "[scene_gen]") {
+  const SceneGenSettings settings;
+  std::set<std::string> texts;
+  for (const std::uint64_t seed : {std::uint64_t{1}, std::uint64_t{7}}) {
+    for (int k = 1; k <= 4; ++k) {
+      const Scene scene = generate_scene(seed, k, settings);
+      INFO(scene.name);
+      CHECK(scene.name == "random-" + std::to_string(seed) + "-" + std::to_string(k));
+      const std::string text = write_scene(scene);
+      texts.insert(text);
+
+      const SceneReadResult read = read_scene(text);
+      for (const InputIssue& e : read.errors) UNSCOPED_INFO(e.text());
+      REQUIRE(read.errors.empty());
+      REQUIRE(read.scene.has_value());
+      CHECK(write_scene(*read.scene) == text);
+
+      const Scene& s = *read.scene;
+      CHECK(s.arms_layer == ArmsLayer::Same);
+      CHECK(s.workspace.hi.x() == 10.0);
+      CHECK(s.workspace.hi.y() == 8.0);
+      CHECK(s.object.length == 3.0);
+      CHECK(s.object.radius == 0.0);
+      REQUIRE(s.obstacles.size() >= 1);
+      REQUIRE(s.obstacles.size() <= 4);
+      for (const Obstacle& o : s.obstacles) {
+        const double w = o.box.hi.x() - o.box.lo.x();
+        const double h = o.box.hi.y() - o.box.lo.y();
+        CHECK(o.polygon.size() == 4);
+        CHECK(w >= settings.min_obstacle_size_m - 0.006);
+        CHECK(w <= settings.max_obstacle_size_m + 0.006);
+        CHECK(h >= settings.min_obstacle_size_m - 0.006);
+        CHECK(h <= settings.max_obstacle_size_m + 0.006);
+      }
+
+      const Validity validity(s);
+      CHECK(validity.is_free(s.start));
+      CHECK(validity.is_free(s.goal));
+      CHECK(std::hypot(s.start.object.x - s.goal.object.x, s.start.object.y - s.goal.object.y) >=
+            settings.min_travel_m);
+
+      // the arms hold the bar at both ends with one pairing or the other
+      const Chain3Grid grid = make_chain3_grid(s);
+      REQUIRE(grid.status == PlanStatus::Solved);
+      for (const Config* c : {&s.start, &s.goal}) {
+        Chain3Coords coords;
+        const bool held = chain3_coords_of(s, grid, *c, {0, 1}, coords) ||
+                          chain3_coords_of(s, grid, *c, {1, 0}, coords);
+        CHECK(held);
+      }
+    }
+  }
+  // different k, and different seeds, give different scenes
+  CHECK(texts.size() == 8);
+}
+
+TEST_CASE("scene generation refuses k below 1 and impossible settings", "[scene_gen]") {
+  CHECK_THROWS_AS(generate_scene(1, 0), std::invalid_argument);
+  SceneGenSettings crowded;
+  crowded.base_clearance_m = 20.0;  // no obstacle can be that far from both bases
+  crowded.max_draws = 5;
+  CHECK_THROWS_WITH(generate_scene(1, 1, crowded),
+                    Catch::Contains("random-1-1: no usable draw in 5 draws"));
+}
+
+}  // namespace
+}  // namespace dualarm
