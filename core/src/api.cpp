@@ -105,6 +105,15 @@ const std::initializer_list<std::string_view> kOptionKeys = {"planner",
                                                              "max_jump_points",
                                                              "jump_max_expansions",
                                                              "successor_order",
+                                                             "walk_probability",
+                                                             "escape_attempts",
+                                                             "walk_max_steps",
+                                                             "max_minima",
+                                                             "transit_walk_max_steps",
+                                                             "transit_max_motions",
+                                                             "transit_goals_tried",
+                                                             "smoothing_trials",
+                                                             "potential_grid",
                                                              "progress_interval_s"};
 // In the order of the enum, so that read_choice's index casts to it.
 const std::initializer_list<std::string_view> kArbitrationNames = {"min_plus_max", "sum"};
@@ -125,6 +134,14 @@ constexpr std::int64_t kMaxCgraspCells = 200;  // per turn: 2 * 200^3 cells, 16 
 constexpr double kMaxIncrements = 60.0;        // a quarter turn of 120 cells: beyond, not "close"
 constexpr std::int64_t kMaxJumpPoints = 100'000;          // each is one transit search
 constexpr std::int64_t kMaxJumpExpansions = 100'000'000;  // work bound of one transit search
+constexpr std::int64_t kMaxEscapeAttempts = 1'000;  // each is a walk or a transit and a descent
+constexpr std::int64_t kMaxWalkSteps = 10'000;      // a walk's duration bound, in grid steps
+constexpr std::int64_t kMaxMinima = 10'000'000;     // the search's work bound, in local minima
+constexpr std::int64_t kMaxTransitMotions = 10'000'000;  // a transit's work bound, in motions
+constexpr std::int64_t kMaxTransitGoals = 100;           // each is one more transit attempt
+constexpr std::int64_t kMaxSmoothingTrials = 100'000;    // random shortcuts per subpath
+constexpr std::int64_t kMinPotentialGrid = 8;            // cells along the workspace's longer side
+constexpr std::int64_t kMaxPotentialGrid = 1024;         // as Planner 1's grid axes
 
 // A bound as a person writes it: 30, not 30.0.
 std::string bound_text(double x) {
@@ -208,12 +225,16 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
   if (const auto* v = optional_member(root, "arbitration")) {
     if (const auto k = json_util::read_choice(*v, "arbitration", issues, kArbitrationNames)) {
       out.planner1.arbitration = static_cast<Arbitration>(*k);
+      out.planner3.arbitration = static_cast<Arbitration>(*k);
     }
   }
   if (const auto* v = optional_member(root, "arbitration_epsilon")) {
     const auto x = read_bounded(*v, "arbitration_epsilon", issues, Sign::NonNegative, std::nullopt,
                                 kMaxEpsilon);
-    if (x) out.planner1.arbitration_epsilon = *x;
+    if (x) {
+      out.planner1.arbitration_epsilon = *x;
+      out.planner3.arbitration_epsilon = *x;
+    }
   }
   if (const auto* v = optional_member(root, "closeness_cells")) {
     const auto x = read_bounded(*v, "closeness_cells", issues, Sign::Positive, std::nullopt,
@@ -226,6 +247,7 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
     if (x) {
       out.planner1.transit_step_rad = *x * kPi / 180.0;
       out.planner2.transit_step_rad = *x * kPi / 180.0;
+      out.planner3.transit_step_rad = *x * kPi / 180.0;
     }
   }
   if (const auto* v = optional_member(root, "bar_margin_m")) {
@@ -263,17 +285,26 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
   if (const auto* v = optional_member(root, "cgrasp_cells_per_turn")) {
     const auto x = json_util::read_integer(*v, "cgrasp_cells_per_turn", issues, kMinCgraspCells,
                                            kMaxCgraspCells);
-    if (x) out.planner2.cgrasp.cells_per_turn = static_cast<int>(*x);
+    if (x) {
+      out.planner2.cgrasp.cells_per_turn = static_cast<int>(*x);
+      out.planner3.chain.cells_per_turn = static_cast<int>(*x);
+    }
   }
   if (const auto* v = optional_member(root, "closeness_increments")) {
     const auto x = read_bounded(*v, "closeness_increments", issues, Sign::Positive, std::nullopt,
                                 kMaxIncrements);
-    if (x) out.planner2.cgrasp.closeness_increments = *x;
+    if (x) {
+      out.planner2.cgrasp.closeness_increments = *x;
+      out.planner3.chain.closeness_increments = *x;
+    }
   }
   if (const auto* v = optional_member(root, "glue_increments")) {
     const auto x = read_bounded(*v, "glue_increments", issues, Sign::NonNegative, std::nullopt,
                                 kMaxIncrements);
-    if (x) out.planner2.cgrasp.glue_increments = *x;
+    if (x) {
+      out.planner2.cgrasp.glue_increments = *x;
+      out.planner3.chain.glue_increments = *x;
+    }
   }
   if (const auto* v = optional_member(root, "max_jump_points")) {
     const auto x = json_util::read_integer(*v, "max_jump_points", issues, 1, kMaxJumpPoints);
@@ -288,6 +319,44 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
     if (const auto k = json_util::read_choice(*v, "successor_order", issues, kSuccessorNames)) {
       out.planner2.successor_order = static_cast<SuccessorOrder>(*k);
     }
+  }
+  if (const auto* v = optional_member(root, "walk_probability")) {
+    const auto x = read_bounded(*v, "walk_probability", issues, Sign::Any, 0.0, 1.0);
+    if (x) out.planner3.walk_probability = *x;
+  }
+  if (const auto* v = optional_member(root, "escape_attempts")) {
+    const auto x = json_util::read_integer(*v, "escape_attempts", issues, 1, kMaxEscapeAttempts);
+    if (x) out.planner3.escape_attempts = static_cast<int>(*x);
+  }
+  if (const auto* v = optional_member(root, "walk_max_steps")) {
+    const auto x = json_util::read_integer(*v, "walk_max_steps", issues, 1, kMaxWalkSteps);
+    if (x) out.planner3.walk_max_steps = static_cast<int>(*x);
+  }
+  if (const auto* v = optional_member(root, "max_minima")) {
+    const auto x = json_util::read_integer(*v, "max_minima", issues, 1, kMaxMinima);
+    if (x) out.planner3.max_minima = static_cast<long>(*x);
+  }
+  if (const auto* v = optional_member(root, "transit_walk_max_steps")) {
+    const auto x = json_util::read_integer(*v, "transit_walk_max_steps", issues, 1, kMaxWalkSteps);
+    if (x) out.planner3.transit_walk_max_steps = static_cast<int>(*x);
+  }
+  if (const auto* v = optional_member(root, "transit_max_motions")) {
+    const auto x =
+        json_util::read_integer(*v, "transit_max_motions", issues, 1, kMaxTransitMotions);
+    if (x) out.planner3.transit_max_motions = static_cast<long>(*x);
+  }
+  if (const auto* v = optional_member(root, "transit_goals_tried")) {
+    const auto x = json_util::read_integer(*v, "transit_goals_tried", issues, 1, kMaxTransitGoals);
+    if (x) out.planner3.transit_goals_tried = static_cast<int>(*x);
+  }
+  if (const auto* v = optional_member(root, "smoothing_trials")) {
+    const auto x = json_util::read_integer(*v, "smoothing_trials", issues, 0, kMaxSmoothingTrials);
+    if (x) out.planner3.smoothing_trials = static_cast<int>(*x);
+  }
+  if (const auto* v = optional_member(root, "potential_grid")) {
+    const auto x =
+        json_util::read_integer(*v, "potential_grid", issues, kMinPotentialGrid, kMaxPotentialGrid);
+    if (x) out.planner3.potential_grid = static_cast<int>(*x);
   }
   if (const auto* v = optional_member(root, "progress_interval_s")) {
     const auto x = json_util::read_number(*v, "progress_interval_s", issues, Sign::NonNegative);
@@ -471,6 +540,16 @@ std::string normalized_plan_options(std::string_view options_text) {
   out["jump_max_expansions"] = p2.transit_max_expansions;
   out["successor_order"] =
       p2.successor_order == SuccessorOrder::GoalThenSize ? "goal_then_size" : "index";
+  const Planner3Settings& p3 = defaults.planner3;
+  out["walk_probability"] = p3.walk_probability;
+  out["escape_attempts"] = p3.escape_attempts;
+  out["walk_max_steps"] = p3.walk_max_steps;
+  out["max_minima"] = p3.max_minima;
+  out["transit_walk_max_steps"] = p3.transit_walk_max_steps;
+  out["transit_max_motions"] = p3.transit_max_motions;
+  out["transit_goals_tried"] = p3.transit_goals_tried;
+  out["smoothing_trials"] = p3.smoothing_trials;
+  out["potential_grid"] = p3.potential_grid;
   out["progress_interval_s"] = defaults.progress_interval_s;
   // the document's values as it wrote them: degrees converted twice might not come back exactly
   if (!options_text.empty()) {

@@ -17,10 +17,10 @@ InputError in_document(const InputError& error, std::string_view document);
 // parse_scene with every path starting with "scene".
 Scene parse_scene_of(std::string_view scene_text);
 
-// "1" today; "1, 2, 3" once the other planners exist.
+// "1, 2, 3": the numbers of kPlanners.
 std::string planner_list();
 bool is_planner(std::int64_t number);
-// "unknown planner 4 (available: 1)".
+// "unknown planner 4 (available: 1, 2, 3)".
 std::string unknown_planner(std::int64_t number);
 
 }  // namespace dualarm::api::detail

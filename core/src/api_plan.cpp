@@ -4,6 +4,7 @@
 #include "dualarm/api.h"
 #include "dualarm/planner1.h"
 #include "dualarm/planner2.h"
+#include "dualarm/planner3.h"
 
 #include <algorithm>
 #include <optional>
@@ -32,6 +33,8 @@ Plan run_planner(const Scene& scene, const PlanOptions& options, ProgressFn prog
       return plan_planner1(scene, options.planner1, context);
     case 2:
       return plan_planner2(scene, options.planner2, context);
+    case 3:
+      return plan_planner3(scene, options.planner3, context);
     default:
       // only a caller's `adjust` can get here: the reader refuses unknown planners
       throw InputError({{"options.planner", detail::unknown_planner(options.planner)}});

@@ -321,6 +321,94 @@ TEST_CASE("plan options set planner 2's keys, and the transit keys both planners
   CHECK(defaults.planner2.successor_order == SuccessorOrder::GoalThenSize);
 }
 
+TEST_CASE("plan options set planner 3's keys, and the keys it shares with planners 1 and 2",
+          "[api]") {
+  const api::PlanOptions options = api::read_plan_options(R"({
+    "planner": 3, "walk_probability": 0.5, "escape_attempts": 7, "walk_max_steps": 25,
+    "max_minima": 1234567, "transit_walk_max_steps": 9, "transit_max_motions": 2000,
+    "transit_goals_tried": 3, "smoothing_trials": 0, "potential_grid": 64,
+    "cgrasp_cells_per_turn": 90, "closeness_increments": 2.5, "glue_increments": 0.5,
+    "transit_step_deg": 6, "arbitration": "sum", "arbitration_epsilon": 0.25})");
+  CHECK(options.planner == 3);
+  const Planner3Settings& p3 = options.planner3;
+  CHECK(p3.walk_probability == 0.5);
+  CHECK(p3.escape_attempts == 7);
+  CHECK(p3.walk_max_steps == 25);
+  CHECK(p3.max_minima == 1234567);
+  CHECK(p3.transit_walk_max_steps == 9);
+  CHECK(p3.transit_max_motions == 2000);
+  CHECK(p3.transit_goals_tried == 3);
+  CHECK(p3.smoothing_trials == 0);
+  CHECK(p3.potential_grid == 64);
+  CHECK(p3.chain.cells_per_turn == 90);
+  CHECK(p3.chain.closeness_increments == 2.5);
+  CHECK(p3.chain.glue_increments == 0.5);
+  CHECK_THAT(p3.transit_step_rad, WithinAbs(6.0 * kPi / 180.0, 1e-15));
+  CHECK(p3.arbitration == Arbitration::Sum);
+  CHECK(p3.arbitration_epsilon == 0.25);
+  // the shared keys still reach the other planners
+  CHECK(options.planner2.cgrasp.cells_per_turn == 90);
+  CHECK(options.planner1.arbitration == Arbitration::Sum);
+  // the ends of each range are accepted
+  const api::PlanOptions low = api::read_plan_options(R"({
+    "walk_probability": 0, "escape_attempts": 1, "walk_max_steps": 1, "max_minima": 1,
+    "transit_walk_max_steps": 1, "transit_max_motions": 1, "transit_goals_tried": 1,
+    "smoothing_trials": 0, "potential_grid": 8})");
+  CHECK(low.planner3.walk_probability == 0.0);
+  CHECK(low.planner3.potential_grid == 8);
+  const api::PlanOptions high = api::read_plan_options(R"({
+    "walk_probability": 1, "escape_attempts": 1000, "walk_max_steps": 10000,
+    "max_minima": 10000000, "transit_walk_max_steps": 10000, "transit_max_motions": 10000000,
+    "transit_goals_tried": 100, "smoothing_trials": 100000, "potential_grid": 1024})");
+  CHECK(high.planner3.walk_probability == 1.0);
+  CHECK(high.planner3.max_minima == 10'000'000);
+  CHECK(high.planner3.transit_max_motions == 10'000'000);
+  CHECK(high.planner3.smoothing_trials == 100'000);
+}
+
+TEST_CASE("planner 3's defaults are its settings' own, and the options report them", "[api]") {
+  const Planner3Settings own;
+  const Planner3Settings read = api::read_plan_options("").planner3;
+  CHECK(read.walk_probability == own.walk_probability);
+  CHECK(read.escape_attempts == own.escape_attempts);
+  CHECK(read.max_minima == own.max_minima);
+  CHECK(read.chain.cells_per_turn == own.chain.cells_per_turn);
+  CHECK(read.transit_step_rad == own.transit_step_rad);
+  const json reported = json::parse(api::normalized_plan_options(""));
+  CHECK(reported["walk_probability"] == 0.8);
+  CHECK(reported["escape_attempts"] == 16);
+  CHECK(reported["walk_max_steps"] == 40);
+  CHECK(reported["max_minima"] == 20000);
+  CHECK(reported["transit_walk_max_steps"] == 30);
+  CHECK(reported["transit_max_motions"] == 6000);
+  CHECK(reported["transit_goals_tried"] == 6);
+  CHECK(reported["smoothing_trials"] == 120);
+  CHECK(reported["potential_grid"] == 128);
+  CHECK(reported["walk_probability"] == own.walk_probability);
+  CHECK(reported["escape_attempts"] == own.escape_attempts);
+  CHECK(reported["walk_max_steps"] == own.walk_max_steps);
+  CHECK(reported["max_minima"] == own.max_minima);
+  CHECK(reported["transit_walk_max_steps"] == own.transit_walk_max_steps);
+  CHECK(reported["transit_max_motions"] == own.transit_max_motions);
+  CHECK(reported["transit_goals_tried"] == own.transit_goals_tried);
+  CHECK(reported["smoothing_trials"] == own.smoothing_trials);
+  CHECK(reported["potential_grid"] == own.potential_grid);
+  // A shared key reports one default (another planner's); it must be planner 3's too.
+  CHECK(reported["cgrasp_cells_per_turn"] == own.chain.cells_per_turn);
+  CHECK(reported["closeness_increments"] == own.chain.closeness_increments);
+  CHECK(reported["glue_increments"] == own.chain.glue_increments);
+  CHECK_THAT(reported["transit_step_deg"].get<double>(),
+             WithinAbs(own.transit_step_rad * 180.0 / kPi, 1e-12));
+  CHECK(reported["arbitration"] == "min_plus_max");
+  CHECK(own.arbitration == Arbitration::MinPlusMax);
+  CHECK(reported["arbitration_epsilon"] == own.arbitration_epsilon);
+  // and read back, the report gives planner 3 the same settings
+  const Planner3Settings again = api::read_plan_options(api::normalized_plan_options("")).planner3;
+  CHECK(again.walk_probability == own.walk_probability);
+  CHECK(again.transit_step_rad == own.transit_step_rad);
+  CHECK(again.chain.glue_increments == own.chain.glue_increments);
+}
+
 TEST_CASE("bad plan options are refused with the options path and the value written", "[api]") {
   const auto [text, message] = GENERATE(table<const char*, const char*>({
       {"[1]", "options: must be an object, got array"},
@@ -331,7 +419,7 @@ TEST_CASE("bad plan options are refused with the options path and the value writ
       {R"({"grid": [128, 128, 1000]})", "options.grid[2]: must be from 8 to 720 (got 1000)"},
       {R"({"grid": [128, 128.5, 120]})", "options.grid[1]: must be an integer (got 128.5)"},
       {R"({"planner": 1.5})", "options.planner: must be an integer (got 1.5)"},
-      {R"({"planner": 4})", "options.planner: unknown planner 4 (available: 1, 2)"},
+      {R"({"planner": 4})", "options.planner: unknown planner 4 (available: 1, 2, 3)"},
       {R"({"cgrasp_cells_per_turn": 7})",
        "options.cgrasp_cells_per_turn: must be from 8 to 200 (got 7)"},
       {R"({"cgrasp_cells_per_turn": 120.5})",
@@ -343,6 +431,37 @@ TEST_CASE("bad plan options are refused with the options path and the value writ
        "options.jump_max_expansions: must be from 1 to 100000000 (got -5)"},
       {R"({"successor_order": "random"})",
        R"(options.successor_order: must be "goal_then_size" or "index" (got "random"))"},
+      {R"({"walk_probability": 1.5})", "options.walk_probability: must be from 0 to 1 (got 1.5)"},
+      {R"({"walk_probability": -0.1})", "options.walk_probability: must be from 0 to 1 (got -0.1)"},
+      {R"({"walk_probability": "0.8"})", "options.walk_probability: must be a number, got string"},
+      {R"({"escape_attempts": 0})", "options.escape_attempts: must be from 1 to 1000 (got 0)"},
+      {R"({"escape_attempts": 1001})",
+       "options.escape_attempts: must be from 1 to 1000 (got 1001)"},
+      {R"({"escape_attempts": 2.5})", "options.escape_attempts: must be an integer (got 2.5)"},
+      {R"({"walk_max_steps": 0})", "options.walk_max_steps: must be from 1 to 10000 (got 0)"},
+      {R"({"walk_max_steps": 10001})",
+       "options.walk_max_steps: must be from 1 to 10000 (got 10001)"},
+      {R"({"max_minima": 0})", "options.max_minima: must be from 1 to 10000000 (got 0)"},
+      {R"({"max_minima": 10000001})",
+       "options.max_minima: must be from 1 to 10000000 (got 10000001)"},
+      {R"({"transit_walk_max_steps": 0})",
+       "options.transit_walk_max_steps: must be from 1 to 10000 (got 0)"},
+      {R"({"transit_walk_max_steps": 20000})",
+       "options.transit_walk_max_steps: must be from 1 to 10000 (got 20000)"},
+      {R"({"transit_max_motions": 0})",
+       "options.transit_max_motions: must be from 1 to 10000000 (got 0)"},
+      {R"({"transit_max_motions": 10000001})",
+       "options.transit_max_motions: must be from 1 to 10000000 (got 10000001)"},
+      {R"({"transit_goals_tried": 0})",
+       "options.transit_goals_tried: must be from 1 to 100 (got 0)"},
+      {R"({"transit_goals_tried": 101})",
+       "options.transit_goals_tried: must be from 1 to 100 (got 101)"},
+      {R"({"smoothing_trials": -1})",
+       "options.smoothing_trials: must be from 0 to 100000 (got -1)"},
+      {R"({"smoothing_trials": 100001})",
+       "options.smoothing_trials: must be from 0 to 100000 (got 100001)"},
+      {R"({"potential_grid": 7})", "options.potential_grid: must be from 8 to 1024 (got 7)"},
+      {R"({"potential_grid": 1025})", "options.potential_grid: must be from 8 to 1024 (got 1025)"},
       {R"({"seed": -1})", "options.seed: must be an unsigned 64-bit integer (got -1)"},
       {R"({"time_limit_s": 0})", "options.time_limit_s: must be > 0 (got 0)"},
       {R"({"time_limit_s": "10"})", "options.time_limit_s: must be a number, got string"},
@@ -487,6 +606,21 @@ TEST_CASE("plan gives a valid scene outside the planner's assumptions status inv
   CHECK(plan.segments.empty());
 }
 
+TEST_CASE("planner 3 refuses a scene of 2-link arms with status invalid_scene, saying why",
+          "[api]") {
+  const std::string scene_text = test::read_repo_file("scenes/figure-4.json");
+  const Plan plan = api::plan_result(scene_text, R"({"planner": 3, "seed": 7})", {}, {});
+  CHECK(plan.status == PlanStatus::InvalidScene);
+  CHECK(plan.planner == "planner3");
+  CHECK(plan.seed == 7);
+  CHECK_THAT(plan.message, Contains("3-link"));
+  CHECK(plan.segments.empty());
+  // the same through the JSON door
+  const json doc = json::parse(api::plan(scene_text, R"({"planner": 3})"));
+  CHECK(doc["status"] == "invalid_scene");
+  CHECK_THAT(doc["message"].get<std::string>(), Contains("3-link"));
+}
+
 TEST_CASE("plan refuses a bad scene and bad options together, each path naming its document",
           "[api]") {
   const std::string bad_scene = replaced(kScene, R"("base": [7, 1])", R"("base": [70, 1])");
@@ -499,8 +633,8 @@ TEST_CASE("plan refuses a bad scene and bad options together, each path naming i
     CHECK(error.issues()[1].path == "options.grid[2]");
   }
   CHECK_THROWS_WITH(api::plan("{", ""), StartsWith("scene: "));
-  CHECK_THROWS_WITH(api::plan_result(kScene, "", [](api::PlanOptions& o) { o.planner = 3; }, {}),
-                    "options.planner: unknown planner 3 (available: 1, 2)");
+  CHECK_THROWS_WITH(api::plan_result(kScene, "", [](api::PlanOptions& o) { o.planner = 4; }, {}),
+                    "options.planner: unknown planner 4 (available: 1, 2, 3)");
 }
 
 TEST_CASE("plan reports progress that never goes back, and cancels when told to", "[api]") {

@@ -311,6 +311,15 @@ TEST_CASE("normalized plan options name every key and read back to the same opti
                                         "max_jump_points",
                                         "jump_max_expansions",
                                         "successor_order",
+                                        "walk_probability",
+                                        "escape_attempts",
+                                        "walk_max_steps",
+                                        "max_minima",
+                                        "transit_walk_max_steps",
+                                        "transit_max_motions",
+                                        "transit_goals_tried",
+                                        "smoothing_trials",
+                                        "potential_grid",
                                         "progress_interval_s"};
   const std::string defaults = api::normalized_plan_options("");
   CHECK(keys_of(defaults) == all);

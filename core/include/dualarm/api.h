@@ -9,6 +9,7 @@
 #include "dualarm/plan_context.h"
 #include "dualarm/planner1.h"
 #include "dualarm/planner2.h"
+#include "dualarm/planner3.h"
 #include "dualarm/render_svg.h"
 #include "dualarm/scene_io.h"
 
@@ -77,7 +78,7 @@ std::string render_svg_with(std::string_view scene_text, std::string_view plan_t
                             const RenderSettings& settings);
 
 /// The planners `plan` can run, by their number in the paper (Planner 1 is its section 4).
-inline constexpr std::array<int, 2> kPlanners{1, 2};
+inline constexpr std::array<int, 3> kPlanners{1, 2, 3};
 // Limits of the options' grid, also the CLI's --grid.
 inline constexpr int kMinGridCells = 4;     // per axis of the workspace
 inline constexpr int kMaxGridCells = 1024;  // per axis of the workspace
@@ -92,6 +93,7 @@ struct PlanOptions {
   double progress_interval_s = 0.05;  // s, at least this long between two progress calls
   Planner1Settings planner1{};        // planner 1's settings (grid, arbitration, ...)
   Planner2Settings planner2{};        // planner 2's (C_grasp grid, jump points, ...)
+  Planner3Settings planner3{};        // planner 3's (closed-chain grid, escapes, transits, ...)
 };
 
 /// Reads an options document; empty text gives the defaults. Throws InputError with paths that
