@@ -303,7 +303,7 @@ err_has '--seed: must be an unsigned 64-bit integer \(got -1\)'
 run "plan with a zero time limit" 2 plan "$FREE" --time-limit 0
 err_has '--time-limit: must be > 0'
 run "plan with an unknown planner" 2 plan "$FREE" --planner 9
-err_has '--planner: unknown planner 9 \(available: 1, 2\)'
+err_has '--planner: unknown planner 9 \(available: 1, 2, 3\)'
 
 # ---- link, and links in place of a scene ----
 BASE_URL="http://127.0.0.1:8080/"
