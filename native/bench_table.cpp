@@ -1,10 +1,13 @@
 #include "bench_table.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <utility>
 
 namespace dualarm::cli {
 namespace {
@@ -76,6 +79,15 @@ Spread spread_of(std::vector<double> values) {
   s.max = values.back();
   s.median = n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
   return s;
+}
+
+double percentile_of(std::vector<double> values, double percent) {
+  std::sort(values.begin(), values.end());
+  const double n = static_cast<double>(values.size());
+  // the rank ceil(p n), from 1; the small slack keeps 95 % of 20 at rank 19 despite rounding
+  const double rank = std::ceil(percent / 100.0 * n - 1e-9);
+  const std::size_t index = static_cast<std::size_t>(std::clamp(rank, 1.0, n)) - 1;
+  return values[index];
 }
 
 std::string cpu_model() {
@@ -167,6 +179,92 @@ std::string bench_table(const std::vector<SceneBench>& scenes) {
     }
   }
   return out + notes;
+}
+
+namespace {
+
+// "85.0%"
+std::string rate_text(std::size_t solved, std::size_t runs) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f%%",
+                100.0 * static_cast<double>(solved) / static_cast<double>(runs));
+  return text;
+}
+
+// The items of a count map, most frequent first, then in the key's order.
+template <typename Key>
+std::vector<std::pair<Key, std::size_t>> by_frequency(const std::map<Key, std::size_t>& counts) {
+  std::vector<std::pair<Key, std::size_t>> items(counts.begin(), counts.end());
+  std::stable_sort(items.begin(), items.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  return items;
+}
+
+}  // namespace
+
+std::string seeds_table(const std::vector<SceneBench>& scenes) {
+  std::size_t scene_width = 5;
+  for (const SceneBench& s : scenes) scene_width = std::max(scene_width, s.scene.size());
+  constexpr std::size_t kCountWidth = 6;
+  constexpr std::size_t kNumberWidth = 10;
+  constexpr std::size_t kSolvedNumberWidth = 13;
+  std::string out = padded("scene", scene_width) + "  " + padded("runs", kCountWidth, true) + "  " +
+                    padded("solved", kCountWidth, true) + "  " + padded("rate", kCountWidth, true) +
+                    "  " + padded("median", kNumberWidth, true) + "  " +
+                    padded("p95", kNumberWidth, true) + "  " +
+                    padded("median_solved", kSolvedNumberWidth, true) + "  " +
+                    padded("p95_solved", kSolvedNumberWidth, true) + "\n";
+  const std::string blank(scene_width, ' ');
+  for (const SceneBench& s : scenes) {
+    if (s.skipped || s.runs.empty()) {
+      out += padded(s.scene, scene_width) + "  skipped: " + s.skip_reason + "\n";
+      continue;
+    }
+    std::vector<double> all;
+    std::vector<double> solved;
+    std::map<std::string, std::size_t> by_status;
+    std::map<std::pair<std::string, std::string>, std::size_t> by_message;
+    for (const BenchRun& run : s.runs) {
+      const auto it = run.stats.find("time_ms");
+      const bool timed = it != run.stats.end();
+      if (timed) all.push_back(it->second);
+      if (run.status == PlanStatus::Solved) {
+        if (timed) solved.push_back(it->second);
+        continue;
+      }
+      ++by_status[to_string(run.status)];
+      ++by_message[{to_string(run.status), run.message}];
+    }
+    const std::size_t solved_count = s.runs.size() - [&] {
+      std::size_t n = 0;
+      for (const auto& [status, count] : by_status) n += count;
+      return n;
+    }();
+    const auto number = [](const std::vector<double>& values, bool p95, std::size_t width) {
+      if (values.empty()) return padded("-", width, true);
+      return padded(milliseconds(p95 ? percentile_of(values, 95.0) : spread_of(values).median),
+                    width, true);
+    };
+    out += padded(s.scene, scene_width) + "  " +
+           padded(std::to_string(s.runs.size()), kCountWidth, true) + "  " +
+           padded(std::to_string(solved_count), kCountWidth, true) + "  " +
+           padded(rate_text(solved_count, s.runs.size()), kCountWidth, true) + "  " +
+           number(all, false, kNumberWidth) + "  " + number(all, true, kNumberWidth) + "  " +
+           number(solved, false, kSolvedNumberWidth) + "  " +
+           number(solved, true, kSolvedNumberWidth) + "\n";
+    if (by_status.empty()) continue;
+    std::string counts;
+    for (const auto& [status, count] : by_frequency(by_status)) {
+      counts += counts.empty() ? "" : ", ";
+      counts += std::to_string(count) + " " + status;
+    }
+    out += blank + "  not solved: " + counts + "\n";
+    for (const auto& [key, count] : by_frequency(by_message)) {
+      out += blank + "  " + padded(std::to_string(count), kCountWidth, true) + "  " + key.first +
+             (key.second.empty() ? "" : ": " + key.second) + "\n";
+    }
+  }
+  return out;
 }
 
 }  // namespace dualarm::cli

@@ -1,6 +1,9 @@
 #pragma once
-// The table `dualarm bench` prints: per scene, the status and regrasps of its runs and the median,
-// min and max of every timing stat. wasm/bench.mjs prints the same table for the wasm module.
+// The tables `dualarm bench` prints. With --runs: per scene, the status and regrasps of its runs
+// and the median, min and max of every timing stat. With --seeds: per scene, how many of its runs
+// (one per seed) were solved, the median and 95th percentile of time_ms over all runs and over the
+// solved ones, and what the others gave, by status and by message. wasm/bench.mjs prints the same
+// tables for the wasm module.
 
 #include "dualarm/plan.h"
 
@@ -34,6 +37,10 @@ struct Spread {
 // Of a non-empty list; the median of an even count is the mean of the two middle values.
 Spread spread_of(std::vector<double> values);
 
+// The nearest-rank percentile of a non-empty list: the smallest value with at least `percent` %
+// of the values at or below it (percent in (0, 100]; 100 gives the max).
+double percentile_of(std::vector<double> values, double percent);
+
 // The CPU's model name from /proc/cpuinfo, or "unknown CPU".
 std::string cpu_model();
 
@@ -43,5 +50,11 @@ std::string machine_line(const std::string& cpu, unsigned cores, const std::stri
 // The table, one line per timing stat of each scene ("time_ms" first), then a note for every
 // scene whose runs gave different plans.
 std::string bench_table(const std::vector<SceneBench>& scenes);
+
+// The table of `--seeds`: one line per scene (runs, solved, rate, then median and p95 of time_ms
+// over all runs and over the solved runs, "-" when there are none), then for a scene with runs not
+// solved a line of counts by status and one line per distinct (status, message), most frequent
+// first. Skipped scenes as in bench_table.
+std::string seeds_table(const std::vector<SceneBench>& scenes);
 
 }  // namespace dualarm::cli

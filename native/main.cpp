@@ -4,6 +4,7 @@
 #include "bench_table.h"
 #include "dualarm/api.h"
 #include "dualarm/plan_io.h"
+#include "dualarm/scene_gen.h"
 #include "dualarm/scene_io.h"
 #include "file_io.h"
 #include "terminal.h"
@@ -248,6 +249,12 @@ CLI::Validator grid_validator() {
       "NXxNYxNTHETA");
 }
 
+// What --planner's numbers are, for plan and bench. The validator accepts what the api runs.
+constexpr const char* kPlannerHelp =
+    "1 (the paper's first: 2-link arms above the bar's plane), 2 (its second: 2-link arms in "
+    "the bar's plane, joint stops allowed) or 3 (its third: redundant 3-link arms in the bar's "
+    "plane, randomized, so --seed matters)";
+
 CLI::Validator planner_validator() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
@@ -341,8 +348,7 @@ Verb add_plan(CLI::App& app) {
       ->required();
   CLI::Option* planner = command
                              ->add_option("--planner", options->planner,
-                                          "Planner to run: 1 (the paper's first, arms above the "
-                                          "bar) or 2 (its second, arms in the bar's plane)")
+                                          std::string("Planner to run: ") + kPlannerHelp)
                              ->check(planner_validator());
   CLI::Option* grid = command
                           ->add_option("--grid", options->grid,
@@ -351,8 +357,12 @@ Verb add_plan(CLI::App& app) {
   CLI::Option* time_limit =
       command->add_option("--time-limit", options->time_limit_s, "Seconds before status timeout")
           ->check(positive_validator());
-  CLI::Option* seed = command->add_option("--seed", options->seed, "Random seed (default 1)")
-                          ->check(seed_validator());
+  CLI::Option* seed =
+      command
+          ->add_option("--seed", options->seed,
+                       "Random seed (default 1): Planner 3 draws every choice from it, Planner 2 "
+                       "its jump points; Planner 1 ignores it")
+          ->check(seed_validator());
   command->add_flag("--no-regrasps", options->no_regrasps,
                     "Planner 1: keep one grasp type along the whole bar path");
   command->add_option("--options", options->options_file,
@@ -465,62 +475,105 @@ Verb add_link(CLI::App& app) {
           }};
 }
 
-// The bundled scenes, when the binary runs where it was built from.
-std::vector<std::string> bundled_scenes() {
-  const std::filesystem::path folder = std::filesystem::path(DUALARM_SOURCE_DIR) / "scenes";
+// The *.json files of a folder, sorted.
+std::vector<std::string> scenes_in(const std::filesystem::path& folder) {
   std::error_code error;
   std::vector<std::string> files;
   for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
     if (entry.path().extension() == ".json") files.push_back(entry.path().string());
   }
-  if (error || files.empty()) {
+  if (error) throw FileError("cannot read '" + folder.string() + "': " + error.message());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// The bundled scenes, when the binary runs where it was built from.
+std::vector<std::string> bundled_scenes() {
+  const std::filesystem::path folder = std::filesystem::path(DUALARM_SOURCE_DIR) / "scenes";
+  std::vector<std::string> files;
+  try {
+    files = scenes_in(folder);
+  } catch (const FileError&) {
+  }
+  if (files.empty()) {
     throw FileError("no scenes in '" + folder.string() + "': give them with --scene FILE");
   }
-  std::sort(files.begin(), files.end());
   return files;
 }
 
 Verb add_bench(CLI::App& app) {
   struct Options {
     int runs = 10;
+    int seeds = 0;
     std::vector<std::string> scenes;
+    std::vector<std::string> scene_dirs;
     int planner = 1;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command =
       app.add_subcommand("bench", "Time a planner on the scenes it applies to, several runs each");
-  command->add_option("--runs", options->runs, "Runs per scene")
+  CLI::Option* runs =
+      command->add_option("--runs", options->runs, "Runs per scene, all with seed 1")
+          ->check(CLI::Range(1, 100000))
+          ->capture_default_str();
+  command
+      ->add_option("--seeds", options->seeds,
+                   "Run seeds 1 to K once each per scene and report the success rate (instead of "
+                   "--runs)")
       ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
+      ->excludes(runs);
   command->add_option("--scene", options->scenes,
                       "Scene file (repeatable; default: scenes/*.json)");
-  command->add_option("--planner", options->planner, "Planner to time")
+  command->add_option("--scene-dir", options->scene_dirs,
+                      "Every *.json of a folder, sorted, after the --scene files (repeatable)");
+  command
+      ->add_option("--planner", options->planner, std::string("Planner to time: ") + kPlannerHelp)
       ->check(planner_validator())
       ->capture_default_str();
   command->footer(
-      "Prints the machine and, per scene, status, regrasps and the median, min and max of every\n"
-      "timing stat of the plan (time_ms and each phase's *_ms), in milliseconds. Scenes outside\n"
-      "the planner's assumptions (status invalid_scene) are listed as skipped.\n"
-      "Exit 0 done (whatever the statuses), 2 unusable input or bad usage.");
+      "With --runs: per scene, status, regrasps and the median, min and max of every timing stat\n"
+      "of the plan (time_ms and each phase's *_ms), in milliseconds.\n"
+      "With --seeds K: per scene, runs, solved, success rate, the median and 95th percentile of\n"
+      "time_ms over all runs and over the solved runs, and the runs not solved by status and by\n"
+      "message. Scenes outside the planner's assumptions (status invalid_scene) are listed as\n"
+      "skipped. Exit 0 done (whatever the statuses), 2 unusable input or bad usage.");
   return {command, [options] {
-            const std::vector<std::string> files =
-                options->scenes.empty() ? bundled_scenes() : options->scenes;
-            std::cout << "dualarm bench: planner " << options->planner << ", " << options->runs
-                      << (options->runs == 1 ? " run" : " runs")
-                      << " per scene, default options, times in ms\n"
+            std::vector<std::string> files = options->scenes;
+            for (const std::string& dir : options->scene_dirs) {
+              const std::vector<std::string> found = scenes_in(dir);
+              if (found.empty()) throw FileError("no scenes in '" + dir + "': no *.json file");
+              files.insert(files.end(), found.begin(), found.end());
+            }
+            if (files.empty()) files = bundled_scenes();
+            const bool by_seed = options->seeds > 0;
+            const int count = by_seed ? options->seeds : options->runs;
+            std::cout << "dualarm bench: planner " << options->planner << ", ";
+            if (!by_seed) {
+              std::cout << count << (count == 1 ? " run" : " runs") << " per scene";
+            } else if (count == 1) {
+              std::cout << "seed 1, one run per scene";
+            } else {
+              std::cout << "seeds 1 to " << count << ", one run each per scene";
+            }
+            std::cout << ", default options, times in ms\n"
                       << machine_line(
                              cpu_model(),
                              static_cast<unsigned>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN))),
                              api::build_info())
                       << "\n\n"
                       << std::flush;
-            const auto adjust = [&](api::PlanOptions& o) { o.planner = options->planner; };
             std::vector<SceneBench> table;
             for (const std::string& file : files) {
               const std::string text = read_document(file);
               SceneBench bench;
               bench.scene = std::filesystem::path(file).stem().string();
-              for (int r = 0; r < options->runs; ++r) {
+              for (int r = 0; r < count; ++r) {
+                // --runs: seed 1 every time; --seeds: seed r + 1
+                const auto seed = static_cast<std::uint64_t>(by_seed ? r + 1 : 1);
+                const auto adjust = [&](api::PlanOptions& o) {
+                  o.planner = options->planner;
+                  o.seed = seed;
+                };
                 const Plan plan = api::plan_result(text, "", adjust, {});
                 if (plan.status == PlanStatus::InvalidScene) {
                   bench.skipped = true;
@@ -531,9 +584,54 @@ Verb add_bench(CLI::App& app) {
               }
               table.push_back(std::move(bench));
             }
-            std::cout << bench_table(table);
+            std::cout << (by_seed ? seeds_table(table) : bench_table(table));
             return kExitOk;
           }};
+}
+
+Verb add_generate(CLI::App& app) {
+  struct Options {
+    int count = 1;
+    std::uint64_t seed = 1;
+    std::string output;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "generate", "Write random scenes of Planner 3's kind (figure-1's arms, random obstacles)");
+  command->add_option("--count", options->count, "Scenes to write, k = 1 to N")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  command->add_option("--seed", options->seed, "Random seed of the scenes")
+      ->check(seed_validator())
+      ->capture_default_str();
+  command
+      ->add_option("-o,--output", options->output,
+                   "Folder to write DIR/random-SEED-k.json into (made when missing)")
+      ->required();
+  command->footer(
+      "Each scene: figure-1's two 3-link arms and 3 m bar in its 10 x 8 m workspace, 1 to 4\n"
+      "random rectangles (0.6 to 1.8 m) away from the bases, and a random start and goal at which\n"
+      "the arms hold the bar in a free grasp configuration. The same seed gives the same files.\n"
+      "Prints 'wrote DIR/random-SEED-k.json' per file. Exit 0 written, 2 a folder that cannot\n"
+      "be made or written, or bad usage.");
+  return {
+      command, [options] {
+        const std::filesystem::path dir(options->output);
+        std::error_code error;
+        if (std::filesystem::exists(dir, error)) {
+          if (!std::filesystem::is_directory(dir, error))
+            throw FileError("cannot write into '" + options->output + "': not a folder");
+        } else if (!std::filesystem::create_directories(dir, error) || error) {
+          throw FileError("cannot make the folder '" + options->output + "': " + error.message());
+        }
+        for (int k = 1; k <= options->count; ++k) {
+          const Scene scene = generate_scene(options->seed, k);
+          const std::string path = (dir / (scene.name + ".json")).string();
+          write_text_file(path, write_scene(scene, 2) + "\n");
+          std::cout << "wrote " << path << '\n' << std::flush;
+        }
+        return kExitOk;
+      }};
 }
 
 int run(int argc, char** argv) {
@@ -550,6 +648,7 @@ int run(int argc, char** argv) {
   verbs.push_back(add_plan(app));
   verbs.push_back(add_link(app));
   verbs.push_back(add_bench(app));
+  verbs.push_back(add_generate(app));
 
   // A word that is not a verb would otherwise read as "argument was not expected".
   if (argc > 1 && argv[1][0] != '-') {
