@@ -81,7 +81,7 @@ grep -q -- '-1' "$TMP/bad-scene.json" || { echo "could not make the bad scene" >
 # ---- top level ----
 run "top-level help" 0 --help
 out_has '^Usage: dualarm '
-for verb in validate check render plan link bench; do out_has "^  $verb "; done
+for verb in validate check render plan link bench generate; do out_has "^  $verb "; done
 run "version" 0 --version
 out_has '^dualarm [0-9]+\.[0-9]+\.[0-9]+$'
 run "no verb" 2
@@ -404,10 +404,91 @@ run "bench with no runs" 2 bench --runs 0 --scene "$FREE"
 err_has 'runs'
 run "bench a missing scene" 2 bench --scene "$TMP/no-such-scene.json"
 err_has "^cannot read '$TMP/no-such-scene.json'"
+run "bench says what the planners are" 0 bench --help
+out_has '1 \(the paper.s first'
+out_has '3 \(its third: redundant 3-link arms'
+run "plan says what the planners are" 0 plan --help
+out_has '2 \(its second: 2-link arms in'
+out_has 'randomized, so --seed matters'
+# seeds 1 to 2 of a scene that planner 1 solves, one it fails (about 0.3 s a run) and one it skips
+WALL="$ROOT/scenes/p1-wall.json"
+run "bench over seeds" 0 bench --seeds 2 --scene "$FREE" --scene "$WALL" --scene "$ROOT/scenes/figure-1.json"
+out_has '^dualarm bench: planner 1, seeds 1 to 2, one run each per scene, default options'
+out_has '^machine: .+, [0-9]+ cores?; build: [A-Za-z ]+, .+, native$'
+out_has '^scene +runs +solved +rate +median +p95 +median_solved +p95_solved$'
+out_has '^p1-free +2 +2 +100\.0%( +[0-9]+\.[0-9]{3}){4}$'
+out_has '^p1-wall +2 +0 +0\.0%( +[0-9]+\.[0-9]{3}){2} +- +-$'
+out_has '^ +not solved: 2 failed$'
+out_has '^ +2  failed: no bar path at 128x128x120: '
+out_has '^figure-1 +skipped: .*arms_layer'
+run "bench over one seed" 0 bench --seeds 1 --scene "$FREE"
+out_has '^dualarm bench: planner 1, seed 1, one run per scene'
+out_has '^p1-free +1 +1 +100\.0%'
+run "bench with runs and seeds" 2 bench --runs 2 --seeds 2 --scene "$FREE"
+err_has 'excludes'
+out_empty
+run "bench with no seeds" 2 bench --seeds 0 --scene "$FREE"
+err_has 'seeds'
+mkdir -p "$TMP/bench-dir" "$TMP/no-scenes"
+cp "$FREE" "$TMP/bench-dir/b.json"
+cp "$ROOT/tests/data/scenes/p2-free.json" "$TMP/bench-dir/a.json"
+: >"$TMP/bench-dir/notes.txt"
+run "bench a scene folder" 0 bench --seeds 1 --planner 2 --scene-dir "$TMP/bench-dir"
+if grep -En '^(a|b) ' "$OUT" | cut -d: -f2 | cut -c1 | tr -d '\n' | grep -qx ab; then pass; else
+  fail "the folder's scenes are not a then b"
+fi
+out_has '^a +1 +1 +100\.0%'
+out_has '^b +skipped: '
+run "bench a folder without scenes" 2 bench --scene-dir "$TMP/no-scenes"
+err_has "^no scenes in '$TMP/no-scenes'"
+run "bench a missing folder" 2 bench --scene-dir "$TMP/no-such-dir"
+err_has "^cannot read '$TMP/no-such-dir'"
+
+# ---- generate ----
+run "generate help" 0 generate --help
+out_has '^Usage: dualarm generate \[OPTIONS\]'
+for option in --count --seed --output; do out_has "$option"; done
+run "generate three scenes" 0 generate --count 3 --seed 5 -o "$TMP/gen/a"
+out_lines 3
+for k in 1 2 3; do
+  out_has "^wrote $TMP/gen/a/random-5-$k.json\$"
+  "$BIN" validate "$TMP/gen/a/random-5-$k.json" >"$TMP/validate-out" 2>&1 &&
+    grep -qx "valid: random-5-$k" "$TMP/validate-out" && pass || fail "random-5-$k is not valid"
+done
+if [[ $(ls "$TMP/gen/a" | wc -l) -eq 3 ]]; then pass; else fail "not 3 files in the folder"; fi
+run "generate the same seed again" 0 generate --count 2 --seed 5 --output "$TMP/gen/b"
+for k in 1 2; do
+  if cmp -s "$TMP/gen/a/random-5-$k.json" "$TMP/gen/b/random-5-$k.json"; then pass; else
+    fail "random-5-$k.json differs between two runs of the same seed"
+  fi
+done
+run "generate another seed" 0 generate --seed 6 -o "$TMP/gen/c"
+out_lines 1
+if ! cmp -s "$TMP/gen/a/random-5-1.json" "$TMP/gen/c/random-6-1.json"; then pass; else
+  fail "seeds 5 and 6 gave the same scene"
+fi
+if ! cmp -s "$TMP/gen/a/random-5-1.json" "$TMP/gen/a/random-5-2.json"; then pass; else
+  fail "scenes 1 and 2 of seed 5 are the same"
+fi
+run "generate without a folder" 2 generate --count 1
+err_has 'output'
+out_empty
+run "generate no scenes" 2 generate --count 0 -o "$TMP/gen/d"
+err_has 'count'
+run "generate too many scenes" 2 generate --count 10001 -o "$TMP/gen/d"
+err_has 'count'
+run "generate a count that is not a number" 2 generate --count two -o "$TMP/gen/d"
+err_has 'count'
+run "generate a negative seed" 2 generate --seed -1 -o "$TMP/gen/d"
+err_has 'unsigned 64-bit integer'
+if [[ ! -e "$TMP/gen/d" ]]; then pass; else fail "a folder was made for bad arguments"; fi
+run "generate into a file" 2 generate -o "$FREE"
+err_has "^cannot write into '$FREE': not a folder$"
+out_empty
 
 # ---- docs/cli.md stays true to --help ----
 DOC="$ROOT/docs/cli.md"
-for verb in validate check render plan link bench; do
+for verb in validate check render plan link bench generate; do
   CASE="docs of $verb"
   "$BIN" "$verb" --help >"$OUT" 2>"$ERR"
   if grep -q "^## \`dualarm $verb " "$DOC"; then pass; else fail "no section for $verb"; fi
