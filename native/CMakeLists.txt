@@ -9,3 +9,14 @@ add_executable(dualarm
 target_link_libraries(dualarm PRIVATE dualarm_core dualarm_warnings CLI11::CLI11)
 # `dualarm bench` times the bundled scenes of the tree it was built from.
 target_compile_definitions(dualarm PRIVATE DUALARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The bench tables, unit-tested on their own (they are the CLI's, not the core's).
+if(DUALARM_TESTS)
+  find_package(Catch2 2.13 REQUIRED)
+  add_executable(dualarm_bench_table_tests ../tests/core/main.cpp bench_table_test.cpp bench_table.cpp)
+  target_link_libraries(dualarm_bench_table_tests PRIVATE dualarm_core dualarm_warnings
+                        Catch2::Catch2)
+  # this folder is added before the top level enables testing, so it enables its own
+  enable_testing()
+  add_test(NAME bench_table COMMAND dualarm_bench_table_tests)
+endif()
