@@ -10,6 +10,7 @@ import { flipElbow, graspPoint } from './kinematics.js';
 import { ScenePanel, typedNumber } from './panel.js';
 import { Player } from './player.js';
 import { PlannerWorker } from './planner.js';
+import { planFigures } from './stats.js';
 import { collidingBodies, drawable, newErrors, newScene, sceneToText } from './scene.js';
 import { bodiesAt, configAt, heldGrasps, planTimeline } from './timeline.js';
 
@@ -49,6 +50,8 @@ const ui = {
   maxJumpPoints: $('max-jump-points-input'),
   closenessIncrements: $('closeness-increments-input'),
   successorOrder: $('successor-order-select'),
+  escapeAttempts: $('escape-attempts-input'),
+  walkProbability: $('walk-probability-input'),
   planStats: $('plan-stats'),
   extraOptions: $('extra-options'),
   plan: $('plan-button'),
@@ -79,18 +82,20 @@ const ui = {
 const defaultFields = Object.freeze({
   planner: 1, grid: Object.freeze([128, 128, 120]), time_limit_s: 60, seed: 1,
   cgrasp_cells_per_turn: 120, max_jump_points: 30, closeness_increments: 3,
-  successor_order: 'goal_then_size',
+  successor_order: 'goal_then_size', escape_attempts: 16, walk_probability: 0.8,
 });
 const sharedKeys = ['planner', 'time_limit_s', 'seed'];
 const plannerKeys = Object.freeze({
   1: ['grid'],
   2: ['cgrasp_cells_per_turn', 'max_jump_points', 'closeness_increments', 'successor_order'],
+  3: ['escape_attempts', 'walk_probability'],
 });
 const fieldKeys = Object.keys(defaultFields);
 // The planners' names in the planner list.
 const plannerNames = Object.freeze({
   1: 'arms above the bar (paper §4)',
   2: 'arms in the bar\'s plane (paper §5)',
+  3: 'redundant 3-link arms (paper §6)',
 });
 const progressIntervalS = 0.02;  // short runs still report progress
 const fragmentKey = '#scene=';
@@ -499,6 +504,8 @@ function settingFields() {
     { input: ui.maxJumpPoints, key: 'max_jump_points', ...number },
     { input: ui.closenessIncrements, key: 'closeness_increments', ...number },
     { input: ui.successorOrder, key: 'successor_order', parse: String, show: String },
+    { input: ui.escapeAttempts, key: 'escape_attempts', ...number },
+    { input: ui.walkProbability, key: 'walk_probability', ...number },
   ];
 }
 
@@ -571,24 +578,33 @@ function settingChanged(input) {
 
 /**
  * The planner made for a scene's layout: 1 for arms above the bar, 2 for two 2-link arms in its
- * plane, null otherwise. Only a suggestion when a scene is picked; the core judges the scene.
+ * plane, 3 for two 3-link arms in its plane, null otherwise. Only a suggestion when a scene is
+ * picked; the core judges the scene.
  */
 function plannerForLayout(scene) {
   if (!scene) return null;
   if (scene.armsLayer === 'above') return 1;
-  const twoLinks = scene.arms.length === 2 && scene.arms.every((arm) => arm.links.length === 2);
-  return twoLinks ? 2 : null;
+  const links = (n) => scene.arms.length === 2 && scene.arms.every((arm) => arm.links.length === n);
+  if (links(2)) return 2;
+  return links(3) ? 3 : null;
 }
 
+// What a scene that suggestPlanner switched for has, in words.
+const layoutWords = Object.freeze({
+  1: 'its arms above the bar',
+  2: 'its arms in the bar\'s plane',
+  3: 'two 3-link arms in the bar\'s plane',
+});
+
 /**
- * After a bundled scene is picked from the list: switches between planners 1 and 2 when the
- * other one is the scene's, and says so under the planner. Never on a link, a file or a new scene,
+ * After a bundled scene is picked from the list: switches to the scene's planner (1, 2 or 3) when
+ * another one is selected, and says so under the planner. Never on a link, a file or a new scene,
  * whose planner (or the user's) stays.
  */
 function suggestPlanner() {
   const current = state.fields.planner;
   const wanted = plannerForLayout(state.scene);
-  if (![1, 2].includes(current) || wanted === null || wanted === current) return;
+  if (!Object.hasOwn(layoutWords, current) || wanted === null || wanted === current) return;
   if (!ui.planner.querySelector(`option[value="${wanted}"]`)) return;
   const candidate = { ...state.fields, planner: wanted };
   try {
@@ -600,42 +616,18 @@ function suggestPlanner() {
   ui.planner.value = String(wanted);
   fieldMessage(ui.planner, '');
   showPlannerFields();
-  const layout = wanted === 1 ? 'its arms above the bar' : 'its arms in the bar\'s plane';
   ui.plannerNote.textContent =
-    `Planner ${wanted} selected: ${state.scene.name || 'this scene'} has ${layout}, Planner ${current} does not plan it.`;
+    `Planner ${wanted} selected: ${state.scene.name || 'this scene'} has ${layoutWords[wanted]}, Planner ${current} does not plan it.`;
 }
 
 // ---- planning ----
 
 let elapsedTimer = 0;
 
-// Planner 2's figures of its manipulation graph, from the plan's stats: [label, value] rows.
-function graphFigures(stats) {
-  const has = (...keys) => keys.every((k) => typeof stats?.[k] === 'number');
-  const count = (x) => Math.round(x).toLocaleString('en-US');
-  const ms = (x) => `${count(x)} ms`;
-  const rows = [];
-  if (has('components_p01', 'components_p10')) {
-    rows.push(['C_grasp components, pairing [0, 1]', count(stats.components_p01)]);
-    rows.push(['C_grasp components, pairing [1, 0]', count(stats.components_p10)]);
-  }
-  if (has('nodes_reached')) rows.push(['nodes reached', count(stats.nodes_reached)]);
-  if (has('links')) rows.push(['links found', count(stats.links)]);
-  if (has('jump_points_tried', 'jump_points')) {
-    rows.push(['jump points tried', `${count(stats.jump_points_tried)} of ${count(stats.jump_points)}`]);
-  }
-  if (has('transit_searches')) rows.push(['transit searches', count(stats.transit_searches)]);
-  if (has('components_used')) rows.push(['components on the path', count(stats.components_used)]);
-  for (const [key, label] of [['grid_ms', 'C_grasp grid'], ['components_ms', 'components'],
-    ['graph_ms', 'graph search'], ['transfer_ms', 'transfer paths'], ['check_ms', 'check']]) {
-    if (has(key)) rows.push([`time: ${label}`, ms(stats[key])]);
-  }
-  return rows;
-}
-
-/** The plan's figures under the outcome (Planner 2's manipulation graph), or nothing. */
+/** The plan's figures under the outcome (Planner 2's graph, Planner 3's search), or nothing. */
 function showPlanStats(plan) {
-  const rows = plan?.planner === 'planner2' ? graphFigures(plan.stats) : [];
+  const { caption, rows } = planFigures(plan);
+  ui.planStats.caption.textContent = caption;
   ui.planStats.tBodies[0].replaceChildren(...rows.map(([label, value]) => {
     const tr = element('tr');
     const th = element('th', label);

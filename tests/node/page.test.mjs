@@ -21,7 +21,8 @@ const pageModules = readdirSync(path.join(repoRoot, 'web'))
 
 test('the page\'s modules are all checked here', () => {
   for (const file of ['web/app.js', 'web/draw.js', 'web/editor.js', 'web/history.js',
-    'web/panel.js', 'web/planner.js', 'web/player.js', 'web/timeline.js', 'web/worker.js']) {
+    'web/panel.js', 'web/planner.js', 'web/player.js', 'web/stats.js', 'web/timeline.js',
+    'web/worker.js']) {
     assert.ok(pageModules.includes(file), file);
   }
 });
@@ -88,7 +89,8 @@ test('the page has every element of its contract, once', () => {
     'outcome-message', 'play-button', 'speed-select', 'scrub', 'prev-event', 'next-event',
     'timeline', 'show-trace', 'download-svg', 'download-plan', 'copy-link', 'link-output',
     'planner-note', 'grid-field', 'planner2-settings', 'cgrasp-cells-input', 'cgrasp-step-degrees',
-    'max-jump-points-input', 'closeness-increments-input', 'successor-order-select', 'plan-stats']) {
+    'max-jump-points-input', 'closeness-increments-input', 'successor-order-select', 'plan-stats',
+    'planner3-settings', 'escape-attempts-input', 'walk-probability-input']) {
     assert.equal(ids.filter((x) => x === id).length, 1, id);
   }
   assert.match(html, /<body data-plan-state="idle">/);
