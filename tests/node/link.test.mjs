@@ -222,6 +222,8 @@ test('readPlanOptions gives every key normalized, or the options reader\'s messa
     'bar_margin_m', 'arm_clearance_m', 'closeness_max_turn_deg', 'regrasp_placement',
     'transit_retries', 'transit_shortcuts', 'cgrasp_cells_per_turn', 'closeness_increments',
     'glue_increments', 'max_jump_points', 'jump_max_expansions', 'successor_order',
+    'walk_probability', 'escape_attempts', 'walk_max_steps', 'max_minima', 'transit_walk_max_steps',
+    'transit_max_motions', 'transit_goals_tried', 'smoothing_trials', 'potential_grid',
     'progress_interval_s']);
   assert.deepEqual(normalized.grid, [64, 64, 60]);
   assert.equal(normalized.seed, 42);

@@ -94,7 +94,11 @@ describe('plan options', () => {
     ['a grid of two values', { grid: [32, 32] }, /^options\.grid: must have exactly 3 entries/],
     ['a fractional grid', { grid: [32, 32.5, 40] }, /^options\.grid\[1\]: must be an integer/],
     ['a negative seed', { seed: -1 }, /^options\.seed: /],
-    ['an unknown planner', { planner: 9 }, /^options\.planner: unknown planner 9 \(available: 1, 2\)$/],
+    ['an unknown planner', { planner: 9 }, /^options\.planner: unknown planner 9 \(available: 1, 2, 3\)$/],
+    ['planner 3 with no escape attempt', { planner: 3, escape_attempts: 0 },
+      /^options\.escape_attempts: must be from 1 to 1000 \(got 0\)$/],
+    ['a walk probability above 1', { planner: 3, walk_probability: 1.5 },
+      /^options\.walk_probability: must be from 0 to 1 \(got 1\.5\)$/],
     ['a misspelt key', { time_limit: 5 }, /^options\.time_limit: unknown key/],
     ['an array', [1], /^options: must be an object, got array$/],
   ];
