@@ -1,6 +1,7 @@
 #include "dualarm/scene_gen.h"
 
 #include "dualarm/chain3.h"
+#include "dualarm/detmath.h"
 #include "dualarm/random.h"
 #include "dualarm/validity.h"
 
@@ -45,14 +46,15 @@ double uniform(Random& rng, double lo, double hi) {
   return lo + (hi - lo) * rng.unit();
 }
 
-double rounded(double x, double unit) {
-  return std::round(x / unit) * unit;
+// x to the nearest 1 / per: the integer count divided, so that 4.56 is the double nearest 4.56.
+double rounded(double x, double per) {
+  return std::round(x * per) / per;
 }
 
 double box_distance(const Aabb& box, Vec2 p) {
   const double dx = std::max({box.lo.x() - p.x(), 0.0, p.x() - box.hi.x()});
   const double dy = std::max({box.lo.y() - p.y(), 0.0, p.y() - box.hi.y()});
-  return std::hypot(dx, dy);
+  return dm::hypot(dx, dy);
 }
 
 // One rectangle inside the workspace, or nothing when it comes too near a base.
@@ -60,14 +62,14 @@ std::optional<Obstacle> draw_obstacle(Random& rng, const Scene& scene,
                                       const SceneGenSettings& settings, int index) {
   const Aabb& ws = scene.workspace;
   const double w =
-      rounded(uniform(rng, settings.min_obstacle_size_m, settings.max_obstacle_size_m), 0.01);
+      rounded(uniform(rng, settings.min_obstacle_size_m, settings.max_obstacle_size_m), 100.0);
   const double h =
-      rounded(uniform(rng, settings.min_obstacle_size_m, settings.max_obstacle_size_m), 0.01);
-  const double x0 = rounded(uniform(rng, ws.lo.x(), ws.hi.x() - w), 0.01);
-  const double y0 = rounded(uniform(rng, ws.lo.y(), ws.hi.y() - h), 0.01);
+      rounded(uniform(rng, settings.min_obstacle_size_m, settings.max_obstacle_size_m), 100.0);
+  const double x0 = rounded(uniform(rng, ws.lo.x(), ws.hi.x() - w), 100.0);
+  const double y0 = rounded(uniform(rng, ws.lo.y(), ws.hi.y() - h), 100.0);
   // the far corners rounded on their own, so that the file holds two decimals
-  const double x1 = rounded(x0 + w, 0.01);
-  const double y1 = rounded(y0 + h, 0.01);
+  const double x1 = rounded(x0 + w, 100.0);
+  const double y1 = rounded(y0 + h, 100.0);
   Obstacle o;
   o.name = "block " + std::to_string(index + 1);
   o.polygon = {Vec2{x0, y0}, Vec2{x1, y0}, Vec2{x1, y1}, Vec2{x0, y1}};
@@ -96,10 +98,10 @@ std::optional<Config> draw_held_pose(Random& rng, const Scene& scene, const Vali
   const Aabb& ws = scene.workspace;
   for (int t = 0; t < settings.pose_tries; ++t) {
     Pose pose;
-    pose.x = rounded(uniform(rng, ws.lo.x(), ws.hi.x()), 0.01);
-    pose.y = rounded(uniform(rng, ws.lo.y(), ws.hi.y()), 0.01);
-    pose.theta = rounded(uniform(rng, -kPi, kPi), 0.001);
-    if (avoid && std::hypot(pose.x - avoid->x, pose.y - avoid->y) < settings.min_travel_m) continue;
+    pose.x = rounded(uniform(rng, ws.lo.x(), ws.hi.x()), 100.0);
+    pose.y = rounded(uniform(rng, ws.lo.y(), ws.hi.y()), 100.0);
+    pose.theta = rounded(uniform(rng, -kPi, kPi), 1000.0);
+    if (avoid && dm::hypot(pose.x - avoid->x, pose.y - avoid->y) < settings.min_travel_m) continue;
     // the bar inside the workspace and every grasp point within its arm's reach, before the scan
     const Segment bar = bar_segment(scene.object, pose);
     bool inside = true;
@@ -113,7 +115,7 @@ std::optional<Config> draw_held_pose(Random& rng, const Scene& scene, const Vali
       for (std::size_t i = 0; i < 2; ++i) {
         const Vec2 g = grasp_point(scene.object, pose, pairing[i]);
         const Vec2 base = scene.arms[i].base;
-        reach = reach && std::hypot(g.x() - base.x(), g.y() - base.y()) <= scene.arms[i].reach();
+        reach = reach && dm::hypot(g.x() - base.x(), g.y() - base.y()) <= scene.arms[i].reach();
       }
       if (!reach) continue;
       const Chain3Scan scan = chain3_scan_pair(scene, validity, grid, pose, pairing, 1);
@@ -128,7 +130,8 @@ void check_settings(int k, const SceneGenSettings& s) {
   const bool ok = k >= 1 && s.min_obstacles >= 0 && s.max_obstacles >= s.min_obstacles &&
                   s.min_obstacle_size_m > 0.0 && s.max_obstacle_size_m >= s.min_obstacle_size_m &&
                   s.max_obstacle_size_m < 8.0 && s.base_clearance_m >= 0.0 &&
-                  s.min_travel_m >= 0.0 && s.pose_tries >= 1 && s.max_draws >= 1;
+                  s.min_travel_m >= 0.0 && s.obstacle_tries >= 1 && s.pose_tries >= 1 &&
+                  s.max_draws >= 1;
   if (!ok) throw std::invalid_argument("generate_scene: k must be >= 1 and the settings in range");
 }
 
@@ -150,7 +153,11 @@ Scene generate_scene(std::uint64_t seed, int k, const SceneGenSettings& settings
                                      settings.max_obstacles - settings.min_obstacles + 1)));
     bool placed = true;
     for (int j = 0; j < count && placed; ++j) {
-      std::optional<Obstacle> o = draw_obstacle(rng, scene, settings, j);
+      // a rectangle too near a base is drawn again, so that crowded draws are not the rarer
+      std::optional<Obstacle> o;
+      for (int t = 0; t < settings.obstacle_tries && !o; ++t) {
+        o = draw_obstacle(rng, scene, settings, j);
+      }
       if (o) {
         scene.obstacles.push_back(std::move(*o));
       } else {

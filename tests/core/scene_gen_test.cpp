@@ -15,6 +15,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace dualarm {
 namespace {
@@ -82,6 +83,28 @@ TEST_CASE("generated scenes are valid, held and free at start and goal", "[scene
   }
   // different k, and different seeds, give different scenes
   CHECK(texts.size() == 8);
+}
+
+// The same draws on every platform: the unit tests also run in wasm, where a std:: distribution or
+// the platform's libm would give other numbers. The rounded values are exact; the joints come from
+// the inverse kinematics of the grasp found.
+TEST_CASE("scene 1 of seed 1 is the same everywhere", "[scene_gen]") {
+  const Scene s = generate_scene(1, 1);
+  REQUIRE(s.obstacles.size() == 1);
+  const std::vector<Vec2>& p = s.obstacles[0].polygon;
+  REQUIRE(p.size() == 4);
+  CHECK(p[0].x() == 4.56);
+  CHECK(p[0].y() == 5.94);
+  CHECK(p[2].x() == 6.35);
+  CHECK(p[2].y() == 7.63);
+  CHECK(s.start.object.x == 6.38);
+  CHECK(s.start.object.y == 1.65);
+  CHECK(s.start.object.theta == -1.957);
+  CHECK(s.goal.object.x == 4.47);
+  CHECK(s.goal.object.y == 5.58);
+  CHECK(s.goal.object.theta == -3.017);
+  CHECK(s.start.arms[0][0] == Approx(1.245081999554075).margin(1e-12));
+  CHECK(s.goal.arms[1][2] == Approx(-1.473331296550127).margin(1e-12));
 }
 
 TEST_CASE("scene generation refuses k below 1 and impossible settings", "[scene_gen]") {

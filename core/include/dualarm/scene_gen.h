@@ -20,6 +20,7 @@ struct SceneGenSettings {
   double max_obstacle_size_m = 1.8;
   double base_clearance_m = 1.0;  // the least distance from an obstacle to either arm's base
   double min_travel_m = 2.0;      // the least distance between the bar's start and goal midpoints
+  int obstacle_tries = 20;        // rectangles drawn for each obstacle before the draw fails
   int pose_tries = 40;            // bar poses drawn for the start, then for the goal, per draw
   int max_draws = 100;            // draws (obstacles, then start and goal) before giving up
 };
@@ -29,12 +30,13 @@ std::string generated_scene_name(std::uint64_t seed, int k);
 
 /// Scene `k` (k >= 1) of `seed`: obstacles, then a start and a goal pose of the bar inside the
 /// workspace and clear of the obstacles, each held by the first free grasp configuration that
-/// chain3_scan_pair finds there, pairing {0, 1} tried before {1, 0}. A draw that fails (an
-/// obstacle too near a base, no pose with a free grasp) is followed by the next draw of the same
-/// stream; after settings.max_draws, std::runtime_error names the scene and what failed most.
-/// Positions are rounded to 0.01 m and angles of the bar to 0.001 rad, so that the files read
-/// well; the arms' joints are exactly those of the grasp found. The scene is valid
-/// (read_scene(write_scene(scene)) has no error) and start and goal are collision-free.
+/// chain3_scan_pair finds there, pairing {0, 1} tried before {1, 0}. A rectangle too near a base
+/// is drawn again (settings.obstacle_tries); a draw that fails (no such rectangle, no pose with a
+/// free grasp) is followed by the next draw of the same stream; after settings.max_draws,
+/// std::runtime_error names the scene and what failed most. Positions are rounded to 0.01 m and
+/// angles of the bar to 0.001 rad, so that the files read well; the arms' joints are exactly those
+/// of the grasp found. The scene is valid (read_scene(write_scene(scene)) has no error) and start
+/// and goal are collision-free.
 Scene generate_scene(std::uint64_t seed, int k, const SceneGenSettings& settings = {});
 
 }  // namespace dualarm
