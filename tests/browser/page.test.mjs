@@ -18,7 +18,8 @@ const contractIds = [
   'prev-event', 'next-event', 'timeline', 'show-trace', 'download-svg', 'download-plan',
   'copy-link', 'link-output', 'planner-note', 'grid-field', 'planner2-settings', 'cgrasp-cells-input',
   'cgrasp-step-degrees', 'max-jump-points-input', 'closeness-increments-input',
-  'successor-order-select', 'plan-stats',
+  'successor-order-select', 'plan-stats', 'planner3-settings', 'escape-attempts-input',
+  'walk-probability-input',
 ];
 const hooks = ['sceneText', 'settings', 'planText', 'progressEvents', 'worldToClient', 'frame'];
 

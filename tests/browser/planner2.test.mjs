@@ -185,7 +185,6 @@ describe('Planner 2 in the page', () => {
   session.test('picking a scene from the list selects the planner made for its layout',
     async ({ open, shot }) => {
       const page = await open();
-      const planner = () => page.locator('#planner-select').inputValue();
       await showScene(page, 'figure-4.json');
       await waitUntil(page, 'planner 2 for figure-4',
         () => document.getElementById('planner-select').value === '2');
@@ -195,10 +194,10 @@ describe('Planner 2 in the page', () => {
       await waitUntil(page, 'planner 1 for figure-2',
         () => document.getElementById('planner-select').value === '1');
       assert.match(await text(page, 'planner-note'), /Planner 1 selected: figure-2 has its arms above the bar/);
-      // figure-1's arms have three links: neither planner is its, and the planner stays.
+      // figure-1's arms have three links: Planner 3 is its (tests/browser/planner3.test.mjs).
       await showScene(page, 'figure-1.json');
-      assert.equal(await planner(), '1');
-      assert.equal((await text(page, 'planner-note')).trim(), '');
+      await waitUntil(page, 'planner 3 for figure-1', () => document.getElementById('planner-select').value === '3');
+      assert.match(await text(page, 'planner-note'), /Planner 3 selected: figure-1 has two 3-link arms/);
 
       // A planner chosen by hand is kept for the scene open: Planner 1 on figure-4 is refused by
       // the core, which says why, and the outcome has no graph figures.
