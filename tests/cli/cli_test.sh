@@ -452,10 +452,14 @@ run "generate three scenes" 0 generate --count 3 --seed 5 -o "$TMP/gen/a"
 out_lines 3
 for k in 1 2 3; do
   out_has "^wrote $TMP/gen/a/random-5-$k.json\$"
-  "$BIN" validate "$TMP/gen/a/random-5-$k.json" >"$TMP/validate-out" 2>&1 &&
-    grep -qx "valid: random-5-$k" "$TMP/validate-out" && pass || fail "random-5-$k is not valid"
+  if "$BIN" validate "$TMP/gen/a/random-5-$k.json" >"$TMP/validate-out" 2>&1 &&
+    grep -qx "valid: random-5-$k" "$TMP/validate-out"; then
+    pass
+  else
+    fail "random-5-$k is not valid"
+  fi
 done
-if [[ $(ls "$TMP/gen/a" | wc -l) -eq 3 ]]; then pass; else fail "not 3 files in the folder"; fi
+if [[ $(find "$TMP/gen/a" -type f | wc -l) -eq 3 ]]; then pass; else fail "not 3 files in the folder"; fi
 run "generate the same seed again" 0 generate --count 2 --seed 5 --output "$TMP/gen/b"
 for k in 1 2; do
   if cmp -s "$TMP/gen/a/random-5-$k.json" "$TMP/gen/b/random-5-$k.json"; then pass; else
