@@ -30,7 +30,7 @@ Arm figure1_arm(std::string name, Vec2 base) {
   return arm;
 }
 
-Scene figure1_frame(std::uint64_t seed, int k) {
+Scene figure1_frame(std::uint64_t seed, int k, double grasp_beyond_ends_m) {
   Scene scene;
   scene.name = generated_scene_name(seed, k);
   scene.workspace = Aabb{{0.0, 0.0}, {10.0, 8.0}};
@@ -38,7 +38,8 @@ Scene figure1_frame(std::uint64_t seed, int k) {
   scene.arms = {figure1_arm("left", {3.5, 0.5}), figure1_arm("right", {6.5, 0.5})};
   scene.object.length = 3.0;
   scene.object.radius = 0.0;
-  scene.object.grasp_points = {Vec2{-1.5, 0.0}, Vec2{1.5, 0.0}};
+  const double g = 0.5 * scene.object.length + grasp_beyond_ends_m;
+  scene.object.grasp_points = {Vec2{-g, 0.0}, Vec2{g, 0.0}};
   return scene;
 }
 
@@ -129,7 +130,8 @@ std::optional<Config> draw_held_pose(Random& rng, const Scene& scene, const Vali
 void check_settings(int k, const SceneGenSettings& s) {
   const bool ok = k >= 1 && s.min_obstacles >= 0 && s.max_obstacles >= s.min_obstacles &&
                   s.min_obstacle_size_m > 0.0 && s.max_obstacle_size_m >= s.min_obstacle_size_m &&
-                  s.max_obstacle_size_m < 8.0 && s.base_clearance_m >= 0.0 &&
+                  s.max_obstacle_size_m < 8.0 && s.grasp_beyond_ends_m >= 0.0 &&
+                  s.grasp_beyond_ends_m < 1.0 && s.base_clearance_m >= 0.0 &&
                   s.min_travel_m >= 0.0 && s.obstacle_tries >= 1 && s.pose_tries >= 1 &&
                   s.max_draws >= 1;
   if (!ok) throw std::invalid_argument("generate_scene: k must be >= 1 and the settings in range");
@@ -144,7 +146,7 @@ std::string generated_scene_name(std::uint64_t seed, int k) {
 Scene generate_scene(std::uint64_t seed, int k, const SceneGenSettings& settings) {
   check_settings(k, settings);
   Random rng(derive_seed(seed, static_cast<std::uint64_t>(k)));
-  const Scene frame = figure1_frame(seed, k);
+  const Scene frame = figure1_frame(seed, k, settings.grasp_beyond_ends_m);
   Failures failures;
   for (int draw = 0; draw < settings.max_draws; ++draw) {
     Scene scene = frame;

@@ -107,6 +107,26 @@ TEST_CASE("scene 1 of seed 1 is the same everywhere", "[scene_gen]") {
   CHECK(s.goal.arms[1][2] == Approx(-1.473331296550127).margin(1e-12));
 }
 
+TEST_CASE("grasp points beyond the bar's ends are held there", "[scene_gen]") {
+  SceneGenSettings settings;
+  settings.grasp_beyond_ends_m = 0.05;
+  for (int k = 1; k <= 3; ++k) {
+    const Scene scene = generate_scene(2, k, settings);
+    INFO(scene.name);
+    CHECK(scene.object.grasp_points[1].x() == 1.55);
+    const SceneReadResult read = read_scene(write_scene(scene));
+    REQUIRE(read.errors.empty());
+    const Scene& s = *read.scene;
+    const Chain3Grid grid = make_chain3_grid(s);
+    REQUIRE(grid.status == PlanStatus::Solved);
+    for (const Config* c : {&s.start, &s.goal}) {
+      Chain3Coords coords;
+      CHECK((chain3_coords_of(s, grid, *c, {0, 1}, coords) ||
+             chain3_coords_of(s, grid, *c, {1, 0}, coords)));
+    }
+  }
+}
+
 TEST_CASE("scene generation refuses k below 1 and impossible settings", "[scene_gen]") {
   CHECK_THROWS_AS(generate_scene(1, 0), std::invalid_argument);
   SceneGenSettings crowded;
