@@ -14,6 +14,7 @@ set(DUALARM_TEST_SOURCES
   core/plan_io_test.cpp
   core/planner1_test.cpp
   core/planner2_test.cpp
+  core/planner3_test.cpp
   core/render_svg_test.cpp
   core/scene_io_test.cpp
   core/scene_gen_test.cpp

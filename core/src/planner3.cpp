@@ -1,12 +1,43 @@
 #include "dualarm/planner3.h"
 
+#include "dualarm/collision.h"
+#include "dualarm/detmath.h"
+#include "dualarm/geometry.h"
+#include "dualarm/kinematics.h"
+#include "dualarm/random.h"
+#include "dualarm/transit.h"
+#include "dualarm/validity.h"
 #include "planner_run.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace dualarm {
 namespace {
+
+// The checker's closure tolerance between transfer waypoints: 0.5 % of the bar's length.
+constexpr double kCheckClosureFraction = 0.005;
+// Waypoints are added until the straight motion strays from closure by at most this fraction of
+// that tolerance, so that the samples between them stay inside it.
+constexpr double kDensifyFraction = 0.4;
+constexpr int kMaxDensifyDepth = 14;
+// Halvings of a step whose straight motion is blocked, before it is given up.
+constexpr int kMaxRefineDepth = 12;
+// Weight of the grid distance to the goal pose in the bar's potential: it only breaks the ties of
+// NF1's whole cells, so that the goal's grid point is the one global minimum.
+constexpr double kTieWeight = 1e-3;
+// Expansions of the grid search that joins a transit's end to its goal configuration.
+constexpr long kJoinExpansions = 3'000;
+// Expansions of the grid search after the straight motions of a direct transit.
+constexpr long kDirectExpansions = 300;
+// The wavefront's value at which a transit's effectors count as arrived.
+constexpr double kArrivedCells = 2.0;
 
 std::optional<std::string> bad_settings(const Planner3Settings& s) {
   if (!(s.walk_probability >= 0.0 && s.walk_probability <= 1.0)) {
@@ -25,19 +56,1235 @@ std::optional<std::string> bad_settings(const Planner3Settings& s) {
   if (s.potential_grid < 8 || s.potential_grid > 1024) {
     return std::string("potential_grid must be in [8, 1024]");
   }
+  if (!(s.arbitration_epsilon >= 0.0 && s.arbitration_epsilon <= 1.0)) {
+    return std::string("arbitration_epsilon must be in [0, 1]");
+  }
   return std::nullopt;
+}
+
+bool limited(const Arm& arm, std::size_t j) {
+  return j < arm.limits.size() && arm.limits[j].limited;
+}
+
+// `c` with the joints without stops and the bar's angle made nearest those of `ref`.
+Config unwrapped_near(Config c, const Config& ref, const Scene& scene) {
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t j = 0; j < c.arms[i].size() && j < ref.arms[i].size(); ++j) {
+      if (!limited(scene.arms[i], j))
+        c.arms[i][j] = nearest_equivalent(c.arms[i][j], ref.arms[i][j]);
+    }
+  }
+  c.object.theta = nearest_equivalent(c.object.theta, ref.object.theta);
+  return c;
+}
+
+double last_link_angle(const std::vector<double>& q) {
+  return q[0] + q[1] + q[2];
+}
+
+double joint_travel(const Config& a, const Config& b) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t j = 0; j < a.arms[i].size(); ++j) d += std::abs(a.arms[i][j] - b.arms[i][j]);
+  }
+  return d;
+}
+
+// The closed chain's motions between two grasp configurations of one pairing, as the checker
+// samples them: every waypoint solved exactly (bar pose and each last link's angle interpolated,
+// then each arm by inverse kinematics, on the branch nearest the joints' interpolation), added
+// until the straight motion between waypoints keeps closure and is free.
+struct ChainMotion {
+  const Scene& scene;
+  const Validity& validity;
+  std::array<int, 2> pairing;
+
+  // Arm i with its effector on `target` and its last link at `phi`, the branch nearest `ref`.
+  bool solve_arm(std::size_t i, const Vec2& target, double phi, const std::vector<double>& ref,
+                 std::vector<double>& out) const {
+    const Arm& arm = scene.arms[i];
+    const Ik3Result ik = ik_3link(arm, target, phi);
+    if (ik.count == 0) return false;
+    double best = 0.0;
+    int chosen = -1;
+    for (int k = 0; k < 2; ++k) {
+      const auto& s = ik.solutions[static_cast<std::size_t>(k)];
+      double d = 0.0;
+      for (std::size_t j = 0; j < 3; ++j) d += std::abs(wrap_angle(s[j] - ref[j]));
+      if (chosen < 0 || d < best) {
+        best = d;
+        chosen = k;
+      }
+    }
+    const auto& s = ik.solutions[static_cast<std::size_t>(chosen)];
+    out.resize(3);
+    for (std::size_t j = 0; j < 3; ++j) out[j] = nearest_equivalent(s[j], ref[j]);
+    // the last joint takes up the rounding, so that phi is exact
+    out[2] = phi - out[0] - out[1];
+    return joints_within_limits(arm, out);
+  }
+
+  bool midpoint(const Config& a, const Config& b, Config& out) const {
+    out.object = {std::lerp(a.object.x, b.object.x, 0.5), std::lerp(a.object.y, b.object.y, 0.5),
+                  std::lerp(a.object.theta, b.object.theta, 0.5)};
+    for (std::size_t i = 0; i < 2; ++i) {
+      std::vector<double> ref(3);
+      for (std::size_t j = 0; j < 3; ++j) ref[j] = std::lerp(a.arms[i][j], b.arms[i][j], 0.5);
+      const double phi = std::lerp(last_link_angle(a.arms[i]), last_link_angle(b.arms[i]), 0.5);
+      const Vec2 g = grasp_point(scene.object, out.object, pairing[i]);
+      if (!solve_arm(i, g, phi, ref, out.arms[i])) return false;
+    }
+    return true;
+  }
+
+  // `c` with each effector drawn back along its last link by three quarters of the checker's
+  // tolerance at waypoints (1e-6 of the workspace diagonal): with thin bodies the tip exemption is
+  // shorter than the effector's stray between waypoints, and the gap must be covered first.
+  Config drawn_back(const Config& c) const {
+    const double gap = 0.75e-6 * scene.diagonal();
+    Config out = c;
+    for (std::size_t i = 0; i < 2; ++i) {
+      const double phi = last_link_angle(c.arms[i]);
+      double s = 0.0;
+      double co = 0.0;
+      dm::sincos(phi, s, co);
+      const Vec2 target = grasp_point(scene.object, c.object, pairing[i]) - gap * Vec2{co, s};
+      std::vector<double> q;
+      if (solve_arm(i, target, phi, c.arms[i], q)) out.arms[i] = std::move(q);
+    }
+    return out;
+  }
+
+  // Appends the motion from out.back() to `exact` (drawn back unless `draw_back` is false): free
+  // and closed within the checker's tolerance, or false with `out` as it may have grown.
+  bool append(const Config& exact, std::vector<Config>& out, int depth = 0,
+              bool draw_back = true) const {
+    const Config a = out.back();
+    const Config b = draw_back ? drawn_back(exact) : exact;
+    const double tol = kCheckClosureFraction * scene.object.length;
+    if (detail::closure_deviation(scene, a, b, pairing) > kDensifyFraction * tol) {
+      Config mid;
+      if (depth >= kMaxDensifyDepth || !midpoint(a, b, mid)) return false;
+      return append(mid, out, depth + 1) && append(exact, out, depth + 1, draw_back);
+    }
+    if (!validity.is_motion_free(a, b)) {
+      // halving the step quarters the effectors' stray (see drawn_back); a motion blocked by an
+      // obstacle usually has its halfway point blocked too, which ends the refinement
+      Config mid;
+      if (depth >= kMaxRefineDepth || !midpoint(a, b, mid) || !validity.is_free(mid)) return false;
+      return append(mid, out, depth + 1) && append(exact, out, depth + 1, draw_back);
+    }
+    out.push_back(b);
+    return true;
+  }
+
+  // Whether the transfer step from `a` (a waypoint, drawn back or exact) to `b` is possible.
+  bool step_free(const Config& a, const Config& b, std::vector<Config>& scratch) const {
+    scratch.assign(1, a);
+    return append(b, scratch);
+  }
+};
+
+// The bar's potential: NF1 of its two ends towards their goal positions, arbitrated.
+struct BarPotential {
+  WorkspaceGrid grid{};
+  std::vector<std::int32_t> va;
+  std::vector<std::int32_t> vb;
+  double unreached = 0.0;
+  Arbitration rule = Arbitration::MinPlusMax;
+  double epsilon = 0.1;
+  std::array<int, 3> goal{};  // the goal pose's grid indices (ix, iy, itheta)
+  // NF1 of each arm's elbow and wrist towards where a free grasp of the goal pose has them
+  // (arm_potential_weight): empty when not used
+  std::array<std::vector<std::int32_t>, 2> elbow;
+  std::array<std::vector<std::int32_t>, 2> wrist;
+
+  double value(const std::vector<std::int32_t>& v, const Vec2& at) const {
+    int i = 0;
+    int j = 0;
+    grid.cell_of(at, i, j);
+    const std::int32_t x = v[static_cast<std::size_t>(grid.index(i, j))];
+    return x == kUnreached ? unreached : static_cast<double>(x);
+  }
+};
+
+// Rasterises segment s into `cells` (set to `value`) by samples a quarter cell apart, so that the
+// cells it crosses form a 4-connected chain that the wavefront cannot pass.
+void rasterise(const WorkspaceGrid& g, const Segment& s, std::vector<std::uint8_t>& cells,
+               std::uint8_t value) {
+  const double len = (s.b - s.a).norm();
+  const double step = 0.25 * std::min(g.dx, g.dy);
+  const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+  for (int k = 0; k <= n; ++k) {
+    const Vec2 p = s.a + (static_cast<double>(k) / n) * (s.b - s.a);
+    int i = 0;
+    int j = 0;
+    g.cell_of(p, i, j);
+    cells[static_cast<std::size_t>(g.index(i, j))] = value;
+  }
+}
+
+// Collisions met by a down motion: what chooses the kind of transit at its minimum.
+struct Hits {
+  long inter_arm = 0;
+  long reach = 0;                         // bar moves refused at the minimum for reach or stops
+  std::array<long, 2> obstacle{0, 0};     // per arm
+  std::array<std::vector<int>, 2> which;  // per arm, the obstacles it hit (distinct, in order)
+
+  void add(const CollisionResult& r) {
+    if (r.free) return;
+    const BodyRef* link = nullptr;
+    const BodyRef* other = nullptr;
+    if (r.a.kind == BodyKind::Link) {
+      link = &r.a;
+      other = &r.b;
+    } else if (r.b.kind == BodyKind::Link) {
+      link = &r.b;
+      other = &r.a;
+    }
+    if (link == nullptr) return;
+    if (other->kind == BodyKind::Link && other->arm != link->arm) {
+      ++inter_arm;
+    } else if (other->kind == BodyKind::Obstacle) {
+      const auto arm = static_cast<std::size_t>(link->arm);
+      ++obstacle[arm];
+      std::vector<int>& w = which[arm];
+      if (std::find(w.begin(), w.end(), other->index) == w.end()) w.push_back(other->index);
+    }
+  }
+};
+
+// A configuration of the search's path and how it was reached from the one before it.
+struct Step {
+  Chain3Coords coords;
+  Config exact;  // a grid point's configuration, or the end of a transit
+  Config drawn;  // exact drawn back: its form as a transfer waypoint
+  double u = 0.0;
+  int transit = -1;  // the transit (index into Search::transits) that led here, or -1: a step
+};
+
+struct TransitPath {
+  SegmentKind kind = SegmentKind::TwoArmTransit;
+  int arm = -1;
+  std::array<int, 2> pairing{0, 1};
+  std::vector<Config> waypoints;
+};
+
+// What a transit is drawn to: per moving arm, a wavefront towards its grasp point.
+struct TransitAim {
+  std::array<bool, 2> moving{false, false};
+  std::array<Vec2, 2> target{};  // each moving arm's grasp point
+  std::array<std::vector<std::int32_t>, 2> wave;
+  bool barrier = false;
+  Segment barrier_segment{};  // the moving arm may not cross it (one-arm transits)
+  int barrier_arm = -1;
+  std::vector<Config> goals;  // configurations of the goal region found by the scan
+  // one-arm transits: the goal region is the side of the barrier the arm is not on
+  double sector_lo = 0.0;  // rad, the last link's direction (from the grasp point) must lie in
+  double sector_hi = 0.0;  // [lo, hi] modulo 2 pi
+  bool sector = false;
+  bool exact_goal = false;  // the region is goals.front() alone (the scene's start or goal)
+};
+
+// The joint-range term: the sum over limited joints of ((q - middle) / half range)^2.
+double comfort_of(const Scene& scene, const Config& q) {
+  double comfort = 0.0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Arm& arm = scene.arms[i];
+    for (std::size_t j = 0; j < q.arms[i].size() && j < arm.limits.size(); ++j) {
+      const JointLimit& l = arm.limits[j];
+      if (!l.limited || !(l.hi > l.lo)) continue;
+      const double x = (q.arms[i][j] - 0.5 * (l.lo + l.hi)) / (0.5 * (l.hi - l.lo));
+      comfort += x * x;
+    }
+  }
+  return comfort;
+}
+
+bool in_sector(double a, double lo, double hi) {
+  const double span = hi - lo;
+  double d = std::fmod(a - lo, kTwoPi);
+  if (d < 0.0) d += kTwoPi;
+  return d <= span;
+}
+
+class Search {
+ public:
+  Search(const Scene& scene, const Planner3Settings& settings, const Chain3Grid& grid,
+         const BarPotential& potential, const Validity& validity, PlanContext& context)
+      : scene_(scene),
+        settings_(settings),
+        grid_(grid),
+        potential_(potential),
+        validity_(validity),
+        context_(context),
+        rng_(derive_seed(context.seed(), 3)) {}
+
+  std::vector<Step> path;
+  std::vector<TransitPath> transits;
+  TransitPath start_transit;  // from the scene's start to path[0] (empty when it holds the bar)
+  TransitPath goal_transit;   // from the goal pose to the scene's goal
+  Config goal_pose_config;    // the configuration at the exact goal pose the transfer ends on
+  long minima = 0;
+  long escapes_tried = 0;
+  long escapes_won = 0;
+  long random_walks = 0;
+  long transit_attempts = 0;
+  long transit_failures = 0;
+  long transit_no_goal = 0;
+  long transit_no_obstacle = 0;
+  long one_arm_blocked_by_other = 0;
+  long backtracks = 0;
+  long down_steps = 0;
+  std::string why_not;  // the last reason the search gave up on something, for the message
+
+  bool stopped() const { return context_.stop_status() != PlanStatus::Solved; }
+
+  // The potential of grid point `c` with configuration `q`: the bar's, plus the joint-range term.
+  double potential(const Chain3Coords& c, const Config& q) const {
+    const double comfort = comfort_of(scene_, q);
+    double arms = 0.0;
+    if (!potential_.elbow[0].empty()) {
+      ArmPoints p;
+      for (std::size_t i = 0; i < 2; ++i) {
+        forward_kinematics(scene_.arms[i], q.arms[i], p);
+        arms += potential_.value(potential_.elbow[i], p.p[1]) +
+                potential_.value(potential_.wrist[i], p.p[2]);
+      }
+    }
+    return bar_potential(c) + settings_.comfort_weight * comfort +
+           settings_.arm_potential_weight * arms;
+  }
+
+  double bar_potential(const Chain3Coords& c) const {
+    const double x = grid_.origin.x() + (c.ix + 0.5) * grid_.step_m;
+    const double y = grid_.origin.y() + (c.iy + 0.5) * grid_.step_m;
+    double s = 0.0;
+    double co = 0.0;
+    dm::sincos(c.itheta * grid_.step_rad, s, co);
+    const Segment bar = bar_segment(scene_.object, {x, y, c.itheta * grid_.step_rad}, s, co);
+    const double u =
+        arbitrate(potential_.rule, potential_.epsilon, potential_.value(potential_.va, bar.a),
+                  potential_.value(potential_.vb, bar.b));
+    const int n = grid_.n;
+    int dt = std::abs(c.itheta - potential_.goal[2]) % n;
+    dt = std::min(dt, n - dt);
+    return u + kTieWeight *
+                   (std::abs(c.ix - potential_.goal[0]) + std::abs(c.iy - potential_.goal[1]) + dt);
+  }
+
+  bool at_goal_pose(const Chain3Coords& c) const {
+    return c.ix == potential_.goal[0] && c.iy == potential_.goal[1] &&
+           c.itheta == potential_.goal[2];
+  }
+
+  ChainMotion motion(std::array<int, 2> pairing) const { return {scene_, validity_, pairing}; }
+
+  Step make_step(const Chain3Coords& c, const Config& config) const {
+    Step s;
+    s.coords = c;
+    s.exact = config;
+    s.drawn = motion(c.pairing).drawn_back(config);
+    s.u = potential(c, config);
+    return s;
+  }
+
+  // The grid point's configuration, unwrapped near `from`; false when not reachable.
+  bool grid_config(const Chain3Coords& c, const Config& from, Config& out) const {
+    if (!chain3_config(scene_, grid_, c, out)) return false;
+    out = unwrapped_near(std::move(out), from, scene_);
+    return true;
+  }
+
+  // ---- transfers: down motions and random walks on the closed chain's grid ----
+
+  // Down motion from branch.back(): to the lowest free adjacent point while one is lower. The
+  // collisions of the points it explores are counted into `hits`.
+  void descend(std::vector<Step>& branch, Hits& hits) {
+    std::vector<Chain3Coords> next;
+    std::vector<std::pair<double, std::size_t>> order;
+    std::vector<Config> scratch;
+    std::vector<Config> configs;
+    for (;;) {
+      if (!context_.keep_going(progress(), "transfer search")) return;
+      const Step& at = branch.back();
+      chain3_neighbours(scene_, grid_, at.coords, next);
+      order.clear();
+      configs.resize(next.size());
+      for (std::size_t k = 0; k < next.size(); ++k) {
+        if (!grid_config(next[k], at.exact, configs[k])) continue;
+        const double u = potential(next[k], configs[k]);
+        if (u < at.u) order.emplace_back(u, k);
+      }
+      std::stable_sort(order.begin(), order.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
+      bool moved = false;
+      for (const auto& [u, k] : order) {
+        const Config& c = configs[k];
+        const CollisionResult r = check_collision(validity_.model, c);
+        if (!r.free) {
+          hits.add(r);
+          continue;
+        }
+        Step s = make_step(next[k], c);
+        if (!motion(at.coords.pairing).step_free(at.drawn, s.exact, scratch)) {
+          continue;
+        }
+        branch.push_back(std::move(s));
+        ++down_steps;
+        moved = true;
+        break;
+      }
+      if (!moved) {
+        count_reach(at, hits);
+        return;
+      }
+    }
+  }
+
+  // The bar moves from `at` (its last links' angles and elbows kept) that would lower the bar's
+  // potential but that an arm cannot follow, out of reach or past a joint stop.
+  void count_reach(const Step& at, Hits& hits) const {
+    const double u = bar_potential(at.coords);
+    Chain3Joints j;
+    for (int axis = 0; axis < 3; ++axis) {
+      for (const int d : {-1, 1}) {
+        Chain3Coords n = at.coords;
+        if (axis == 0) n.ix += d;
+        if (axis == 1) n.iy += d;
+        if (axis == 2) n.itheta = (n.itheta + d + grid_.n) % grid_.n;
+        if (!chain3_in_grid(grid_, n) || !(bar_potential(n) < u)) continue;
+        if (!chain3_joints(scene_, grid_, n, j)) ++hits.reach;
+      }
+    }
+  }
+
+  // Random walk from branch.back(): `steps` tries, each to an adjacent point drawn at random,
+  // taken when free (Brownian motion on the grid, background 2.6).
+  void walk(std::vector<Step>& branch, int steps) {
+    ++random_walks;
+    std::vector<Chain3Coords> next;
+    std::vector<Config> scratch;
+    for (int t = 0; t < steps; ++t) {
+      if (!context_.keep_going(progress(), "transfer search")) return;
+      const Step& at = branch.back();
+      chain3_neighbours(scene_, grid_, at.coords, next);
+      if (next.empty()) return;
+      const std::size_t k = rng_.below(next.size());
+      Config c;
+      if (!grid_config(next[k], at.exact, c) || !validity_.is_free(c)) continue;
+      Step s = make_step(next[k], c);
+      if (!motion(at.coords.pairing).step_free(at.drawn, s.exact, scratch)) continue;
+      branch.push_back(std::move(s));
+    }
+  }
+
+  int walk_length(int max_steps) {
+    return 1 + static_cast<int>(rng_.below(static_cast<std::uint64_t>(max_steps)));
+  }
+
+  // ---- transits ----
+
+  std::vector<std::int32_t> wavefront(const Vec2& source, const Segment* barrier) const {
+    const WorkspaceGrid& g = potential_.grid;
+    std::vector<std::uint8_t> free = point_free_bitmap(scene_, g, 0.0);
+    // the bar (held fixed during a transit) is an obstacle to the arms too
+    rasterise(g, bar_segment(scene_.object, path_pose_), free, 0);
+    if (barrier != nullptr) rasterise(g, *barrier, free, 0);
+    return nf1(g, free, source);
+  }
+
+  double aim_value(const TransitAim& aim, const Config& c, std::array<ArmPoints, 2>& pts) const {
+    double u = 0.0;
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (!aim.moving[i]) continue;
+      forward_kinematics(scene_.arms[i], c.arms[i], pts[i]);
+      int a = 0;
+      int b = 0;
+      potential_.grid.cell_of(pts[i].effector(), a, b);
+      const std::int32_t v = aim.wave[i][static_cast<std::size_t>(potential_.grid.index(a, b))];
+      u += v == kUnreached ? potential_.unreached : static_cast<double>(v);
+    }
+    return u;
+  }
+
+  // The links of the barrier's arm that cut the barrier: a motion that does not pass through it
+  // keeps that number (a link sweeping across the barrier changes it by one), so a transit keeps
+  // the number its start has, and the arm can change sides only around the obstacle.
+  int barrier_cuts(const TransitAim& aim, const Config& c) const {
+    if (!aim.barrier) return 0;
+    ArmPoints p;
+    forward_kinematics(scene_.arms[static_cast<std::size_t>(aim.barrier_arm)],
+                       c.arms[static_cast<std::size_t>(aim.barrier_arm)], p);
+    int cuts = 0;
+    for (int k = 0; k < p.n; ++k)
+      cuts += segments_intersect(p.link(k), aim.barrier_segment) ? 1 : 0;
+    return cuts;
+  }
+
+  bool in_goal_sector(const TransitAim& aim, const Config& c) const {
+    if (!aim.sector) return true;
+    const auto arm = static_cast<std::size_t>(aim.barrier_arm);
+    const ArmPoints p = forward_kinematics(scene_.arms[arm], c.arms[arm]);
+    const Vec2 d = p.p[2] - p.p[3];
+    return in_sector(dm::atan2(d.y(), d.x()), aim.sector_lo, aim.sector_hi);
+  }
+
+  // The configuration with each moving arm's effector on its target, its last link at the angle
+  // it has in `c`, on the branch nearest `c`: where a transit that has arrived ends.
+  bool goal_near(const TransitAim& aim, const Config& c, std::array<int, 2> pairing,
+                 Config& out) const {
+    out = c;
+    const ChainMotion m = motion(pairing);
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (!aim.moving[i]) continue;
+      if (!m.solve_arm(i, aim.target[i], last_link_angle(c.arms[i]), c.arms[i], out.arms[i])) {
+        return false;
+      }
+    }
+    return in_goal_sector(aim, out) && validity_.is_free(out);
+  }
+
+  // The transit_goals_tried goals of `aim` nearest `c` by joint travel, nearest first.
+  std::vector<std::size_t> nearest_goals(const TransitAim& aim, const Config& c) const {
+    std::vector<std::pair<double, std::size_t>> near;
+    for (std::size_t k = 0; k < aim.goals.size(); ++k) {
+      near.emplace_back(joint_travel(unwrapped_near(aim.goals[k], c, scene_), c), k);
+    }
+    std::stable_sort(near.begin(), near.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    const auto tries = static_cast<std::size_t>(settings_.transit_goals_tried);
+    std::vector<std::size_t> out;
+    for (std::size_t t = 0; t < near.size() && t < tries; ++t) out.push_back(near[t].second);
+    return out;
+  }
+
+  // With transit_shortcuts, the straight motions (and a short grid search) of plan_transit from
+  // `from` to the goals of `aim` nearest it, before any RPP: they cost a few motion checks and
+  // often suffice (the paper plans every transit by RPP).
+  bool direct(const TransitAim& aim, const Config& from, std::vector<Config>& out) {
+    if (!settings_.transit_shortcuts) return false;
+    TransitSettings ts =
+        detail::transit_settings(settings_.transit_step_rad, kDirectExpansions, true);
+    ts.moving = aim.moving;
+    for (const std::size_t k : nearest_goals(aim, from)) {
+      const Config to = unwrapped_near(aim.goals[k], from, scene_);
+      const TransitResult r = plan_transit(validity_, from, to, ts, context_);
+      if (r.found) {
+        out = r.waypoints;
+        return true;
+      }
+      if (stopped()) return false;
+    }
+    return false;
+  }
+
+  // Joins `from` to `to` with the arms of `aim` moving, the bar fixed.
+  bool join(const TransitAim& aim, const Config& from, const Config& to, std::vector<Config>& out) {
+    TransitSettings ts =
+        detail::transit_settings(settings_.transit_step_rad, kJoinExpansions, true);
+    ts.moving = aim.moving;
+    const TransitResult r = plan_transit(validity_, from, to, ts, context_);
+    if (!r.found) return false;
+    out.insert(out.end(), r.waypoints.begin() + 1, r.waypoints.end());
+    return true;
+  }
+
+  // Randomized potential field planning of a transit in the moving arms' joint grid (one or two
+  // arms, 3 joints each): down motions along the effectors' wavefronts, random walks at their
+  // minima; once arrived, the end joined to a goal configuration (the one nearest, else those the
+  // scan found, nearest first). The waypoints begin with `from`; `pairing` is the one held after.
+  bool plan_transit_rpp(const TransitAim& aim, const Config& from, std::array<int, 2> pairing,
+                        std::vector<Config>& out, long& other_arm_hits) {
+    out.assign(1, from);
+    std::array<ArmPoints, 2> pts;
+    double u = aim_value(aim, from, pts);
+    long motions = 0;
+    const int start_cuts = barrier_cuts(aim, from);
+    const double step = settings_.transit_step_rad;
+    std::vector<Config> cand;
+    auto neighbours = [&](const Config& c) {
+      cand.clear();
+      for (std::size_t i = 0; i < 2; ++i) {
+        if (!aim.moving[i]) continue;
+        for (std::size_t j = 0; j < 3; ++j) {
+          for (const double d : {-step, step}) {
+            Config n = c;
+            n.arms[i][j] += d;
+            if (!joints_within_limits(scene_.arms[i], n.arms[i])) continue;
+            cand.push_back(std::move(n));
+          }
+        }
+      }
+    };
+    auto take = [&](const Config& n) {
+      ++motions;
+      const CollisionResult r = check_collision(validity_.model, n);
+
+      if (!r.free) {
+        if ((r.a.kind == BodyKind::Link && r.b.kind == BodyKind::Link && r.a.arm != r.b.arm)) {
+          ++other_arm_hits;
+        }
+        return false;
+      }
+      return barrier_cuts(aim, n) == start_cuts && validity_.is_motion_free(out.back(), n);
+    };
+    for (;;) {
+      if (!context_.keep_going(progress(), "transit search")) return false;
+      if (motions >= settings_.transit_max_motions) return false;
+      // down motion
+      for (;;) {
+        if (motions >= settings_.transit_max_motions) break;
+        neighbours(out.back());
+        std::vector<std::pair<double, std::size_t>> order;
+        for (std::size_t k = 0; k < cand.size(); ++k) {
+          const double v = aim_value(aim, cand[k], pts);
+          if (v < u) order.emplace_back(v, k);
+        }
+        std::stable_sort(order.begin(), order.end(),
+                         [](const auto& a, const auto& b) { return a.first < b.first; });
+        bool moved = false;
+        for (const auto& [v, k] : order) {
+          if (!take(cand[k])) continue;
+          out.push_back(cand[k]);
+          u = v;
+          moved = true;
+          break;
+        }
+        if (!moved) break;
+      }
+      if (u <= kArrivedCells * (aim.moving[0] + aim.moving[1])) {
+        Config g;
+        if (!aim.exact_goal && goal_near(aim, out.back(), pairing, g) &&
+            join(aim, out.back(), g, out)) {
+          return true;
+        }
+        // the goals of the scan, nearest first
+        for (const std::size_t k : nearest_goals(aim, out.back())) {
+          const Config to = unwrapped_near(aim.goals[k], out.back(), scene_);
+          if (join(aim, out.back(), to, out)) return true;
+          motions += 50;
+        }
+      }
+      // random walk out of the minimum
+      const int steps = walk_length(settings_.transit_walk_max_steps);
+      for (int t = 0; t < steps && motions < settings_.transit_max_motions; ++t) {
+        neighbours(out.back());
+        if (cand.empty()) break;
+        const std::size_t k = rng_.below(cand.size());
+        if (!take(cand[k])) continue;
+        out.push_back(cand[k]);
+      }
+      u = aim_value(aim, out.back(), pts);
+    }
+  }
+
+  // A two-arm transit from `m` (holding the bar with its pairing) to a grasp of the other pairing.
+  bool swap_transit(const Step& m, TransitPath& t, Chain3Coords& end_coords) {
+    const std::array<int, 2> to{m.coords.pairing[1], m.coords.pairing[0]};
+    path_pose_ = m.exact.object;
+    const Chain3Scan scan = chain3_scan_pair(scene_, validity_, grid_, m.exact.object, to);
+    if (scan.found.empty()) {
+      ++transit_no_goal;
+      why_not = "a grasp swap's goal region is empty";
+      return false;
+    }
+    TransitAim aim;
+    aim.moving = {true, true};
+    for (std::size_t i = 0; i < 2; ++i) {
+      aim.target[i] = grasp_point(scene_.object, m.exact.object, to[i]);
+      aim.wave[i] = wavefront(aim.target[i], nullptr);
+    }
+    for (const Chain3Found& f : scan.found) aim.goals.push_back(f.config);
+    long other = 0;
+    if (!direct(aim, m.exact, t.waypoints) &&
+        !plan_transit_rpp(aim, m.exact, to, t.waypoints, other)) {
+      ++transit_failures;
+      why_not = "a grasp swap's transit was not found";
+      return false;
+    }
+    t.kind = SegmentKind::TwoArmTransit;
+    t.pairing = to;
+    return chain3_coords_of(scene_, grid_, t.waypoints.back(), to, end_coords,
+                            1e-6 * scene_.diagonal());
+  }
+
+  // A one-arm transit of `arm` around one of the obstacles it hit, chosen at random: the segment
+  // from its grasp point G to the obstacle's nearest point P is a barrier it may not cross, and a
+  // wavefront from the far side of the barrier draws its effector back to G around the obstacle.
+  bool one_arm_transit(const Step& m, std::size_t arm, const std::vector<int>& hit, TransitPath& t,
+                       Chain3Coords& end_coords) {
+    if (hit.empty()) {
+      ++transit_no_obstacle;
+      why_not = "no obstacle was hit to go around";
+      return false;
+    }
+    const int obstacle = hit[rng_.below(hit.size())];
+    const std::array<int, 2> pairing = m.coords.pairing;
+    path_pose_ = m.exact.object;
+    const Vec2 g = grasp_point(scene_.object, m.exact.object, pairing[arm]);
+    // P: the obstacle's point nearest G
+    const std::vector<Vec2>& poly = scene_.obstacles[static_cast<std::size_t>(obstacle)].polygon;
+    Vec2 p = poly.front();
+    double best = (p - g).norm();
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      const Vec2& a = poly[k];
+      const Vec2& b = poly[(k + 1) % poly.size()];
+      const Vec2 ab = b - a;
+      const double len2 = ab.squaredNorm();
+      const double s = len2 > 0.0 ? std::clamp((g - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      const Vec2 q = a + s * ab;
+      if ((q - g).norm() < best) {
+        best = (q - g).norm();
+        p = q;
+      }
+    }
+    const double cell = std::max(potential_.grid.dx, potential_.grid.dy);
+    if (!(best > 1e-3)) {
+      ++transit_failures;
+      why_not = "an obstacle touches the grasp point: no room for a barrier";
+      return false;
+    }
+    // the sectors about G cut by the barrier and the bar
+    const auto angle = [](const Vec2& d) { return dm::atan2(d.y(), d.x()); };
+    std::vector<std::pair<double, int>> rays;  // angle, 1 for the barrier
+    rays.emplace_back(angle(p - g), 1);
+    const Segment bar = bar_segment(scene_.object, m.exact.object);
+    for (const Vec2& end : {bar.a, bar.b}) {
+      if ((end - g).norm() > 1e-9) rays.emplace_back(angle(end - g), 0);
+    }
+    std::sort(rays.begin(), rays.end());
+    const ArmPoints pts = forward_kinematics(scene_.arms[arm], m.exact.arms[arm]);
+    const double link = angle(pts.p[2] - pts.p[3]);
+    // the sector holding the last link: between rays k and k+1 (cyclically)
+    const std::size_t n = rays.size();
+    std::size_t k = n - 1;
+    for (std::size_t r = 0; r < n; ++r) {
+      const double lo = rays[r].first;
+      const double hi = r + 1 < n ? rays[r + 1].first : rays[0].first + kTwoPi;
+      if (in_sector(link, lo, hi)) {
+        k = r;
+        break;
+      }
+    }
+    // the other side of the barrier: the sector beyond whichever bound of k is the barrier
+    const std::size_t next = (k + 1) % n;
+    std::size_t lo_ray = 0;
+    std::size_t hi_ray = 0;
+    if (rays[next].second == 1) {
+      lo_ray = next;
+      hi_ray = (next + 1) % n;
+    } else if (rays[k].second == 1) {
+      lo_ray = (k + n - 1) % n;
+      hi_ray = k;
+    } else {
+      ++transit_failures;
+      why_not = "the barrier does not bound the arm's side";
+      return false;
+    }
+    TransitAim aim;
+    aim.moving[arm] = true;
+    aim.target[arm] = g;
+    aim.sector = true;
+    aim.sector_lo = rays[lo_ray].first;
+    aim.sector_hi = rays[hi_ray].first;
+    if (aim.sector_hi <= aim.sector_lo) aim.sector_hi += kTwoPi;
+    const double mid = 0.5 * (aim.sector_lo + aim.sector_hi);
+    const double half = 0.5 * (aim.sector_hi - aim.sector_lo);
+    double s = 0.0;
+    double c = 0.0;
+    dm::sincos(mid, s, c);
+    double sin_half = 0.0;
+    double cos_half = 0.0;
+    dm::sincos(std::min(half, 0.5 * kPi), sin_half, cos_half);
+    const double r = std::min(10.0, 2.0 / std::max(sin_half, 0.2)) * cell;
+    const Segment barrier{g, p};
+    aim.wave[arm] = wavefront(g + r * Vec2{c, s}, &barrier);
+    aim.barrier = true;
+    aim.barrier_arm = static_cast<int>(arm);
+    const Vec2 u = (p - g) / best;
+    aim.barrier_segment = {g + std::min(1.5 * cell, 0.5 * best) * u, p};
+    aim.barrier_arm = static_cast<int>(arm);
+    // the goal region exists: the 1-D cross-section, on the far side of the barrier
+    const Chain3Scan scan =
+        chain3_scan_arm(scene_, validity_, grid_, m.exact, static_cast<int>(arm), pairing[arm]);
+    for (const Chain3Found& f : scan.found) {
+      if (in_goal_sector(aim, f.config)) aim.goals.push_back(f.config);
+    }
+    if (aim.goals.empty()) {
+      ++transit_no_goal;
+      why_not = "a one-arm transit's goal region (beyond its barrier) is empty";
+      return false;
+    }
+    long other = 0;
+    if (!direct(aim, m.exact, t.waypoints) &&
+        !plan_transit_rpp(aim, m.exact, pairing, t.waypoints, other)) {
+      ++transit_failures;
+      if (other > 0) ++one_arm_blocked_by_other;
+      why_not = "a one-arm transit around its barrier was not found";
+      return false;
+    }
+    t.kind = SegmentKind::OneArmTransit;
+    t.arm = static_cast<int>(arm);
+    t.pairing = pairing;
+    return chain3_coords_of(scene_, grid_, t.waypoints.back(), pairing, end_coords,
+                            1e-6 * scene_.diagonal());
+  }
+
+  // A transit from the minimum `m`, of the kind the down motion's collisions choose, appended to
+  // `branch` (which holds m) as a step; false when none was found.
+  bool transit(std::vector<Step>& branch, const Hits& hits) {
+    ++transit_attempts;
+    const Step m = branch.back();
+    TransitPath t;
+    Chain3Coords end;
+    bool ok = false;
+    const long obstacles = hits.obstacle[0] + hits.obstacle[1];
+    const long swap_votes = hits.inter_arm + (settings_.reach_votes_swap ? hits.reach : 0);
+    if (swap_votes > obstacles) {
+      ok = swap_transit(m, t, end);
+    } else {
+      const std::size_t arm = hits.obstacle[1] > hits.obstacle[0] ? 1 : 0;
+      ok = one_arm_transit(m, arm, hits.which[arm], t, end);
+    }
+    if (!ok) return false;
+    // the transfer before it ends exactly at m, the one after it begins exactly at its end
+    std::vector<Config> scratch{m.drawn};
+    if (!motion(m.coords.pairing).append(m.exact, scratch, 0, false)) return false;
+    Step s;
+    s.coords = end;
+    s.exact = t.waypoints.back();
+    s.drawn = motion(end.pairing).drawn_back(s.exact);
+    if (!leaves_exactly(s)) return false;
+    s.u = potential(end, s.exact);
+    s.transit = static_cast<int>(transits.size());
+    transits.push_back(std::move(t));
+    branch.push_back(std::move(s));
+    return true;
+  }
+
+  // ---- the search ----
+
+  // The goal reached by the path's last point: a transfer to the exact goal pose, then a
+  // two-arm transit to the scene's goal configuration.
+  bool finish() {
+    const Step& at = path.back();
+    const ChainMotion m = motion(at.coords.pairing);
+    // the last links' angles of `at`, else the nearest others within 3 steps: the exact pose is
+    // up to half a step from the grid's, where the same angles may touch an obstacle
+    std::vector<std::array<int, 2>> offsets;
+    for (int a = -3; a <= 3; ++a) {
+      for (int b = -3; b <= 3; ++b) offsets.push_back({a, b});
+    }
+    std::stable_sort(offsets.begin(), offsets.end(), [](const auto& x, const auto& y) {
+      return std::abs(x[0]) + std::abs(x[1]) < std::abs(y[0]) + std::abs(y[1]);
+    });
+    Config c;
+    bool reached = false;
+    std::vector<Config> scratch;
+    for (const auto& off : offsets) {
+      c = at.exact;
+      c.object = scene_.goal.object;
+      c.object.theta = nearest_equivalent(c.object.theta, at.exact.object.theta);
+      bool solved = true;
+      for (std::size_t i = 0; i < 2 && solved; ++i) {
+        const Vec2 g = grasp_point(scene_.object, c.object, at.coords.pairing[i]);
+        const double phi = last_link_angle(at.exact.arms[i]) + off[i] * grid_.step_rad;
+        solved = m.solve_arm(i, g, phi, at.exact.arms[i], c.arms[i]);
+      }
+      if (!solved || !validity_.is_free(c)) continue;
+      scratch.assign(1, at.drawn);
+      if (m.append(c, scratch) && m.append(c, scratch, 0, false)) {
+        reached = true;
+        break;
+      }
+    }
+    if (!reached) return false;
+    path_pose_ = c.object;
+    TransitAim aim;
+    aim.moving = {true, true};
+    const Config goal = unwrapped_near(scene_.goal, c, scene_);
+    for (std::size_t i = 0; i < 2; ++i) {
+      aim.target[i] = effector_point(scene_.arms[i], goal.arms[i]);
+      aim.wave[i] = wavefront(aim.target[i], nullptr);
+    }
+    TransitPath t;
+    TransitSettings ts =
+        detail::transit_settings(settings_.transit_step_rad, kJoinExpansions, true);
+    const TransitResult direct = plan_transit(validity_, c, goal, ts, context_);
+    if (direct.found) {
+      t.waypoints = direct.waypoints;
+    } else {
+      aim.goals.push_back(goal);
+      long other = 0;
+      // the goal configuration is the only one of its region
+      if (!plan_transit_rpp_to(aim, c, goal, t.waypoints, other)) {
+        return false;
+      }
+    }
+    goal_pose_config = c;
+    goal_transit = std::move(t);
+    return true;
+  }
+
+  // RPP towards one configuration (the scene's start or goal transit): arrived means joined.
+  bool plan_transit_rpp_to(TransitAim& aim, const Config& from, const Config& to,
+                           std::vector<Config>& out, long& other) {
+    aim.goals.assign(1, to);
+    aim.sector = false;
+    aim.exact_goal = true;
+    // goal_near cannot place the arms on the exact goal; only the goal itself is joined
+    for (std::size_t i = 0; i < 2; ++i) aim.target[i] = effector_point(scene_.arms[i], to.arms[i]);
+    return plan_transit_rpp(aim, from, {0, 1}, out, other);
+  }
+
+  // Whether a transfer can begin at `s` exactly: its first motion, to s drawn back, is free.
+  bool leaves_exactly(const Step& s) const {
+    std::vector<Config> scratch{s.exact};
+    return motion(s.coords.pairing).append(s.exact, scratch);
+  }
+
+  // The first grasp: from the scene's start, a two-arm transit to a free grasp configuration of
+  // the start pose (pairing {0, 1} first), or none when the start holds the bar already.
+  bool begin() {
+    const Config& s = scene_.start;
+    for (const std::array<int, 2> p : {std::array<int, 2>{0, 1}, std::array<int, 2>{1, 0}}) {
+      Chain3Coords c;
+      if (chain3_coords_of(scene_, grid_, s, p, c, 1e-6 * scene_.diagonal()) &&
+          leaves_exactly(make_step(c, s))) {
+        path.push_back(make_step(c, s));
+        return true;
+      }
+    }
+    path_pose_ = s.object;
+    for (const std::array<int, 2> p : {std::array<int, 2>{0, 1}, std::array<int, 2>{1, 0}}) {
+      const Chain3Scan scan = chain3_scan_pair(scene_, validity_, grid_, s.object, p);
+      if (scan.found.empty()) continue;
+      TransitAim aim;
+      aim.moving = {true, true};
+      for (std::size_t i = 0; i < 2; ++i) {
+        aim.target[i] = grasp_point(scene_.object, s.object, p[i]);
+        aim.wave[i] = wavefront(aim.target[i], nullptr);
+      }
+      for (const Chain3Found& f : scan.found) aim.goals.push_back(f.config);
+      std::vector<Config> w;
+      long other = 0;
+      bool found = direct(aim, s, w) || plan_transit_rpp(aim, s, p, w, other);
+      // then goals spread over the whole cross-section, each with a longer grid search
+      TransitSettings ts =
+          detail::transit_settings(settings_.transit_step_rad, kJoinExpansions, true);
+      const std::size_t spread = 4 * static_cast<std::size_t>(settings_.transit_goals_tried);
+      const std::size_t stride = std::max<std::size_t>(1, aim.goals.size() / spread);
+      for (std::size_t k = 0; !found && k < aim.goals.size() && !stopped(); k += stride) {
+        const TransitResult r =
+            plan_transit(validity_, s, unwrapped_near(aim.goals[k], s, scene_), ts, context_);
+        if (r.found) {
+          w = r.waypoints;
+          found = true;
+        }
+      }
+      if (stopped()) return false;
+      if (!found) continue;
+      Chain3Coords c;
+      if (!chain3_coords_of(scene_, grid_, w.back(), p, c, 1e-6 * scene_.diagonal()) ||
+          !leaves_exactly(make_step(c, w.back()))) {
+        continue;
+      }
+      start_transit.kind = SegmentKind::TwoArmTransit;
+      start_transit.pairing = p;
+      start_transit.waypoints = std::move(w);
+      path.push_back(make_step(c, start_transit.waypoints.back()));
+      return true;
+    }
+    why_not = "no free grasp of the start pose could be reached from the start";
+    return false;
+  }
+
+  // RPP over the closed chain's grid (the paper's loop, background 2.6). True when the path's
+  // last point is the goal pose and finish() has joined the goal.
+  bool run() {
+    u_start_ = path.front().u;
+    Hits hits;
+    descend(path, hits);
+    for (;;) {
+      if (stopped()) return false;
+      ++minima;
+      const Step& m = path.back();
+      if (at_goal_pose(m.coords)) {
+        if (finish()) return true;
+        if (stopped()) return false;
+      }
+      if (minima >= settings_.max_minima) {
+        why_not = "no path after " + std::to_string(minima) + " local minima (max_minima)";
+        return false;
+      }
+      bool won = false;
+      for (int attempt = 0; attempt < settings_.escape_attempts && !won; ++attempt) {
+        ++escapes_tried;
+        std::vector<Step> branch{path.back()};
+        Hits next_hits;
+        const double draw = rng_.unit();
+        if (draw < settings_.walk_probability) {
+          walk(branch, walk_length(settings_.walk_max_steps));
+        } else if (!transit(branch, hits)) {
+          if (stopped()) return false;
+          continue;
+        }
+        descend(branch, next_hits);
+        if (stopped()) return false;
+        if (branch.back().u < path.back().u) {
+          path.insert(path.end(), branch.begin() + 1, branch.end());
+          hits = std::move(next_hits);
+          ++escapes_won;
+          won = true;
+        }
+      }
+      if (won) continue;
+      // random backtracking to a configuration of the current path
+      ++backtracks;
+      const std::size_t b = rng_.below(path.size());
+      path.resize(b + 1);
+      walk(path, walk_length(settings_.walk_max_steps));
+      hits = Hits{};
+      descend(path, hits);
+    }
+  }
+
+  double progress() const {
+    if (path.empty() || !(u_start_ > 0.0)) return 0.0;
+    return std::clamp(0.9 * (1.0 - path.back().u / u_start_), 0.0, 0.9);
+  }
+
+ private:
+  const Scene& scene_;
+  const Planner3Settings& settings_;
+  const Chain3Grid& grid_;
+  const BarPotential& potential_;
+  const Validity& validity_;
+  PlanContext& context_;
+  Random rng_;
+  Pose path_pose_{};  // the bar's pose during the transit being planned
+  double u_start_ = 0.0;
+};
+
+// ---- smoothing ----
+
+double travel(const std::vector<Config>& w) {
+  double d = 0.0;
+  for (std::size_t k = 1; k < w.size(); ++k) d += joint_travel(w[k - 1], w[k]);
+  return d;
+}
+
+// Random shortcuts of a transit: a straight motion between two of its waypoints replaces those
+// between when free.
+void smooth_transit(const Validity& validity, std::vector<Config>& w, int trials, Random& rng) {
+  for (int t = 0; t < trials && w.size() > 2; ++t) {
+    const std::size_t i = rng.below(w.size() - 2);
+    const std::size_t j = i + 2 + rng.below(w.size() - i - 2);
+    if (validity.is_motion_free(w[i], w[j])) {
+      w.erase(w.begin() + static_cast<std::ptrdiff_t>(i) + 1,
+              w.begin() + static_cast<std::ptrdiff_t>(j));
+    }
+  }
+}
+
+// Random shortcuts of a transfer's points (exact configurations of one pairing): the closed
+// chain's motion between two of them replaces the points between when it is possible.
+void smooth_transfer(const ChainMotion& m, std::vector<Config>& pts, int trials, Random& rng) {
+  std::vector<Config> scratch;
+  for (int t = 0; t < trials && pts.size() > 2; ++t) {
+    const std::size_t i = rng.below(pts.size() - 2);
+    const std::size_t j = i + 2 + rng.below(pts.size() - i - 2);
+    if (m.step_free(m.drawn_back(pts[i]), pts[j], scratch)) {
+      pts.erase(pts.begin() + static_cast<std::ptrdiff_t>(i) + 1,
+                pts.begin() + static_cast<std::ptrdiff_t>(j));
+    }
+  }
+}
+
+// The transfer's waypoints through `pts` (exact, one pairing): exact at both ends, drawn back
+// between, densified by ChainMotion.
+bool transfer_waypoints(const ChainMotion& m, const std::vector<Config>& pts,
+                        std::vector<Config>& out) {
+  out.assign(1, pts.front());
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    if (!m.append(pts[k], out)) return false;
+  }
+  return m.append(pts.back(), out, 0, false);
 }
 
 }  // namespace
 
 Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanContext& context) {
   detail::PlanRun run(scene, "planner3", context);
+  Plan& plan = run.plan();
   const Chain3Grid grid = make_chain3_grid(scene, settings.chain);
   if (grid.status == PlanStatus::InvalidScene) {
     return run.finish(PlanStatus::InvalidScene, "planner 3: " + grid.message);
   }
   if (const auto why = bad_settings(settings)) return run.finish(PlanStatus::Failed, *why);
-  return run.finish(PlanStatus::Failed, "planner 3's search is not built yet");
+  const Validity validity(scene);
+  const TransitSettings arms_only =
+      detail::transit_settings(settings.transit_step_rad, 200'000, true);
+  switch (run.transit_arms_only(validity, arms_only)) {
+    case detail::PlanRun::ArmsOnly::Found:
+      return run.certify();
+    case detail::PlanRun::ArmsOnly::Stopped:
+      return run.stopped("transit search");
+    case detail::PlanRun::ArmsOnly::NotFound:
+    case detail::PlanRun::ArmsOnly::NotApplicable:
+      break;
+  }
+  if (!validity.is_free(scene.start)) {
+    return run.finish(PlanStatus::Failed, "the start configuration is not free");
+  }
+  if (!validity.is_free(scene.goal)) {
+    return run.finish(PlanStatus::Failed, "the goal configuration is not free");
+  }
+
+  // the bar's potential
+  if (!context.keep_going(0.0, "potential")) return run.stopped("potential");
+  const double t_pot = context.elapsed_ms();
+  BarPotential potential;
+  {
+    const Vec2 size = scene.workspace.hi - scene.workspace.lo;
+    const double longer = std::max(size.x(), size.y());
+    const int nx =
+        std::max(4, static_cast<int>(std::lround(settings.potential_grid * size.x() / longer)));
+    const int ny =
+        std::max(4, static_cast<int>(std::lround(settings.potential_grid * size.y() / longer)));
+    potential.grid = make_workspace_grid(scene, nx, ny);
+    const std::vector<std::uint8_t> free =
+        point_free_bitmap(scene, potential.grid, scene.object.radius);
+    const Segment goal_ends = bar_segment(scene.object, scene.goal.object);
+    potential.va = nf1(potential.grid, free, goal_ends.a);
+    potential.vb = nf1(potential.grid, free, goal_ends.b);
+    potential.unreached = static_cast<double>(nx) * ny + 1.0;
+    potential.rule = settings.arbitration;
+    potential.epsilon = settings.arbitration_epsilon;
+    const Pose& g = scene.goal.object;
+    potential.goal = {
+        std::clamp(static_cast<int>(std::lround((g.x - grid.origin.x()) / grid.step_m - 0.5)), 0,
+                   grid.nx - 1),
+        std::clamp(static_cast<int>(std::lround((g.y - grid.origin.y()) / grid.step_m - 0.5)), 0,
+                   grid.ny - 1),
+        (static_cast<int>(std::lround(wrap_angle(g.theta) / grid.step_rad)) % grid.n + grid.n) %
+            grid.n};
+  }
+  if (settings.arm_potential_weight > 0.0) {
+    // the arms' targets: the free grasp of the goal pose (either pairing) with the most
+    // comfortable joints, by the scan of its cross-section
+    const Validity v(scene);
+    double best = 0.0;
+    const Config* chosen = nullptr;
+    std::array<Chain3Scan, 2> scans;
+    std::size_t k = 0;
+    for (const std::array<int, 2> p : {std::array<int, 2>{0, 1}, std::array<int, 2>{1, 0}}) {
+      scans[k] = chain3_scan_pair(scene, v, grid, scene.goal.object, p);
+      for (const Chain3Found& f : scans[k].found) {
+        const double c = comfort_of(scene, f.config);
+        if (chosen == nullptr || c < best) {
+          best = c;
+          chosen = &f.config;
+        }
+      }
+      ++k;
+    }
+    if (chosen != nullptr) {
+      const std::vector<std::uint8_t> free = point_free_bitmap(scene, potential.grid, 0.0);
+      for (std::size_t i = 0; i < 2; ++i) {
+        const ArmPoints p = forward_kinematics(scene.arms[i], chosen->arms[i]);
+        potential.elbow[i] = nf1(potential.grid, free, p.p[1]);
+        potential.wrist[i] = nf1(potential.grid, free, p.p[2]);
+      }
+    }
+  }
+  plan.stats["potential_ms"] = context.elapsed_ms() - t_pot;
+
+  // the search
+  const double t_search = context.elapsed_ms();
+  Search search(scene, settings, grid, potential, validity, context);
+  const bool began = search.begin();
+  const bool found = began && search.run();
+  plan.stats["search_ms"] = context.elapsed_ms() - t_search;
+  plan.stats["minima"] = static_cast<double>(search.minima);
+  plan.stats["escapes_tried"] = static_cast<double>(search.escapes_tried);
+  plan.stats["escapes_won"] = static_cast<double>(search.escapes_won);
+  plan.stats["random_walks"] = static_cast<double>(search.random_walks);
+  plan.stats["transit_attempts"] = static_cast<double>(search.transit_attempts);
+  plan.stats["transit_failures"] = static_cast<double>(search.transit_failures);
+  plan.stats["transit_no_goal"] = static_cast<double>(search.transit_no_goal);
+  plan.stats["transit_no_obstacle"] = static_cast<double>(search.transit_no_obstacle);
+  plan.stats["one_arm_blocked_by_other"] = static_cast<double>(search.one_arm_blocked_by_other);
+  plan.stats["backtracks"] = static_cast<double>(search.backtracks);
+  plan.stats["down_steps"] = static_cast<double>(search.down_steps);
+  if (search.stopped()) return run.stopped(began ? "transfer search" : "start transit");
+  if (!found) {
+    std::string m = "planner 3 found no path: ";
+    m += search.why_not.empty() ? std::string("the search gave up") : search.why_not;
+    return run.finish(PlanStatus::Failed, m);
+  }
+
+  // smoothing and the plan's segments
+  if (!context.keep_going(0.92, "smoothing")) return run.stopped("smoothing");
+  const double t_smooth = context.elapsed_ms();
+  Random rng(derive_seed(context.seed(), 4));
+  long transits_one = 0;
+  long transits_two = 0;
+  double before = 0.0;
+  double after = 0.0;
+  auto add_transit = [&](TransitPath t) {
+    before += travel(t.waypoints);
+    smooth_transit(validity, t.waypoints, settings.smoothing_trials, rng);
+    after += travel(t.waypoints);
+    PlanSegment seg;
+    seg.kind = t.kind;
+    seg.arm = t.kind == SegmentKind::OneArmTransit ? t.arm : -1;
+    seg.pairing = t.pairing;
+    seg.waypoints = std::move(t.waypoints);
+    if (seg.waypoints.size() < 2) seg.waypoints.push_back(seg.waypoints.back());
+    plan.segments.push_back(std::move(seg));
+  };
+  auto add_transfer = [&](std::vector<Config> pts, std::array<int, 2> pairing) {
+    if (pts.size() < 2) return true;
+    const ChainMotion m{scene, validity, pairing};
+    before += travel(pts);
+    smooth_transfer(m, pts, settings.smoothing_trials, rng);
+    after += travel(pts);
+    PlanSegment seg;
+    seg.kind = SegmentKind::Transfer;
+    seg.pairing = pairing;
+    if (!transfer_waypoints(m, pts, seg.waypoints)) return false;
+    plan.segments.push_back(std::move(seg));
+    return true;
+  };
+  if (search.start_transit.waypoints.size() >= 2) add_transit(search.start_transit);
+  std::vector<Config> pts;
+  std::array<int, 2> pairing = search.path.front().coords.pairing;
+  bool ok = true;
+  for (const Step& s : search.path) {
+    if (s.transit >= 0) {
+      ok = ok && add_transfer(pts, pairing);
+      TransitPath& t = search.transits[static_cast<std::size_t>(s.transit)];
+      (t.kind == SegmentKind::OneArmTransit ? transits_one : transits_two) += 1;
+      add_transit(t);
+      pts.clear();
+      pairing = s.coords.pairing;
+    }
+    pts.push_back(s.exact);
+  }
+  pts.push_back(search.goal_pose_config);
+  ok = ok && add_transfer(pts, pairing);
+  add_transit(search.goal_transit);
+  plan.stats["smoothing_ms"] = context.elapsed_ms() - t_smooth;
+  plan.stats["smoothing_gain"] = before > 0.0 ? 1.0 - after / before : 0.0;
+  plan.stats["transits_one_arm"] = static_cast<double>(transits_one);
+  plan.stats["transits_two_arm"] = static_cast<double>(transits_two);
+  if (!ok) {
+    plan.segments.clear();
+    return run.finish(PlanStatus::Failed, "planner 3: a smoothed transfer could not be rebuilt");
+  }
+  return run.certify();
 }
 
 }  // namespace dualarm

@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <cstdio>
+#include <span>
 #include <utility>
 
 namespace dualarm::detail {
@@ -52,9 +52,10 @@ double closure_deviation(const Scene& scene, const Config& a, const Config& b,
     const Pose pose{std::lerp(a.object.x, b.object.x, t), std::lerp(a.object.y, b.object.y, t),
                     std::lerp(a.object.theta, b.object.theta, t)};
     for (std::size_t i = 0; i < 2; ++i) {
-      const std::array<double, 2> q{std::lerp(a.arms[i][0], b.arms[i][0], t),
-                                    std::lerp(a.arms[i][1], b.arms[i][1], t)};
-      const Vec2 e = effector_point(scene.arms[i], q);
+      std::array<double, kMaxLinks> q{};
+      const std::size_t n = a.arms[i].size();
+      for (std::size_t j = 0; j < n; ++j) q[j] = std::lerp(a.arms[i][j], b.arms[i][j], t);
+      const Vec2 e = effector_point(scene.arms[i], std::span<const double>(q.data(), n));
       const Vec2 g = grasp_point(scene.object, pose, pairing[i]);
       worst = std::max(worst, (e - g).norm());
     }

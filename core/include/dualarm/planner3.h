@@ -24,8 +24,29 @@ struct Planner3Settings {
   Chain3Settings chain{};  // the closed chain's grid (paper: 3 degrees)
   // The bar's potential: NF1 of each end over a workspace grid, arbitrated as in Planner 1.
   int potential_grid = 128;  // cells along the workspace's longer side (Planner 1's 128)
-  Arbitration arbitration = Arbitration::MinPlusMax;
+  // Sum, not Planner 1's min + epsilon max: with one end leading the bar turns across its way,
+  // which two arms holding both its ends seldom follow (figure-5: 4 of 4 seeds solved in about
+  // 0.1 s with the sum, none in 6 s with min + 0.1 max).
+  Arbitration arbitration = Arbitration::Sum;
   double arbitration_epsilon = 0.1;
+  // Weight of the arms' joint-range term added to the bar's potential: 0 is the bar's potential
+  // alone, which is flat along the arms' redundancy, so that down motions never use it and stop at
+  // a joint stop within a few steps; the term, the sum over limited joints of ((q - middle) /
+  // half range)^2, makes them move the last links' angles away from the stops as the bar goes.
+  double comfort_weight = 0.5;
+  // Weight of the arms' control points in the potential (background 2.4: control points on the
+  // robot): NF1 of each arm's elbow and wrist towards where the most comfortable free grasp of
+  // the goal pose has them. 0 is the bar's potential alone (the paper names no control points);
+  // with it the down motions lead the arms through the gaps the bar passes, instead of leaving
+  // their redundancy to the random walks.
+  double arm_potential_weight = 0.25;
+  // The paper chooses a swap when inter-arm collisions predominate over obstacle collisions. But
+  // a down motion is also stopped by the arms' reach and joint stops, which a change of pairing
+  // undoes and going around an obstacle does not: true counts the bar moves refused at the
+  // minimum for reach or stops with the inter-arm collisions; false is the paper's rule alone
+  // (then a minimum met without any collision gets a one-arm transit with no obstacle to go
+  // around, and the attempt fails).
+  bool reach_votes_swap = true;
   // The paper's empirical choice between the two sorts of escape.
   double walk_probability = 0.8;
   // What the paper leaves open (RPP's two key knobs, background 2.6-2.7):
@@ -35,8 +56,11 @@ struct Planner3Settings {
   // Transits: RPP in the moving arms' joint grid (one or two arms, 3 joints each).
   double transit_step_rad = 3.0 * kPi / 180.0;  // joint grid increment (paper: 3 degrees)
   int transit_walk_max_steps = 30;              // duration bound of a transit's random walks
-  long transit_max_motions = 6'000;             // motions tested per transit before it fails
-  int transit_goals_tried = 6;  // scanned goal configurations a transit tries to join, nearest first
+  long transit_max_motions = 1'500;             // motions tested per transit before it fails
+  int transit_goals_tried = 6;
+  // Before a transit's RPP, straight motions to its nearest goals (TransitSettings::shortcuts):
+  // a few motion checks that often suffice. Off, every transit is the paper's RPP.
+  bool transit_shortcuts = true;  // scanned goal configurations a transit tries to join, nearest first
   // Smoothing (paper: all subpaths, after the search): random shortcuts per subpath.
   int smoothing_trials = 120;
 };

@@ -1,0 +1,191 @@
+// Planner 3: figure-1 and figure-5 solved and accepted by the checker; figure-1's plan has a
+// one-arm transit and a change of pairing, as the paper's Figure 1; at least 9 of 10 seeds solve
+// each within the default time limit; invalid_scene outside its assumptions; stop statuses; the
+// same plan on every run, natively and in wasm.
+
+#include "support.h"
+
+#include "dualarm/planner3.h"
+
+#include "dualarm/check.h"
+#include "dualarm/plan_io.h"
+#include "dualarm/scene_io.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace dualarm {
+namespace {
+
+using test::read_repo_file;
+
+Scene load(const std::string& path) {
+  return parse_scene(read_repo_file(path));
+}
+
+Plan run(const Scene& scene, std::uint64_t seed = 1, const Planner3Settings& settings = {}) {
+  PlanContext context(seed, 60.0);
+  return plan_planner3(scene, settings, context);
+}
+
+const Plan& figure1_plan() {
+  static const Plan plan = run(load("scenes/figure-1.json"));
+  return plan;
+}
+
+const Plan& figure5_plan() {
+  static const Plan plan = run(load("scenes/figure-5.json"));
+  return plan;
+}
+
+void require_accepted(const Scene& scene, const Plan& plan) {
+  INFO(plan.message);
+  REQUIRE(plan.status == PlanStatus::Solved);
+  const CheckReport report = check_plan(scene, plan);
+  INFO((report.violations.empty() ? std::string() : report.violations.front().message));
+  REQUIRE(report.valid);
+}
+
+int count_kind(const Plan& p, SegmentKind kind) {
+  return static_cast<int>(std::count_if(p.segments.begin(), p.segments.end(),
+                                        [&](const PlanSegment& s) { return s.kind == kind; }));
+}
+
+}  // namespace
+
+TEST_CASE("planner 3 solves figure-1 as the paper's Figure 1: a one-arm transit, then a swap",
+          "[planner3]") {
+  const Scene scene = load("scenes/figure-1.json");
+  const Plan& plan = figure1_plan();
+  require_accepted(scene, plan);
+  CHECK(plan.planner == "planner3");
+  // both arms grasp from their rest posture, and let go at the goal
+  CHECK(plan.segments.front().kind == SegmentKind::TwoArmTransit);
+  CHECK(plan.segments.back().kind == SegmentKind::TwoArmTransit);
+  // the right arm lets go and goes around the block while the left arm holds the bar
+  const auto one_arm = std::find_if(plan.segments.begin(), plan.segments.end(), [](const auto& s) {
+    return s.kind == SegmentKind::OneArmTransit;
+  });
+  REQUIRE(one_arm != plan.segments.end());
+  CHECK(one_arm->arm == 1);
+  // the grasps are swapped before the goal: the transfers begin with {0, 1} and end with {1, 0}
+  std::vector<std::array<int, 2>> pairings;
+  for (const PlanSegment& s : plan.segments) {
+    if (s.kind == SegmentKind::Transfer) pairings.push_back(s.pairing);
+  }
+  REQUIRE(pairings.size() >= 2);
+  CHECK(pairings.front() == std::array<int, 2>{0, 1});
+  CHECK(pairings.back() == std::array<int, 2>{1, 0});
+  CHECK(plan.stats.at("transits_one_arm") >= 1.0);
+  CHECK(plan.stats.at("transits_two_arm") >= 1.0);
+  CHECK(plan.stats.at("regrasps") >= 2.0);
+  for (const char* key :
+       {"time_ms", "potential_ms", "search_ms", "smoothing_ms", "check_ms", "minima",
+        "escapes_tried", "escapes_won", "random_walks", "transit_attempts", "transit_failures",
+        "transit_no_goal", "transit_no_obstacle", "one_arm_blocked_by_other", "backtracks",
+        "down_steps", "smoothing_gain", "transits_one_arm", "transits_two_arm"}) {
+    INFO(key);
+    CHECK(plan.stats.count(key) == 1);
+  }
+  CHECK(plan.stats.at("minima") >= 1.0);
+  CHECK(plan.stats.at("escapes_won") >= 1.0);
+  CHECK(plan.stats.at("smoothing_gain") > 0.0);
+  CHECK(plan.stats.at("smoothing_gain") < 1.0);
+}
+
+TEST_CASE("planner 3 solves figure-5", "[planner3]") {
+  const Scene scene = load("scenes/figure-5.json");
+  const Plan& plan = figure5_plan();
+  require_accepted(scene, plan);
+  CHECK(count_kind(plan, SegmentKind::Transfer) >= 1);
+}
+
+TEST_CASE("planner 3 solves at least 9 of 10 seeds of each figure within the default time limit",
+          "[planner3][seeds]") {
+  const auto path = GENERATE(as<std::string>{}, "scenes/figure-1.json", "scenes/figure-5.json");
+  INFO(path);
+  const Scene scene = load(path);
+  int solved = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    PlanContext context(seed);  // the default time limit
+    const Plan plan = plan_planner3(scene, {}, context);
+    INFO("seed " << seed << ": " << plan.message);
+    if (plan.status == PlanStatus::Solved) {
+      ++solved;
+      CHECK(check_plan(scene, plan).valid);
+    }
+  }
+  CHECK(solved >= 9);
+}
+
+TEST_CASE("planner 3 refuses scenes outside the paper's assumptions", "[planner3]") {
+  const auto [path, reason] = GENERATE(table<std::string, std::string>({
+      {"scenes/figure-2.json", "planner 3: chain3: the closed chain needs the arms in the bar's "},
+      {"scenes/figure-4.json", "planner 3: chain3: the closed chain needs two 3-link arms"},
+  }));
+  const Plan plan = run(load(path));
+  CHECK(plan.status == PlanStatus::InvalidScene);
+  CHECK_THAT(plan.message, Catch::StartsWith(reason));
+  CHECK(plan.segments.empty());
+}
+
+TEST_CASE("planner 3 refuses settings out of range, naming them", "[planner3]") {
+  Planner3Settings s;
+  s.walk_probability = 1.5;
+  const Plan plan = run(load("scenes/figure-5.json"), 1, s);
+  CHECK(plan.status == PlanStatus::Failed);
+  CHECK_THAT(plan.message, Catch::Contains("walk_probability"));
+}
+
+TEST_CASE("planner 3 fails with its reason when the local minima allowed are spent", "[planner3]") {
+  Planner3Settings s;
+  s.max_minima = 1;
+  const Plan plan = run(load("scenes/figure-1.json"), 1, s);
+  CHECK(plan.status == PlanStatus::Failed);
+  CHECK_THAT(plan.message, Catch::Contains("after 1 local minima"));
+  CHECK(plan.segments.empty());
+}
+
+TEST_CASE("planner 3 stops with timeout or cancelled, in each of its phases", "[planner3]") {
+  const Scene scene = load("scenes/figure-5.json");
+  {
+    PlanContext context(1, 1e-6);
+    const Plan plan = plan_planner3(scene, {}, context);
+    CHECK(plan.status == PlanStatus::Timeout);
+    CHECK(plan.segments.empty());
+  }
+  // (figure-5's transits are straight motions: no "transit search" of RPP)
+  for (const std::string phase : {"potential", "transfer search", "smoothing", "check"}) {
+    INFO(phase);
+    bool seen = false;
+    PlanContext context(1, 120.0, [&](double, std::string_view now) {
+      seen = seen || now == phase;
+      return !seen;
+    });
+    context.report_interval_s = 0.0;
+    const Plan plan = plan_planner3(scene, {}, context);
+    CHECK(seen);
+    CHECK(plan.status == PlanStatus::Cancelled);
+    CHECK_THAT(plan.message, Catch::StartsWith("cancelled during the "));
+    CHECK(plan.segments.empty());
+  }
+}
+
+TEST_CASE("planner 3 gives the same plan for the same seed, natively and in wasm", "[planner3]") {
+  const Scene scene = load("scenes/figure-5.json");
+  const Plan again = run(scene);
+  CHECK(plan_digest(again) == plan_digest(figure5_plan()));
+  // Golden: a change to the grid, the potentials, the random draws or the trigonometry that
+  // changes the plan shows here, in both builds.
+  CHECK(plan_digest(figure5_plan()) == "4815bd395bacd1f0");
+  CHECK(plan_digest(figure1_plan()) == "d56bb117b35a1f47");
+  // another seed draws other walks; the plan is still accepted
+  const Plan other = run(scene, 7);
+  require_accepted(scene, other);
+  CHECK(plan_digest(other) != plan_digest(figure5_plan()));
+}
+
+}  // namespace dualarm
