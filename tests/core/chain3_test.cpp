@@ -147,9 +147,13 @@ TEST_CASE("chain3 grid points hold the bar within the limits and map back to the
   const Scene scene = scene_file(path);
   const Chain3Grid g = grid_of(scene);
   CHECK(g.n == 120);
-  CHECK_THAT(g.step_m, Catch::Matchers::WithinRel(1.5 * kTwoPi / 120.0, 1e-12));
-  CHECK(g.nx == 127);
-  CHECK(g.ny == 101);
+  // automatic: half the grasp points' spread times the angular step (figure-1 and figure-5 hold
+  // the bar 5 cm beyond its ends)
+  const double half_spread =
+      0.5 * (scene.object.grasp_points[1] - scene.object.grasp_points[0]).norm();
+  CHECK_THAT(g.step_m, Catch::Matchers::WithinRel(half_spread * kTwoPi / 120.0, 1e-12));
+  CHECK(g.nx == static_cast<int>(std::floor(10.0 / g.step_m)));
+  CHECK(g.ny == static_cast<int>(std::floor(8.0 / g.step_m)));
   TestRandom r{42};
   int reachable = 0;
   int out_of_reach = 0;
