@@ -280,6 +280,7 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
     if (const auto b = json_util::read_boolean(*v, "transit_shortcuts", issues)) {
       out.planner1.transit_shortcuts = *b;
       out.planner2.transit_shortcuts = *b;
+      out.planner3.transit_shortcuts = *b;
     }
   }
   if (const auto* v = optional_member(root, "cgrasp_cells_per_turn")) {
@@ -512,8 +513,13 @@ PlanOptions read_plan_options(std::string_view options_text) {
 }
 
 std::string normalized_plan_options(std::string_view options_text) {
-  read_plan_options(options_text);  // refuses what cannot be read, with its paths
+  // refuses what cannot be read, with its paths
+  const int planner = read_plan_options(options_text).planner;
   const PlanOptions defaults;
+  // A key that several planners share gives the default of the document's planner: what that
+  // planner runs with when the key is left out (Planner 3 sums the ends' potentials).
+  const Planner3Settings& p3 = defaults.planner3;
+  const bool third = planner == 3;
   const Planner1Settings& p = defaults.planner1;
   json_util::OrderedJson out;
   out["planner"] = defaults.planner;
@@ -521,26 +527,27 @@ std::string normalized_plan_options(std::string_view options_text) {
   out["time_limit_s"] = defaults.time_limit_s;
   out["seed"] = defaults.seed;
   out["allow_regrasps"] = p.allow_regrasps;
-  out["arbitration"] = p.arbitration == Arbitration::Sum ? "sum" : "min_plus_max";
-  out["arbitration_epsilon"] = p.arbitration_epsilon;
+  const Arbitration arbitration = third ? p3.arbitration : p.arbitration;
+  out["arbitration"] = arbitration == Arbitration::Sum ? "sum" : "min_plus_max";
+  out["arbitration_epsilon"] = third ? p3.arbitration_epsilon : p.arbitration_epsilon;
   out["closeness_cells"] = p.closeness_cells;
-  out["transit_step_deg"] = p.transit_step_rad * 180.0 / kPi;
+  out["transit_step_deg"] = (third ? p3.transit_step_rad : p.transit_step_rad) * 180.0 / kPi;
   out["bar_margin_m"] = p.bar_margin_m;
   out["arm_clearance_m"] = p.arm_clearance_m;
   out["closeness_max_turn_deg"] = p.closeness_max_turn_rad * 180.0 / kPi;
   out["regrasp_placement"] =
       p.regrasp_placement == RegraspPlacement::RunEnds ? "run_ends" : "roomiest";
   out["transit_retries"] = p.transit_retries;
-  out["transit_shortcuts"] = p.transit_shortcuts;
+  out["transit_shortcuts"] = third ? p3.transit_shortcuts : p.transit_shortcuts;
   const Planner2Settings& p2 = defaults.planner2;
-  out["cgrasp_cells_per_turn"] = p2.cgrasp.cells_per_turn;
-  out["closeness_increments"] = p2.cgrasp.closeness_increments;
-  out["glue_increments"] = p2.cgrasp.glue_increments;
+  const Chain3Settings& chain = p3.chain;
+  out["cgrasp_cells_per_turn"] = third ? chain.cells_per_turn : p2.cgrasp.cells_per_turn;
+  out["closeness_increments"] = third ? chain.closeness_increments : p2.cgrasp.closeness_increments;
+  out["glue_increments"] = third ? chain.glue_increments : p2.cgrasp.glue_increments;
   out["max_jump_points"] = p2.max_jump_points;
   out["jump_max_expansions"] = p2.transit_max_expansions;
   out["successor_order"] =
       p2.successor_order == SuccessorOrder::GoalThenSize ? "goal_then_size" : "index";
-  const Planner3Settings& p3 = defaults.planner3;
   out["walk_probability"] = p3.walk_probability;
   out["escape_attempts"] = p3.escape_attempts;
   out["walk_max_steps"] = p3.walk_max_steps;

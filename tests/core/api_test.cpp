@@ -328,7 +328,8 @@ TEST_CASE("plan options set planner 3's keys, and the keys it shares with planne
     "max_minima": 1234567, "transit_walk_max_steps": 9, "transit_max_motions": 2000,
     "transit_goals_tried": 3, "smoothing_trials": 0, "potential_grid": 64,
     "cgrasp_cells_per_turn": 90, "closeness_increments": 2.5, "glue_increments": 0.5,
-    "transit_step_deg": 6, "arbitration": "sum", "arbitration_epsilon": 0.25})");
+    "transit_step_deg": 6, "arbitration": "min_plus_max", "arbitration_epsilon": 0.25,
+    "transit_shortcuts": false})");
   CHECK(options.planner == 3);
   const Planner3Settings& p3 = options.planner3;
   CHECK(p3.walk_probability == 0.5);
@@ -344,11 +345,13 @@ TEST_CASE("plan options set planner 3's keys, and the keys it shares with planne
   CHECK(p3.chain.closeness_increments == 2.5);
   CHECK(p3.chain.glue_increments == 0.5);
   CHECK_THAT(p3.transit_step_rad, WithinAbs(6.0 * kPi / 180.0, 1e-15));
-  CHECK(p3.arbitration == Arbitration::Sum);
+  CHECK(p3.arbitration == Arbitration::MinPlusMax);
   CHECK(p3.arbitration_epsilon == 0.25);
+  CHECK_FALSE(p3.transit_shortcuts);
   // the shared keys still reach the other planners
   CHECK(options.planner2.cgrasp.cells_per_turn == 90);
-  CHECK(options.planner1.arbitration == Arbitration::Sum);
+  CHECK(options.planner1.arbitration == Arbitration::MinPlusMax);
+  CHECK_FALSE(options.planner2.transit_shortcuts);
   // the ends of each range are accepted
   const api::PlanOptions low = api::read_plan_options(R"({
     "walk_probability": 0, "escape_attempts": 1, "walk_max_steps": 1, "max_minima": 1,
@@ -374,16 +377,12 @@ TEST_CASE("planner 3's defaults are its settings' own, and the options report th
   CHECK(read.max_minima == own.max_minima);
   CHECK(read.chain.cells_per_turn == own.chain.cells_per_turn);
   CHECK(read.transit_step_rad == own.transit_step_rad);
-  const json reported = json::parse(api::normalized_plan_options(""));
-  CHECK(reported["walk_probability"] == 0.8);
-  CHECK(reported["escape_attempts"] == 16);
-  CHECK(reported["walk_max_steps"] == 40);
-  CHECK(reported["max_minima"] == 20000);
-  CHECK(reported["transit_walk_max_steps"] == 30);
-  CHECK(reported["transit_max_motions"] == 6000);
-  CHECK(reported["transit_goals_tried"] == 6);
-  CHECK(reported["smoothing_trials"] == 120);
-  CHECK(reported["potential_grid"] == 128);
+  CHECK(read.arbitration == own.arbitration);
+  CHECK(read.transit_shortcuts == own.transit_shortcuts);
+  // planner3.h's defaults are the planner's to tune; docs/api.md's table is held to them by
+  // tests/node/planner3.test.mjs
+  const json reported = json::parse(api::normalized_plan_options(R"({"planner": 3})"));
+  CHECK(reported["planner"] == 3);
   CHECK(reported["walk_probability"] == own.walk_probability);
   CHECK(reported["escape_attempts"] == own.escape_attempts);
   CHECK(reported["walk_max_steps"] == own.walk_max_steps);
@@ -393,20 +392,29 @@ TEST_CASE("planner 3's defaults are its settings' own, and the options report th
   CHECK(reported["transit_goals_tried"] == own.transit_goals_tried);
   CHECK(reported["smoothing_trials"] == own.smoothing_trials);
   CHECK(reported["potential_grid"] == own.potential_grid);
-  // A shared key reports one default (another planner's); it must be planner 3's too.
+  // A shared key reports the default of the document's planner: planner 3's here.
   CHECK(reported["cgrasp_cells_per_turn"] == own.chain.cells_per_turn);
   CHECK(reported["closeness_increments"] == own.chain.closeness_increments);
   CHECK(reported["glue_increments"] == own.chain.glue_increments);
   CHECK_THAT(reported["transit_step_deg"].get<double>(),
              WithinAbs(own.transit_step_rad * 180.0 / kPi, 1e-12));
-  CHECK(reported["arbitration"] == "min_plus_max");
-  CHECK(own.arbitration == Arbitration::MinPlusMax);
+  CHECK(reported["arbitration"] == (own.arbitration == Arbitration::Sum ? "sum" : "min_plus_max"));
   CHECK(reported["arbitration_epsilon"] == own.arbitration_epsilon);
-  // and read back, the report gives planner 3 the same settings
-  const Planner3Settings again = api::read_plan_options(api::normalized_plan_options("")).planner3;
+  CHECK(reported["transit_shortcuts"] == own.transit_shortcuts);
+  // and planner 1's for a document of planner 1
+  const json first = json::parse(api::normalized_plan_options(""));
+  CHECK(first["arbitration"] ==
+        (Planner1Settings{}.arbitration == Arbitration::Sum ? "sum" : "min_plus_max"));
+  // read back, the report gives planner 3 the settings it has when the keys are left out
+  const Planner3Settings again =
+      api::read_plan_options(api::normalized_plan_options(R"({"planner": 3})")).planner3;
   CHECK(again.walk_probability == own.walk_probability);
-  CHECK(again.transit_step_rad == own.transit_step_rad);
+  CHECK(again.transit_max_motions == own.transit_max_motions);
+  CHECK(again.arbitration == own.arbitration);
+  CHECK(again.arbitration_epsilon == own.arbitration_epsilon);
+  CHECK(again.transit_shortcuts == own.transit_shortcuts);
   CHECK(again.chain.glue_increments == own.chain.glue_increments);
+  CHECK(again.transit_step_rad == own.transit_step_rad);
 }
 
 TEST_CASE("bad plan options are refused with the options path and the value written", "[api]") {

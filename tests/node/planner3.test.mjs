@@ -14,6 +14,13 @@ const api = await loadModule();
 /** The plan text with every timing ("time_ms", "search_ms", ...) written as 0. */
 const untimed = (text) => text.replace(/("[A-Za-z0-9_]*_ms"):(-?[0-9][0-9.eE+-]*)/g, '$1:0');
 
+// Planner 3's own keys, and those it shares with other planners (docs/api.md).
+const planner3Keys = ['walk_probability', 'escape_attempts', 'walk_max_steps', 'max_minima',
+  'transit_walk_max_steps', 'transit_max_motions', 'transit_goals_tried', 'smoothing_trials',
+  'potential_grid', 'cgrasp_cells_per_turn', 'closeness_increments', 'glue_increments',
+  'arbitration', 'arbitration_epsilon', 'transit_step_deg', 'transit_shortcuts', 'seed',
+  'time_limit_s'];
+
 /** The CLI's plan of `scene` with `options` written to an --options file: {status, text, stderr}. */
 function cliPlan(scene, options) {
   return withTempFiles([JSON.stringify(options)], ([optionsPath]) => {
@@ -32,25 +39,19 @@ const boundedCases = [
 ];
 
 describe('Planner 3 in wasm', () => {
-  test('the module offers planner 3 and reports its defaults', () => {
+  test('the module offers planner 3, and reports the defaults docs/api.md gives its keys', () => {
     const normalized = JSON.parse(api.readPlanOptions('{"planner":3}'));
     assert.equal(normalized.planner, 3);
-    const defaults = JSON.parse(api.readPlanOptions(''));
-    assert.deepEqual({
-      walk_probability: defaults.walk_probability,
-      escape_attempts: defaults.escape_attempts,
-      walk_max_steps: defaults.walk_max_steps,
-      max_minima: defaults.max_minima,
-      transit_walk_max_steps: defaults.transit_walk_max_steps,
-      transit_max_motions: defaults.transit_max_motions,
-      transit_goals_tried: defaults.transit_goals_tried,
-      smoothing_trials: defaults.smoothing_trials,
-      potential_grid: defaults.potential_grid,
-    }, {
-      walk_probability: 0.8, escape_attempts: 16, walk_max_steps: 40, max_minima: 20000,
-      transit_walk_max_steps: 30, transit_max_motions: 6000, transit_goals_tried: 6,
-      smoothing_trials: 120, potential_grid: 128,
-    });
+    const defaults = JSON.parse(api.readPlanOptions('{"planner":3}'));
+    // "| `key` | type | `default` [(Planner 3: `its own`)] | Planner 3: ..." (or "Planners 2 and
+    // 3:", "every planner:")
+    const documented = Object.fromEntries([...readRepoFile('docs/api.md').matchAll(
+      /^\| `([a-z_]+)` \| [^|]+ \| `([^`]+)`(?: \(Planner 3: `([^`]+)`\))? \| (?:Planners? [^|:]*\b3|every planner):/gm)]
+      .map((m) => [m[1], m[3] ?? m[2]]));
+    for (const key of planner3Keys) {
+      assert.ok(key in documented, `docs/api.md has no planner 3 row for ${key}`);
+      assert.equal(JSON.stringify(defaults[key]), documented[key], `${key}'s default`);
+    }
   });
 
   test('a scene of 2-link arms is invalid_scene for planner 3, with the 3-link need named', () => {

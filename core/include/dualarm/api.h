@@ -103,8 +103,9 @@ PlanOptions read_plan_options(std::string_view options_text);
 
 /// The options document read and written back with every key, in the order of docs/api.md, as
 /// compact JSON: {"planner":1,"grid":[128,128,120],...}. The document's own values are kept as it
-/// wrote them, so that reading the result gives the same options bit for bit. Throws like
-/// read_plan_options.
+/// wrote them, and a key it leaves out gets the default of its planner (a key several planners
+/// share, such as arbitration, has the default of the document's planner), so that reading the
+/// result gives the planner the same settings bit for bit. Throws like read_plan_options.
 std::string normalized_plan_options(std::string_view options_text);
 
 /// A share link (docs/link-format.md): `base + "#scene=" + payload`, carrying the scene and the
