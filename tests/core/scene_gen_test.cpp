@@ -103,8 +103,8 @@ TEST_CASE("scene 1 of seed 1 is the same everywhere", "[scene_gen]") {
   CHECK(s.goal.object.x == 4.47);
   CHECK(s.goal.object.y == 5.58);
   CHECK(s.goal.object.theta == -3.017);
-  CHECK(s.start.arms[0][0] == Approx(1.245081999554075).margin(1e-12));
-  CHECK(s.goal.arms[1][2] == Approx(-1.473331296550127).margin(1e-12));
+  CHECK(s.start.arms[0][0] == Approx(1.241025665537162).margin(1e-12));
+  CHECK(s.goal.arms[1][2] == Approx(-1.496340461621412).margin(1e-12));
 }
 
 TEST_CASE("grasp points beyond the bar's ends are held there", "[scene_gen]") {

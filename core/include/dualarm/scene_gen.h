@@ -18,9 +18,9 @@ struct SceneGenSettings {
   int max_obstacles = 4;
   double min_obstacle_size_m = 0.6;  // each side of a rectangle, drawn uniformly in [min, max]
   double max_obstacle_size_m = 1.8;
-  // The grasp points' distance beyond the bar's ends: 0 holds the bar at its ends, as figure-1
-  // did when this was written; if figure-1 moves its grasp points, this follows it.
-  double grasp_beyond_ends_m = 0.0;
+  // The grasp points' distance beyond the bar's ends, figure-1's: its grippers hold end caps 5 cm
+  // beyond the bar (0 would hold the bar at its ends).
+  double grasp_beyond_ends_m = 0.05;
   double base_clearance_m = 1.0;  // the least distance from an obstacle to either arm's base
   double min_travel_m = 2.0;      // the least distance between the bar's start and goal midpoints
   int obstacle_tries = 20;        // rectangles drawn for each obstacle before the draw fails
