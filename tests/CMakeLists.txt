@@ -46,7 +46,10 @@ if(NOT EMSCRIPTEN)
   add_executable(make_link_vectors data/links/make_link_vectors.cpp)
   target_link_libraries(make_link_vectors PRIVATE dualarm_core dualarm_warnings)
 
-  add_test(NAME core_unit COMMAND dualarm_tests)
+  # Planner 3 over 10 seeds of each figure (about 2 minutes) runs beside the rest, natively only:
+  # the wasm build is held to the native plans by the golden digests.
+  add_test(NAME core_unit COMMAND dualarm_tests "~[seeds]")
+  add_test(NAME planner3_seeds COMMAND dualarm_tests "[seeds]")
   add_test(NAME scene_schema COMMAND dualarm_schema_tests)
   add_test(NAME cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh" $<TARGET_FILE:dualarm>
                             "${PROJECT_SOURCE_DIR}")
@@ -66,7 +69,7 @@ else()
   # Node 20's global fetch breaks Emscripten 3.1.6's loader.
   set_target_properties(dualarm_tests PROPERTIES CROSSCOMPILING_EMULATOR
                                                  "${DUALARM_NODE};--no-experimental-fetch")
-  add_test(NAME core_unit COMMAND dualarm_tests)
+  add_test(NAME core_unit COMMAND dualarm_tests "~[seeds]")
 
   # The module as the page sees it, against the bundled scenes and the plan fixtures; compared
   # byte for byte with the native CLI when its path is given (-DDUALARM_CLI=.../native/dualarm).
