@@ -195,9 +195,10 @@ describe('Planner 3 in the page', () => {
         writeFileSync(files.scene, sceneText);
         writeFileSync(files.options, JSON.stringify(settings));
         const cli = runCli(['plan', files.scene, '--options', files.options, '-o', files.plan, '--json']);
-        assert.equal(cli.status, plan.status === 'solved' ? 0 : 1, cli.stderr);
+        assert.ok(cli.status === 0 || cli.status === 1, `exit ${cli.status}: ${cli.stderr}`);
         const nativeText = readFileSync(files.plan, 'utf8').replace(/\n$/, '');
         const nativePlan = JSON.parse(nativeText);
+        assert.equal(cli.status, nativePlan.status === 'solved' ? 0 : 1, cli.stderr);
         assert.equal(nativePlan.planner, 'planner3');
         assert.equal(nativePlan.seed, 7);
         const [browser, native] = planDigests([planText, nativeText]);
