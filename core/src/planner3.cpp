@@ -470,7 +470,7 @@ class Search {
       const Step& at = branch.back();
       chain3_neighbours(scene_, grid_, at.coords, next);
       if (next.empty()) return;
-      const std::size_t k = rng_.below(next.size());
+      const auto k = static_cast<std::size_t>(rng_.below(next.size()));
       Config c;
       if (!grid_config(next[k], at.exact, c) || !validity_.is_free(c)) continue;
       Step s = make_step(next[k], c);
@@ -671,7 +671,7 @@ class Search {
       for (int t = 0; t < steps && motions < settings_.transit_max_motions; ++t) {
         neighbours(out.back());
         if (cand.empty()) break;
-        const std::size_t k = rng_.below(cand.size());
+        const auto k = static_cast<std::size_t>(rng_.below(cand.size()));
         if (!take(cand[k])) continue;
         out.push_back(cand[k]);
       }
@@ -719,7 +719,7 @@ class Search {
       why_not = "no obstacle was hit to go around";
       return false;
     }
-    const int obstacle = hit[rng_.below(hit.size())];
+    const int obstacle = hit[static_cast<std::size_t>(rng_.below(hit.size()))];
     const std::array<int, 2> pairing = m.coords.pairing;
     path_pose_ = m.exact.object;
     const Vec2 g = grasp_point(scene_.object, m.exact.object, pairing[arm]);
@@ -1042,7 +1042,7 @@ class Search {
       if (won) continue;
       // random backtracking to a configuration of the current path
       ++backtracks;
-      const std::size_t b = rng_.below(path.size());
+      const auto b = static_cast<std::size_t>(rng_.below(path.size()));
       path.resize(b + 1);
       walk(path, walk_length(settings_.walk_max_steps));
       hits = Hits{};
@@ -1079,8 +1079,8 @@ double travel(const std::vector<Config>& w) {
 // between when free.
 void smooth_transit(const Validity& validity, std::vector<Config>& w, int trials, Random& rng) {
   for (int t = 0; t < trials && w.size() > 2; ++t) {
-    const std::size_t i = rng.below(w.size() - 2);
-    const std::size_t j = i + 2 + rng.below(w.size() - i - 2);
+    const auto i = static_cast<std::size_t>(rng.below(w.size() - 2));
+    const auto j = i + 2 + static_cast<std::size_t>(rng.below(w.size() - i - 2));
     if (validity.is_motion_free(w[i], w[j])) {
       w.erase(w.begin() + static_cast<std::ptrdiff_t>(i) + 1,
               w.begin() + static_cast<std::ptrdiff_t>(j));
@@ -1093,8 +1093,8 @@ void smooth_transit(const Validity& validity, std::vector<Config>& w, int trials
 void smooth_transfer(const ChainMotion& m, std::vector<Config>& pts, int trials, Random& rng) {
   std::vector<Config> scratch;
   for (int t = 0; t < trials && pts.size() > 2; ++t) {
-    const std::size_t i = rng.below(pts.size() - 2);
-    const std::size_t j = i + 2 + rng.below(pts.size() - i - 2);
+    const auto i = static_cast<std::size_t>(rng.below(pts.size() - 2));
+    const auto j = i + 2 + static_cast<std::size_t>(rng.below(pts.size() - i - 2));
     if (m.step_free(m.drawn_back(pts[i]), pts[j], scratch)) {
       pts.erase(pts.begin() + static_cast<std::ptrdiff_t>(i) + 1,
                 pts.begin() + static_cast<std::ptrdiff_t>(j));
