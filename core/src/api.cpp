@@ -114,6 +114,9 @@ const std::initializer_list<std::string_view> kOptionKeys = {"planner",
                                                              "transit_goals_tried",
                                                              "smoothing_trials",
                                                              "potential_grid",
+                                                             "comfort_weight",
+                                                             "arm_potential_weight",
+                                                             "reach_votes_swap",
                                                              "progress_interval_s"};
 // In the order of the enum, so that read_choice's index casts to it.
 const std::initializer_list<std::string_view> kArbitrationNames = {"min_plus_max", "sum"};
@@ -121,13 +124,14 @@ const std::initializer_list<std::string_view> kPlacementNames = {"run_ends", "ro
 const std::initializer_list<std::string_view> kSuccessorNames = {"goal_then_size", "index"};
 
 // Bounds past which a setting is surely a mistake; the reasons are in docs/api.md.
-constexpr double kMaxEpsilon = 1.0;           // the trailing point weighs at most the leading one
-constexpr double kMaxClosenessCells = 100.0;  // beyond, "close" no longer tells postures apart
-constexpr double kMinTransitStepDeg = 0.5;    // finer makes the 4-D grid too large to search
-constexpr double kMaxTransitStepDeg = 30.0;   // coarser misses passages between the arms
-constexpr double kMaxBarMarginM = 1.0e3;      // beyond, no workspace has a free cell
-constexpr double kMaxArmClearanceM = 1.0e3;   // likewise for the arms
-constexpr double kMaxTurnDeg = 180.0;         // a link cannot turn further between two steps
+constexpr double kMaxEpsilon = 1.0;            // the trailing point weighs at most the leading one
+constexpr double kMaxPotentialWeight = 100.0;  // a term that outweighs the bar's hundredfold
+constexpr double kMaxClosenessCells = 100.0;   // beyond, "close" no longer tells postures apart
+constexpr double kMinTransitStepDeg = 0.5;     // finer makes the 4-D grid too large to search
+constexpr double kMaxTransitStepDeg = 30.0;    // coarser misses passages between the arms
+constexpr double kMaxBarMarginM = 1.0e3;       // beyond, no workspace has a free cell
+constexpr double kMaxArmClearanceM = 1.0e3;    // likewise for the arms
+constexpr double kMaxTurnDeg = 180.0;          // a link cannot turn further between two steps
 constexpr std::int64_t kMaxTransitRetries = 64;  // each retry is one more transit search
 constexpr std::int64_t kMinCgraspCells = 8;      // per turn: 45 degrees, coarser sees no free space
 constexpr std::int64_t kMaxCgraspCells = 200;  // per turn: 2 * 200^3 cells, 16 M, the memory bound
@@ -354,6 +358,21 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
     const auto x = json_util::read_integer(*v, "smoothing_trials", issues, 0, kMaxSmoothingTrials);
     if (x) out.planner3.smoothing_trials = static_cast<int>(*x);
   }
+  if (const auto* v = optional_member(root, "comfort_weight")) {
+    const auto x = read_bounded(*v, "comfort_weight", issues, Sign::NonNegative, std::nullopt,
+                                kMaxPotentialWeight);
+    if (x) out.planner3.comfort_weight = *x;
+  }
+  if (const auto* v = optional_member(root, "arm_potential_weight")) {
+    const auto x = read_bounded(*v, "arm_potential_weight", issues, Sign::NonNegative, std::nullopt,
+                                kMaxPotentialWeight);
+    if (x) out.planner3.arm_potential_weight = *x;
+  }
+  if (const auto* v = optional_member(root, "reach_votes_swap")) {
+    if (const auto b = json_util::read_boolean(*v, "reach_votes_swap", issues)) {
+      out.planner3.reach_votes_swap = *b;
+    }
+  }
   if (const auto* v = optional_member(root, "potential_grid")) {
     const auto x =
         json_util::read_integer(*v, "potential_grid", issues, kMinPotentialGrid, kMaxPotentialGrid);
@@ -557,6 +576,9 @@ std::string normalized_plan_options(std::string_view options_text) {
   out["transit_goals_tried"] = p3.transit_goals_tried;
   out["smoothing_trials"] = p3.smoothing_trials;
   out["potential_grid"] = p3.potential_grid;
+  out["comfort_weight"] = p3.comfort_weight;
+  out["arm_potential_weight"] = p3.arm_potential_weight;
+  out["reach_votes_swap"] = p3.reach_votes_swap;
   out["progress_interval_s"] = defaults.progress_interval_s;
   // the document's values as it wrote them: degrees converted twice might not come back exactly
   if (!options_text.empty()) {

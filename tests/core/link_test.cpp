@@ -320,6 +320,9 @@ TEST_CASE("normalized plan options name every key and read back to the same opti
                                         "transit_goals_tried",
                                         "smoothing_trials",
                                         "potential_grid",
+                                        "comfort_weight",
+                                        "arm_potential_weight",
+                                        "reach_votes_swap",
                                         "progress_interval_s"};
   const std::string defaults = api::normalized_plan_options("");
   CHECK(keys_of(defaults) == all);

@@ -17,7 +17,8 @@ const untimed = (text) => text.replace(/("[A-Za-z0-9_]*_ms"):(-?[0-9][0-9.eE+-]*
 // Planner 3's own keys, and those it shares with other planners (docs/api.md).
 const planner3Keys = ['walk_probability', 'escape_attempts', 'walk_max_steps', 'max_minima',
   'transit_walk_max_steps', 'transit_max_motions', 'transit_goals_tried', 'smoothing_trials',
-  'potential_grid', 'cgrasp_cells_per_turn', 'closeness_increments', 'glue_increments',
+  'potential_grid', 'comfort_weight', 'arm_potential_weight', 'reach_votes_swap',
+  'cgrasp_cells_per_turn', 'closeness_increments', 'glue_increments',
   'arbitration', 'arbitration_epsilon', 'transit_step_deg', 'transit_shortcuts', 'seed',
   'time_limit_s'];
 
