@@ -24,14 +24,10 @@
 namespace dualarm {
 namespace {
 
-// The checker's closure tolerance between waypoints, as a fraction of the bar's length.
-constexpr double kCheckClosureFraction = 0.005;
-// The planner densifies its transfers to this fraction of the checker's tolerance at the points
-// it measures, so that the samples between them stay inside it.
-constexpr double kDensifyFraction = 0.4;
-constexpr int kMaxDensifyDepth = 14;
-// Halvings of a step whose straight motion is blocked, before it is given up.
-constexpr int kMaxRefineDepth = 12;
+using detail::kCheckClosureFraction;
+using detail::kDensifyFraction;
+using detail::kMaxDensifyDepth;
+using detail::kMaxRefineDepth;
 
 // Built by +=: GCC 12 warns falsely (-Wrestrict) on a literal + a string temporary.
 std::string pose_text(const Pose& p) {

@@ -21,14 +21,10 @@
 namespace dualarm {
 namespace {
 
-// The checker's closure tolerance between transfer waypoints: 0.5 % of the bar's length.
-constexpr double kCheckClosureFraction = 0.005;
-// Waypoints are added until the straight motion strays from closure by at most this fraction of
-// that tolerance, so that the samples between them stay inside it.
-constexpr double kDensifyFraction = 0.4;
-constexpr int kMaxDensifyDepth = 14;
-// Halvings of a step whose straight motion is blocked, before it is given up.
-constexpr int kMaxRefineDepth = 12;
+using detail::kCheckClosureFraction;
+using detail::kDensifyFraction;
+using detail::kMaxDensifyDepth;
+using detail::kMaxRefineDepth;
 // Weight of the grid distance to the goal pose in the bar's potential: it only breaks the ties of
 // NF1's whole cells, so that the goal's grid point is the one global minimum.
 constexpr double kTieWeight = 1e-3;

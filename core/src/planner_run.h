@@ -16,6 +16,16 @@
 
 namespace dualarm::detail {
 
+// How the closed chain's transfers are densified (Planners 2 and 3). The checker's closure
+// tolerance between waypoints, as a fraction of the bar's length:
+inline constexpr double kCheckClosureFraction = 0.005;
+// waypoints are added until the straight motion strays from closure by at most this fraction of
+// that tolerance, so that the samples between them stay inside it,
+inline constexpr double kDensifyFraction = 0.4;
+inline constexpr int kMaxDensifyDepth = 14;
+// and a step whose straight motion is blocked is halved at most this many times.
+inline constexpr int kMaxRefineDepth = 12;
+
 /// A number for a person's sentence: "1e-06", "0.25", "60".
 std::string number_text(double v);
 
