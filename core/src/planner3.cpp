@@ -800,7 +800,6 @@ class Search {
     aim.barrier_arm = static_cast<int>(arm);
     const Vec2 u = (p - g) / best;
     aim.barrier_segment = {g + std::min(1.5 * cell, 0.5 * best) * u, p};
-    aim.barrier_arm = static_cast<int>(arm);
     // the goal region exists: the 1-D cross-section, on the far side of the barrier
     const Chain3Scan scan =
         chain3_scan_arm(scene_, validity_, grid_, m.exact, static_cast<int>(arm), pairing[arm]);

@@ -50,9 +50,9 @@ struct Planner3Settings {
   // The paper's empirical choice between the two sorts of escape.
   double walk_probability = 0.8;
   // What the paper leaves open (RPP's two key knobs, background 2.6-2.7):
-  int escape_attempts = 16;    // attempts at one minimum before backtracking
-  int walk_max_steps = 40;     // a walk's duration is drawn uniformly in [1, walk_max_steps]
-  long max_minima = 20'000;    // local minima met before the search gives up (work, not time)
+  int escape_attempts = 16;  // attempts at one minimum before backtracking
+  int walk_max_steps = 40;   // a walk's duration is drawn uniformly in [1, walk_max_steps]
+  long max_minima = 20'000;  // local minima met before the search gives up (work, not time)
   // Transits: RPP in the moving arms' joint grid (one or two arms, 3 joints each).
   double transit_step_rad = 3.0 * kPi / 180.0;  // joint grid increment (paper: 3 degrees)
   int transit_walk_max_steps = 30;              // duration bound of a transit's random walks
@@ -60,7 +60,8 @@ struct Planner3Settings {
   int transit_goals_tried = 6;
   // Before a transit's RPP, straight motions to its nearest goals (TransitSettings::shortcuts):
   // a few motion checks that often suffice. Off, every transit is the paper's RPP.
-  bool transit_shortcuts = true;  // scanned goal configurations a transit tries to join, nearest first
+  bool transit_shortcuts =
+      true;  // scanned goal configurations a transit tries to join, nearest first
   // Smoothing (paper: all subpaths, after the search): random shortcuts per subpath.
   int smoothing_trials = 120;
 };
