@@ -67,22 +67,9 @@ std::optional<std::string> bad_settings(const Planner2Settings& s) {
   return std::nullopt;
 }
 
-// Joint values of `c` made nearest to those of `ref` on the joints without stops, and the bar's
-// angle likewise, so that the straight motion ref -> c takes the short way round.
-Config unwrapped_near(Config c, const Config& ref, const Scene& scene) {
-  for (std::size_t a = 0; a < 2; ++a) {
-    const Arm& arm = scene.arms[a];
-    for (std::size_t k = 0; k < c.arms[a].size(); ++k) {
-      const bool limited = k < arm.limits.size() && arm.limits[k].limited;
-      if (!limited) c.arms[a][k] = nearest_equivalent(c.arms[a][k], ref.arms[a][k]);
-    }
-  }
-  c.object.theta = nearest_equivalent(c.object.theta, ref.object.theta);
-  return c;
-}
-
 using detail::same_arm;
 using detail::same_joints;
+using detail::unwrapped_near;
 
 // The closed chain of one pairing: straight motions between its configurations, densified by
 // inverse kinematics until the effectors stay on their grasp points, each tested by Validity.

@@ -58,21 +58,7 @@ std::optional<std::string> bad_settings(const Planner3Settings& s) {
   return std::nullopt;
 }
 
-bool limited(const Arm& arm, std::size_t j) {
-  return j < arm.limits.size() && arm.limits[j].limited;
-}
-
-// `c` with the joints without stops and the bar's angle made nearest those of `ref`.
-Config unwrapped_near(Config c, const Config& ref, const Scene& scene) {
-  for (std::size_t i = 0; i < 2; ++i) {
-    for (std::size_t j = 0; j < c.arms[i].size() && j < ref.arms[i].size(); ++j) {
-      if (!limited(scene.arms[i], j))
-        c.arms[i][j] = nearest_equivalent(c.arms[i][j], ref.arms[i][j]);
-    }
-  }
-  c.object.theta = nearest_equivalent(c.object.theta, ref.object.theta);
-  return c;
-}
+using detail::unwrapped_near;
 
 double last_link_angle(const std::vector<double>& q) {
   return q[0] + q[1] + q[2];

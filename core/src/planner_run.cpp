@@ -45,6 +45,18 @@ bool same_joints(const Config& a, const Config& b) {
   return same_arm(a, b, 0) && same_arm(a, b, 1);
 }
 
+Config unwrapped_near(Config c, const Config& ref, const Scene& scene) {
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Arm& arm = scene.arms[i];
+    for (std::size_t j = 0; j < c.arms[i].size() && j < ref.arms[i].size(); ++j) {
+      const bool limited = j < arm.limits.size() && arm.limits[j].limited;
+      if (!limited) c.arms[i][j] = nearest_equivalent(c.arms[i][j], ref.arms[i][j]);
+    }
+  }
+  c.object.theta = nearest_equivalent(c.object.theta, ref.object.theta);
+  return c;
+}
+
 double closure_deviation(const Scene& scene, const Config& a, const Config& b,
                          std::array<int, 2> pairing) {
   double worst = 0.0;

@@ -32,6 +32,10 @@ std::string number_text(double v);
 /// Transits between the first and the last transfer (the plan format's `regrasps`).
 int count_regrasps(const std::vector<PlanSegment>& segments);
 
+/// `c` with the joints without stops and the bar's angle made nearest those of `ref`, so that the
+/// straight motion ref -> c takes the short way round.
+Config unwrapped_near(Config c, const Config& ref, const Scene& scene);
+
 /// Whether arm `arm` has the same joint values in a and b (within 1e-9 rad, modulo 2 pi).
 bool same_arm(const Config& a, const Config& b, std::size_t arm);
 /// The same for both arms.
