@@ -23,6 +23,8 @@ add_library(dualarm_core STATIC
   src/scene.cpp
   src/scene_io.cpp
   src/scene_gen.cpp
+  src/trajectory.cpp
+  src/trajectory_io.cpp
   src/transit.cpp
   src/validity.cpp
   src/workspace_potential.cpp

@@ -19,6 +19,8 @@ set(DUALARM_TEST_SOURCES
   core/scene_io_test.cpp
   core/scene_gen_test.cpp
   core/scenes_test.cpp
+  core/trajectory_test.cpp
+  core/trajectory_io_test.cpp
   core/transit_test.cpp
   core/validity_test.cpp
   core/workspace_potential_test.cpp

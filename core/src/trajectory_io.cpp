@@ -1,0 +1,5 @@
+#include "dualarm/trajectory_io.h"
+
+#include <stdexcept>
+
+namespace dualarm {}  // namespace dualarm

@@ -1,0 +1,3 @@
+#include "dualarm/trajectory_io.h"
+
+#include <catch2/catch.hpp>

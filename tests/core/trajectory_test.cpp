@@ -1,0 +1,3 @@
+#include "dualarm/trajectory.h"
+
+#include <catch2/catch.hpp>
