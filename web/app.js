@@ -1,6 +1,7 @@
-// The planner page: edit a scene, plan in a worker, watch the plan, share a link. Every question
-// about a scene or the settings is the core's (validateScene, readPlanOptions, plan, renderSvg);
-// this file keeps the document, its history and the page's state, and wires the controls.
+// The planner page: edit a scene, plan in a worker, watch the plan on its trajectory's clock,
+// share a link. Every question about a scene or the settings is the core's (validateScene,
+// readPlanOptions, plan, renderSvg, exportTrajectory, trajectorySvg); this file keeps the
+// document, its history and the page's state, and wires the controls.
 
 import { drawPicture, fitView } from './draw.js';
 import { Editor } from './editor.js';
@@ -13,6 +14,7 @@ import { PlannerWorker } from './planner.js';
 import { planFigures } from './stats.js';
 import { collidingBodies, drawable, newErrors, newScene, sceneToText } from './scene.js';
 import { bodiesAt, configAt, heldGrasps, planTimeline } from './timeline.js';
+import { trajectorySummary, trajectoryTimeline } from './trajectory.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -72,6 +74,13 @@ const ui = {
   showTrace: $('show-trace'),
   downloadSvg: $('download-svg'),
   downloadPlan: $('download-plan'),
+  downloadTrajectoryJson: $('download-trajectory-json'),
+  downloadTrajectoryCsv: $('download-trajectory-csv'),
+  downloadTrajectorySvg: $('download-trajectory-svg'),
+  trajectorySummary: $('trajectory-summary'),
+  trajectoryMessage: $('trajectory-message'),
+  trajectoryPlot: $('trajectory-plot'),
+  trajectoryImage: $('trajectory-plot-image'),
   copyLink: $('copy-link'),
   linkOutput: $('link-output'),
 };
@@ -114,7 +123,7 @@ const state = {
   config: 'start',    // which configuration the handles move
   fields: structuredClone(defaultFields),  // every setting's last valid value, of every planner
   extraOptions: {},   // other plan options a link carried, kept and passed on
-  plan: null,         // {text, doc, sceneText, timeline}: the last plan
+  plan: null,         // {text, doc, sceneText, timeline, trajectory}: the last plan (see showPlan)
   planView: false,    // the canvas shows the plan rather than start and goal
   progressEvents: 0,
   refreshPending: false,
@@ -426,6 +435,10 @@ function updateControls() {
   const plan = currentPlan();
   ui.downloadPlan.disabled = !plan;
   ui.downloadSvg.disabled = !plan;
+  ui.downloadTrajectoryJson.disabled = !plan?.trajectory?.json;
+  ui.downloadTrajectoryCsv.disabled = !plan?.trajectory?.csv;
+  ui.downloadTrajectorySvg.disabled = !plan?.trajectory?.svg;
+  showTrajectory(plan);
   if (state.plan && !plan) ui.planNote.textContent = 'The scene has changed since the last plan; plan again to watch it.';
   else ui.planNote.textContent = '';
   const shownTimeline = plan?.timeline ?? null;
@@ -620,6 +633,70 @@ function suggestPlanner() {
     `Planner ${wanted} selected: ${state.scene.name || 'this scene'} has ${layoutWords[wanted]}, Planner ${current} does not plan it.`;
 }
 
+// ---- the trajectory ----
+
+const trajectoryPrompt = 'A solved plan\'s timed trajectory appears here.';
+const planClock = 'The animation runs on the plan\'s own clock instead: each step at its slowest ' +
+  'joint\'s top speed, accelerations left out.';
+
+/**
+ * The player's timeline of a solved plan: its trajectory's (the worker's exportTrajectory JSON)
+ * when there is one, else planTimeline's max-velocity clock, with the reason in `error`.
+ * Returns {timeline, trajectory: {json, csv, svg, svgError, ms, plotUrl} or null, error}.
+ */
+function timedPlan(scene, doc, exported) {
+  const fallback = () => planTimeline(scene, doc);
+  if (!exported) return { timeline: fallback(), trajectory: null, error: 'the worker computed no trajectory' };
+  if (exported.error !== null || exported.json === null) {
+    return { timeline: fallback(), trajectory: null, error: exported.error ?? 'no trajectory' };
+  }
+  let timeline;
+  try {
+    const parsed = parseJson(exported.json);
+    if (!parsed) throw new Error('the core returned a trajectory that is not JSON');
+    timeline = trajectoryTimeline(scene, parsed);
+  } catch (error) {
+    return { timeline: fallback(), trajectory: null, error: error.message };
+  }
+  // The plot: an <img> of a Blob URL, so that nothing of the SVG runs or reaches the page's DOM.
+  const plotUrl = exported.svg !== null
+    ? URL.createObjectURL(new Blob([exported.svg], { type: 'image/svg+xml' })) : null;
+  return { timeline, trajectory: { ...exported, plotUrl }, error: null };
+}
+
+function dropPlan() {
+  const url = state.plan?.trajectory?.plotUrl;
+  if (url) URL.revokeObjectURL(url);
+  state.plan = null;
+}
+
+/** The trajectory panel for the current plan: duration and rate, the plot, or what went wrong. */
+function showTrajectory(plan) {
+  const { trajectory = null, trajectoryError = null, timeline = null } = plan ?? {};
+  const showing = Boolean(trajectory?.plotUrl);
+  if (showing && ui.trajectoryImage.getAttribute('src') !== trajectory.plotUrl) {
+    ui.trajectoryImage.src = trajectory.plotUrl;
+  }
+  if (!showing && ui.trajectoryImage.hasAttribute('src')) ui.trajectoryImage.removeAttribute('src');
+  ui.trajectoryPlot.hidden = !showing;
+  let summary = '';
+  let message = trajectoryPrompt;
+  let kind = 'muted';
+  if (plan && trajectory) {
+    summary = trajectorySummary(timeline);
+    message = trajectory.svgError !== null ? `Cannot draw the plot: ${trajectory.svgError}` : '';
+    kind = trajectory.svgError !== null ? 'error' : 'muted';
+  } else if (plan && timeline) {
+    message = `No trajectory: ${trajectoryError}. ${planClock}`;
+    kind = 'error';
+  } else if (plan) {
+    message = plan.doc?.status === 'solved' ? '' : 'No trajectory: the plan is not solved.';
+  }
+  ui.trajectorySummary.textContent = summary;
+  ui.trajectoryMessage.textContent = message;
+  ui.trajectoryMessage.className = kind;
+}
+
 // ---- planning ----
 
 let elapsedTimer = 0;
@@ -650,7 +727,7 @@ async function runPlan() {
   const options = { ...optionsOf(state.fields), progress_interval_s: progressIntervalS };
   state.progressEvents = 0;
   // A new run replaces the last plan, whatever it ends with.
-  state.plan = null;
+  dropPlan();
   state.planView = false;
   ui.body.dataset.planState = 'running';
   ui.progress.value = 0;
@@ -681,10 +758,11 @@ async function runPlan() {
       ui.outcome.textContent = 'error';
       ui.outcomeMessage.textContent = 'the planner returned a document that is not JSON';
     } else {
-      let timeline = null;
+      let timed = { timeline: null, trajectory: null, error: null };
       const scene = drawable(parseJson(sceneText));
-      if (doc.status === 'solved' && scene) timeline = planTimeline(scene, doc);
-      state.plan = { text: result.planText, doc, sceneText, timeline };
+      if (doc.status === 'solved' && scene) timed = timedPlan(scene, doc, result.trajectory);
+      const { timeline, trajectory, error: trajectoryError } = timed;
+      state.plan = { text: result.planText, doc, sceneText, timeline, trajectory, trajectoryError };
       ui.outcome.textContent = outcomeText(doc);
       showPlanStats(doc);
       ui.outcomeMessage.textContent = doc.status === 'solved' ? '' : String(doc.message ?? '');
@@ -1017,6 +1095,9 @@ window.dualarmPage = Object.freeze({
     return { x: r.left + px, y: r.top + py };
   },
   frame: () => player.time,
+  duration: () => player.duration,
+  clock: () => player.timeline?.clock ?? (player.timeline ? 'plan' : null),
+  trajectoryText: () => state.plan?.trajectory?.json ?? null,
 });
 
 // ---- start ----
@@ -1072,6 +1153,18 @@ function wire() {
     const plan = currentPlan();
     if (plan) download(`${fileStem(state.scene?.name)}-plan.json`, 'application/json', `${plan.text}\n`);
   });
+  // The trajectory's files as the core returned them: what `dualarm export` writes (-o, --plot).
+  const trajectoryDownloads = [
+    [ui.downloadTrajectoryJson, 'json', 'trajectory.json', 'application/json'],
+    [ui.downloadTrajectoryCsv, 'csv', 'trajectory.csv', 'text/csv'],
+    [ui.downloadTrajectorySvg, 'svg', 'trajectory.svg', 'image/svg+xml'],
+  ];
+  for (const [button, key, suffix, type] of trajectoryDownloads) {
+    button.addEventListener('click', () => {
+      const text = currentPlan()?.trajectory?.[key];
+      if (typeof text === 'string') download(`${fileStem(state.scene?.name)}-${suffix}`, type, text);
+    });
+  }
   ui.copyLink.addEventListener('click', copyLink);
   document.addEventListener('keydown', keydown);
   window.addEventListener('hashchange', () => {

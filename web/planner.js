@@ -41,7 +41,8 @@ export class PlannerWorker {
   }
 
   /**
-   * Runs `plan(sceneText, options)` in the worker. Resolves with {kind: 'plan', planText},
+   * Runs `plan(sceneText, options)` in the worker. Resolves with {kind: 'plan', planText,
+   * trajectory} (trajectory: the worker's texts of a solved plan's trajectory, or null),
    * {kind: 'error', message} or {kind: 'stopped'} (the worker was terminated by cancel).
    */
   plan(sceneText, options, onProgress) {
@@ -78,7 +79,7 @@ export class PlannerWorker {
     if (data.type === 'progress') {
       run.onProgress?.(data.fraction, data.phase);
     } else if (data.type === 'done') {
-      this.finish({ kind: 'plan', planText: data.planText });
+      this.finish({ kind: 'plan', planText: data.planText, trajectory: data.trajectory ?? null });
     } else if (data.type === 'error') {
       this.finish({ kind: 'error', message: data.message });
     }

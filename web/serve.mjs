@@ -33,12 +33,13 @@ const mimeTypes = {
 };
 
 // The module carries its wasm as a data: URI; 3.1.6 first tries fetch() on it (connect-src) and
-// compiles it with WebAssembly (wasm-unsafe-eval). Nothing else is needed: no eval, no inline code.
+// compiles it with WebAssembly (wasm-unsafe-eval). The trajectory's plot is an <img> of a Blob URL
+// (blob: images: an SVG in an <img> runs no script). Nothing else is needed: no eval, no inline code.
 const contentSecurityPolicy = [
   "default-src 'self'",
   "script-src 'self' 'wasm-unsafe-eval'",
   "connect-src 'self' data:",
-  "img-src 'self' data:",
+  "img-src 'self' data: blob:",
   "style-src 'self'",
   "worker-src 'self'",
   "object-src 'none'",

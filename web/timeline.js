@@ -88,7 +88,16 @@ export function planTimeline(scene, plan) {
       waypoints,
     };
   });
-  return { duration: t, segments, events: deriveEvents(scene, segments), trace: barTrace(scene, segments) };
+  return timedTimeline(scene, segments, t);
+}
+
+/**
+ * A timeline from segments already timed ({kind, arm, pairing, start, end, times, waypoints}, times
+ * ascending): its events and the bar's trace, as planTimeline lays them out. The trajectory's
+ * timeline (web/trajectory.js) is built this way from the trajectory's samples.
+ */
+export function timedTimeline(scene, segments, duration) {
+  return { duration, segments, events: deriveEvents(scene, segments), trace: barTrace(scene, segments) };
 }
 
 // Bar outlines at regular intervals of the bar's own travel.

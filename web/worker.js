@@ -1,8 +1,12 @@
-// The planner's thread: loads the wasm module and runs `plan`, so that the page stays responsive.
+// The planner's thread: loads the wasm module and runs `plan`, then the timed trajectory of a
+// solved plan (exportTrajectory as JSON and CSV, trajectorySvg), so that the page stays responsive.
 // Messages in:  {type: 'plan', id, sceneText, options, cancel}  (cancel: a SharedArrayBuffer of one
 //               Int32, set to 1 by the page to stop the run, or null)
-// Messages out: {type: 'progress', id, fraction, phase}, {type: 'done', id, planText},
+// Messages out: {type: 'progress', id, fraction, phase}, {type: 'done', id, planText, trajectory},
 //               {type: 'error', id, message}
+// trajectory: null for a plan that is not solved, else {json, csv, svg, error, svgError, ms}: the
+// texts the core returned, or the message of what it refused (error for the JSON and CSV, svgError
+// for the plot).
 
 let modulePromise = null;
 
@@ -13,6 +17,47 @@ function loadModule() {
 
 // Loading starts at once, so that the first plan does not wait for it.
 loadModule().catch(() => {});
+
+function solved(planText) {
+  try {
+    return JSON.parse(planText).status === 'solved';
+  } catch {
+    return false;
+  }
+}
+
+// A binding returns or throws an Error; either way its message is what the page shows.
+function call(api, name, ...args) {
+  if (typeof api[name] !== 'function') {
+    throw new Error(`this build of the wasm module has no ${name}`);
+  }
+  const result = api[name](...args);
+  if (result instanceof Error) throw result;
+  return result;
+}
+
+/** The trajectory's texts at the core's default settings (those of `dualarm export`). */
+function exportTrajectory(api, sceneText, planText) {
+  const started = performance.now();
+  const out = { json: null, csv: null, svg: null, error: null, svgError: null, ms: 0 };
+  try {
+    out.json = call(api, 'exportTrajectory', sceneText, planText, JSON.stringify({ format: 'json' }));
+    out.csv = call(api, 'exportTrajectory', sceneText, planText, JSON.stringify({ format: 'csv' }));
+  } catch (error) {
+    out.json = null;
+    out.csv = null;
+    out.error = error?.message ?? String(error);
+  }
+  if (out.error === null) {
+    try {
+      out.svg = call(api, 'trajectorySvg', sceneText, planText, '{}');
+    } catch (error) {
+      out.svgError = error?.message ?? String(error);
+    }
+  }
+  out.ms = performance.now() - started;
+  return out;
+}
 
 async function runPlan({ id, sceneText, options, cancel }) {
   let api;
@@ -29,7 +74,12 @@ async function runPlan({ id, sceneText, options, cancel }) {
       self.postMessage({ type: 'progress', id, fraction, phase });
       return !(flag && Atomics.load(flag, 0) !== 0);
     });
-    self.postMessage({ type: 'done', id, planText });
+    let trajectory = null;
+    if (solved(planText)) {
+      self.postMessage({ type: 'progress', id, fraction: 1, phase: 'trajectory' });
+      trajectory = exportTrajectory(api, sceneText, planText);
+    }
+    self.postMessage({ type: 'done', id, planText, trajectory });
   } catch (error) {
     self.postMessage({ type: 'error', id, message: error?.message ?? String(error) });
   }
