@@ -1097,6 +1097,7 @@ window.dualarmPage = Object.freeze({
   frame: () => player.time,
   duration: () => player.duration,
   clock: () => player.timeline?.clock ?? (player.timeline ? 'plan' : null),
+  configuration: () => (player.timeline ? configAt(player.timeline, player.time) : null),
   trajectoryText: () => state.plan?.trajectory?.json ?? null,
 });
 
