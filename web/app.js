@@ -80,7 +80,6 @@ const ui = {
   trajectorySummary: $('trajectory-summary'),
   trajectoryMessage: $('trajectory-message'),
   trajectoryPlot: $('trajectory-plot'),
-  trajectoryImage: $('trajectory-plot-image'),
   copyLink: $('copy-link'),
   linkOutput: $('link-output'),
 };
@@ -670,15 +669,24 @@ function dropPlan() {
   state.plan = null;
 }
 
+/** The plot's <img>, made only while there is a plot to show (the page holds no image otherwise). */
+function showPlot(url) {
+  let image = document.getElementById('trajectory-plot-image');
+  if (url && !image) {
+    image = document.createElement('img');
+    image.id = 'trajectory-plot-image';
+    image.alt = 'Each joint\'s position and velocity over time, its limits dashed, the grip events marked';
+    ui.trajectoryPlot.prepend(image);
+  }
+  if (url && image.getAttribute('src') !== url) image.src = url;
+  if (!url) image?.remove();
+  ui.trajectoryPlot.hidden = !url;
+}
+
 /** The trajectory panel for the current plan: duration and rate, the plot, or what went wrong. */
 function showTrajectory(plan) {
   const { trajectory = null, trajectoryError = null, timeline = null } = plan ?? {};
-  const showing = Boolean(trajectory?.plotUrl);
-  if (showing && ui.trajectoryImage.getAttribute('src') !== trajectory.plotUrl) {
-    ui.trajectoryImage.src = trajectory.plotUrl;
-  }
-  if (!showing && ui.trajectoryImage.hasAttribute('src')) ui.trajectoryImage.removeAttribute('src');
-  ui.trajectoryPlot.hidden = !showing;
+  showPlot(trajectory?.plotUrl ?? null);
   let summary = '';
   let message = trajectoryPrompt;
   let kind = 'muted';
