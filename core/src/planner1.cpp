@@ -508,11 +508,7 @@ struct BarPotential {
 };
 
 double control_value(const BarPotential& p, const std::vector<std::int32_t>& v, const Vec2& at) {
-  int i = 0;
-  int j = 0;
-  p.grid.cell_of(at, i, j);
-  const std::int32_t value = v[static_cast<std::size_t>(p.grid.index(i, j))];
-  return value == kUnreached ? p.unreached : static_cast<double>(value);
+  return nf1_value(p.grid, v, at, p.unreached);
 }
 
 double potential_at(const BarPotential& p, const Vec2& mid, double c, double s) {

@@ -182,11 +182,7 @@ struct BarPotential {
   std::array<std::vector<std::int32_t>, 2> wrist;
 
   double value(const std::vector<std::int32_t>& v, const Vec2& at) const {
-    int i = 0;
-    int j = 0;
-    grid.cell_of(at, i, j);
-    const std::int32_t x = v[static_cast<std::size_t>(grid.index(i, j))];
-    return x == kUnreached ? unreached : static_cast<double>(x);
+    return nf1_value(grid, v, at, unreached);
   }
 };
 
@@ -481,11 +477,7 @@ class Search {
     for (std::size_t i = 0; i < 2; ++i) {
       if (!aim.moving[i]) continue;
       forward_kinematics(scene_.arms[i], c.arms[i], pts[i]);
-      int a = 0;
-      int b = 0;
-      potential_.grid.cell_of(pts[i].effector(), a, b);
-      const std::int32_t v = aim.wave[i][static_cast<std::size_t>(potential_.grid.index(a, b))];
-      u += v == kUnreached ? potential_.unreached : static_cast<double>(v);
+      u += nf1_value(potential_.grid, aim.wave[i], pts[i].effector(), potential_.unreached);
     }
     return u;
   }

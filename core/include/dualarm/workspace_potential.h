@@ -39,6 +39,17 @@ constexpr std::int32_t kUnreached = INT32_MAX;
 std::vector<std::int32_t> nf1(const WorkspaceGrid& grid, const std::vector<std::uint8_t>& free,
                               const Vec2& goal);
 
+/// The wavefront's value in the cell holding `at` (clamped to the grid), with `unreached` standing
+/// for kUnreached: a control point's potential as the planners read it.
+inline double nf1_value(const WorkspaceGrid& grid, const std::vector<std::int32_t>& wave,
+                        const Vec2& at, double unreached) {
+  int i = 0;
+  int j = 0;
+  grid.cell_of(at, i, j);
+  const std::int32_t v = wave[static_cast<std::size_t>(grid.index(i, j))];
+  return v == kUnreached ? unreached : static_cast<double>(v);
+}
+
 enum class Arbitration {
   MinPlusMax,  // min_j V_j + epsilon * max_j V_j: one control point leads, the others follow
   Sum,         // sum_j V_j: simple, but the points compete and make more local minima
