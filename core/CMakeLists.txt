@@ -2,6 +2,7 @@ add_library(dualarm_core STATIC
   src/api.cpp
   src/api_link.cpp
   src/api_plan.cpp
+  src/api_trajectory.cpp
   src/bar_grid.cpp
   src/cgrasp.cpp
   src/chain3.cpp

@@ -1,3 +1,533 @@
+// The controller formats of a timed plan: the mapping onto real arms (signs, offsets, held joints,
+// strict reading), the JSON shaped like ROS JointTrajectory, the CSV that agrees with it sample for
+// sample, the plot, and the api's door with its refusals. The trajectories are real: Planner 1 on
+// figure 2, timed by time_plan.
+
+#include "support.h"
+
 #include "dualarm/trajectory_io.h"
 
+#include "dualarm/api.h"
+#include "dualarm/plan_io.h"
+#include "dualarm/planner1.h"
+#include "dualarm/scene_io.h"
+#include "dualarm/trajectory.h"
+
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace dualarm {
+namespace {
+
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+using nlohmann::json;
+using test::read_repo_file;
+
+// A 4-joint arm working in the plane for each of figure 2's 2-link arms: shoulder and elbow
+// driven, wrist and lift held. Both real arms name their joints alike, so the export prefixes them.
+const char* const kMapping = R"({
+  "format": "dualarm-mapping/1",
+  "arms": [
+    {"arm": "right", "name": "scara_r", "joints": ["lift", "shoulder", "elbow", "wrist"],
+     "map": [{"planar": 0, "joint": "shoulder", "sign": -1, "offset": 0.5},
+             {"planar": 1, "joint": "elbow", "sign": 1, "offset": -0.25}],
+     "hold": {"lift": 0.1, "wrist": -0.3}},
+    {"arm": "left", "name": "scara_l", "joints": ["lift", "shoulder", "elbow", "wrist"],
+     "map": [{"planar": 1, "joint": "elbow", "sign": -1},
+             {"planar": 0, "joint": "shoulder", "sign": 1, "offset": 1.5}],
+     "hold": {"wrist": 0.7, "lift": 0.2}}
+  ]
+})";
+
+const std::string& figure2_text() {
+  static const std::string text = read_repo_file("scenes/figure-2.json");
+  return text;
+}
+
+const Scene& figure2() {
+  static const Scene scene = parse_scene(figure2_text());
+  return scene;
+}
+
+// Planner 1's plan of figure 2 (two regrasps), planned once for every test.
+const Plan& figure2_plan() {
+  static const Plan plan = [] {
+    PlanContext context(1, 60.0);
+    return plan_planner1(figure2(), {}, context);
+  }();
+  return plan;
+}
+
+const Trajectory& figure2_trajectory() {
+  static const Trajectory trajectory = time_plan(figure2(), figure2_plan());
+  return trajectory;
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+double seconds(const json& time_from_start) {
+  return static_cast<double>(time_from_start.at("sec").get<std::int64_t>()) +
+         static_cast<double>(time_from_start.at("nanosec").get<std::int64_t>()) * 1e-9;
+}
+
+std::vector<std::string> split(const std::string& line, char separator) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, separator)) fields.push_back(field);
+  if (!line.empty() && line.back() == separator) fields.emplace_back();
+  return fields;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+std::size_t distinct_event_times(const Trajectory& trajectory) {
+  std::set<double> times;
+  for (const TrajectoryEvent& e : trajectory.events) times.insert(e.time);
+  return times.size();
+}
+
+}  // namespace
+
+TEST_CASE("a mapping is read onto the scene's arms by name, its real joints in order",
+          "[trajectory_io]") {
+  const TrajectoryMapping mapping = parse_mapping(kMapping, figure2());
+  // the document lists right first; arms[0] is the scene's left
+  CHECK(mapping.arms[0].name == "scara_l");
+  CHECK(mapping.arms[1].name == "scara_r");
+  CHECK(mapping.arms[0].joints == std::vector<std::string>{"lift", "shoulder", "elbow", "wrist"});
+  REQUIRE(mapping.arms[0].mapped.size() == 2);
+  CHECK(mapping.arms[0].mapped[0].planar == 1);
+  CHECK(mapping.arms[0].mapped[0].sign == -1.0);
+  CHECK(mapping.arms[0].mapped[0].offset == 0.0);  // offset defaults to 0
+  CHECK(mapping.arms[0].mapped[1].offset == 1.5);
+  // held joints in the controller's order, whatever the document's
+  REQUIRE(mapping.arms[0].held.size() == 2);
+  CHECK(mapping.arms[0].held[0] == std::pair<std::string, double>{"lift", 0.2});
+  CHECK(mapping.arms[0].held[1] == std::pair<std::string, double>{"wrist", 0.7});
+
+  // both real arms call their joints alike: every name gets its arm's prefix
+  CHECK(trajectory_joint_names(figure2(), mapping) ==
+        std::vector<std::string>{"scara_l_lift", "scara_l_shoulder", "scara_l_elbow",
+                                 "scara_l_wrist", "scara_r_lift", "scara_r_shoulder",
+                                 "scara_r_elbow", "scara_r_wrist"});
+  // names that differ are kept as they are
+  std::string distinct = kMapping;
+  for (const char* joint : {"lift", "shoulder", "elbow", "wrist"}) {
+    distinct =
+        replaced(distinct, std::string("\"") + joint + "\"", std::string("\"r_") + joint + "\"");
+  }
+  distinct = replaced(distinct, R"("joint": "shoulder")", R"("joint": "r_shoulder")");
+  distinct = replaced(distinct, R"("joint": "elbow")", R"("joint": "r_elbow")");
+  distinct =
+      replaced(distinct, R"({"lift": 0.1, "wrist": -0.3})", R"({"r_lift": 0.1, "r_wrist": -0.3})");
+  const TrajectoryMapping plain = parse_mapping(distinct, figure2());
+  CHECK(trajectory_joint_names(figure2(), plain) ==
+        std::vector<std::string>{"lift", "shoulder", "elbow", "wrist", "r_lift", "r_shoulder",
+                                 "r_elbow", "r_wrist"});
+  CHECK(trajectory_joint_names(figure2(), std::nullopt) ==
+        std::vector<std::string>{"left_joint1", "left_joint2", "right_joint1", "right_joint2"});
+}
+
+TEST_CASE("the documented PUMA mapping gives figure 1's arms six joints each", "[trajectory_io]") {
+  const Scene scene = parse_scene(read_repo_file("scenes/figure-1.json"));
+  const TrajectoryMapping mapping =
+      parse_mapping(read_repo_file("docs/examples/puma-mapping.json"), scene);
+  const std::vector<std::string> names = trajectory_joint_names(scene, mapping);
+  REQUIRE(names.size() == 12);
+  CHECK(names[0] == "puma_left_joint_1");
+  CHECK(names[11] == "puma_right_joint_6");
+  // joints 2, 3 and 5 carry the plane's three joints; the waist and the rolls are held
+  for (std::size_t arm = 0; arm < 2; ++arm) {
+    REQUIRE(mapping.arms[arm].mapped.size() == 3);
+    CHECK(mapping.arms[arm].mapped[0].joint == "joint_2");
+    CHECK(mapping.arms[arm].mapped[1].joint == "joint_3");
+    CHECK(mapping.arms[arm].mapped[2].joint == "joint_5");
+    REQUIRE(mapping.arms[arm].held.size() == 3);
+    CHECK(mapping.arms[arm].held[0].first == "joint_1");
+  }
+  CHECK(mapping.arms[1].held[0].second == kPi);
+}
+
+TEST_CASE("a mapping that breaks a rule is refused with the path and the rule", "[trajectory_io]") {
+  struct Case {
+    std::string from;
+    std::string to;
+    std::string message;
+  };
+  const Case c = GENERATE(values<Case>({
+      {R"("sign": -1, "offset": 0.5)", R"("sign": 0.5, "offset": 0.5)",
+       "mapping.arms[0].map[0].sign: must be 1 or -1 (got 0.5)"},
+      {R"("planar": 1, "joint": "elbow", "sign": 1)", R"("planar": 0, "joint": "elbow", "sign": 1)",
+       "mapping.arms[0].map[1].planar: planar joint 0 is mapped twice"},
+      {R"("planar": 1, "joint": "elbow", "sign": 1)", R"("planar": 0, "joint": "elbow", "sign": 1)",
+       "mapping.arms[0].map: planar joint 1 of arm \"right\" is not mapped"},
+      {R"("planar": 1, "joint": "elbow", "sign": 1)", R"("planar": 2, "joint": "elbow", "sign": 1)",
+       "mapping.arms[0].map[1].planar: must be 0 or 1 (got 2)"},
+      {R"("offset": 0.5)", R"("offset": 0.5, "gain": 2)",
+       "mapping.arms[0].map[0].gain: unknown key"},
+      {R"("offset": 0.5)", R"("offset": "half")",
+       "mapping.arms[0].map[0].offset: must be a number"},
+      {R"("arm": "right")", R"("arm": "middle")", "mapping.arms[0].arm: names no arm of the scene"},
+      {R"("arm": "right")", R"("arm": "left")",
+       "mapping.arms[1].arm: arm \"left\" is mapped twice"},
+      {R"("name": "scara_r")", R"("name": "scara_l")",
+       "mapping.arms[1].name: must differ from the other real arm's name"},
+      {R"("hold": {"lift": 0.1, "wrist": -0.3})", R"("hold": {"lift": 0.1})",
+       "mapping.arms[0].joints: joint \"wrist\" is neither driven by map nor held"},
+      {R"("hold": {"lift": 0.1, "wrist": -0.3})",
+       R"("hold": {"lift": 0.1, "wrist": -0.3, "elbow": 0})",
+       "mapping.arms[0].hold.elbow: joint \"elbow\" is both driven by map and held"},
+      {R"("hold": {"lift": 0.1, "wrist": -0.3})",
+       R"("hold": {"lift": 0.1, "wrist": -0.3, "j7": 0})",
+       "mapping.arms[0].hold.j7: names no joint of \"scara_r\""},
+      {R"("joints": ["lift", "shoulder", "elbow", "wrist"],
+     "map": [{"planar": 0)",
+       R"("joints": ["lift", "shoulder", "elbow", "elbow", "wrist"],
+     "map": [{"planar": 0)",
+       "mapping.arms[0].joints[3]: names joint \"elbow\" twice"},
+      {R"("planar": 0, "joint": "shoulder", "sign": -1)",
+       R"("planar": 0, "joint": "hip", "sign": -1)",
+       "mapping.arms[0].map[0].joint: names no joint of \"scara_r\""},
+      {R"("planar": 0, "joint": "shoulder", "sign": -1)",
+       R"("planar": 0, "joint": "elbow", "sign": -1)",
+       "mapping.arms[0].map[1].joint: joint \"elbow\" is driven twice"},
+      {R"("format": "dualarm-mapping/1")", R"("format": "dualarm-mapping/2")",
+       "mapping.format: must be \"dualarm-mapping/1\""},
+      {R"("format": "dualarm-mapping/1")", R"("format": "dualarm-mapping/1", "robots": 2)",
+       "mapping.robots: unknown key"},
+      {R"("arm": "right")", R"("arm": "right", "speed": 1)", "mapping.arms[0].speed: unknown key"},
+      {R"("format")", R"(]"format")", "mapping: "},
+  }));
+  const std::string text = replaced(kMapping, c.from, c.to);
+  INFO(text);
+  try {
+    parse_mapping(text, figure2());
+    FAIL("the mapping was accepted");
+  } catch (const InputError& error) {
+    CHECK_THAT(error.what(), Contains(c.message));
+    for (const InputIssue& issue : error.issues()) CHECK_THAT(issue.path, StartsWith("mapping"));
+  }
+}
+
+TEST_CASE("a mapping needs exactly one entry per scene arm", "[trajectory_io]") {
+  const std::string one = R"({"format": "dualarm-mapping/1", "arms": [
+    {"arm": "left", "name": "a", "joints": ["x", "y"],
+     "map": [{"planar": 0, "joint": "x", "sign": 1}, {"planar": 1, "joint": "y", "sign": 1}]}]})";
+  CHECK_THROWS_WITH(parse_mapping(one, figure2()), Contains("mapping.arms: must have exactly 2"));
+  CHECK_THROWS_WITH(parse_mapping(R"({"format": "dualarm-mapping/1"})", figure2()),
+                    Contains("mapping.arms: required key is missing"));
+}
+
+TEST_CASE("the JSON trajectory is shaped like a ROS JointTrajectory, on one clock",
+          "[trajectory_io]") {
+  const Scene& scene = figure2();
+  const Trajectory& trajectory = figure2_trajectory();
+  REQUIRE(trajectory.samples.size() > 10);
+  const json doc = json::parse(write_trajectory_json(scene, trajectory, std::nullopt, 2));
+
+  CHECK(doc.at("format") == "dualarm-trajectory/1");
+  CHECK(doc.at("scene") == "figure-2");
+  CHECK(doc.at("rate_hz").get<double>() == trajectory.rate_hz);
+  CHECK(doc.at("duration").get<double>() == trajectory.duration);
+  const std::vector<std::string> names = doc.at("joint_names");
+  CHECK(names ==
+        std::vector<std::string>{"left_joint1", "left_joint2", "right_joint1", "right_joint2"});
+  CHECK(doc.at("arms")[1].at("first_joint") == 2);
+  CHECK(doc.at("arms")[1].at("joints") == 2);
+
+  const json& points = doc.at("points");
+  REQUIRE(points.size() == trajectory.samples.size());
+  CHECK(doc.at("object_poses").size() == points.size());
+  CHECK(doc.at("grips").size() == points.size());
+  double before = -1.0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const json& p = points[k];
+    INFO("point " << k);
+    CHECK(p.size() == 4);
+    REQUIRE(p.at("positions").size() == 4);
+    REQUIRE(p.at("velocities").size() == 4);
+    REQUIRE(p.at("accelerations").size() == 4);
+    const json& t = p.at("time_from_start");
+    REQUIRE(t.at("sec").is_number_integer());
+    REQUIRE(t.at("nanosec").is_number_integer());
+    CHECK(t.at("nanosec").get<std::int64_t>() >= 0);
+    CHECK(t.at("nanosec").get<std::int64_t>() < 1'000'000'000);
+    const double time = seconds(t);
+    CHECK(time > before);  // strictly increasing
+    before = time;
+    CHECK_THAT(time, Catch::Matchers::WithinAbs(static_cast<double>(k) / trajectory.rate_hz, 1e-9));
+    CHECK_THAT(time, Catch::Matchers::WithinAbs(trajectory.samples[k].time, 1e-9));
+    const TrajectorySample& s = trajectory.samples[k];
+    CHECK(p.at("positions")[2].get<double>() == s.config.arms[1][0]);
+    CHECK(p.at("velocities")[1].get<double>() == s.velocity[0][1]);
+    CHECK(p.at("accelerations")[3].get<double>() == s.acceleration[1][1]);
+    CHECK(doc.at("object_poses")[k][2].get<double>() == s.config.object.theta);
+    CHECK(doc.at("grips")[k][0].get<bool>() == s.holding[0]);
+  }
+  CHECK_THAT(seconds(points.back().at("time_from_start")),
+             Catch::Matchers::WithinAbs(trajectory.duration, 1e-9));
+
+  // figure 2's two regrasps: grasps and releases of both arms, each at a sample's time
+  const json& events = doc.at("events");
+  REQUIRE(events.size() == trajectory.events.size());
+  REQUIRE(events.size() >= 6);
+  std::set<std::string> types;
+  for (const json& e : events) {
+    types.insert(e.at("type").get<std::string>());
+    const auto k = e.at("sample").get<std::size_t>();
+    REQUIRE(k < points.size());
+    CHECK(e.at("time_from_start") == points[k].at("time_from_start"));
+    CHECK_THAT(e.at("time").get<double>(),
+               Catch::Matchers::WithinAbs(seconds(points[k].at("time_from_start")), 1e-9));
+    const int arm = e.at("arm");
+    CHECK(e.at("arm_name") == scene.arms[static_cast<std::size_t>(arm)].name);
+    CHECK((e.at("grasp_point") == 0 || e.at("grasp_point") == 1));
+  }
+  CHECK(types == std::set<std::string>{"grasp", "release"});
+
+  // the plan's segment boundaries, in order, covering the points
+  const json& segments = doc.at("segments");
+  REQUIRE(segments.size() == figure2_plan().segments.size());
+  CHECK(segments.front().at("first_point") == 0);
+  CHECK(segments.back().at("last_point") == points.size() - 1);
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const json& seg = segments[s];
+    INFO("segment " << s);
+    CHECK(seg.at("index") == s);
+    CHECK(seg.at("kind") == to_string(figure2_plan().segments[s].kind));
+    CHECK(seg.at("first_point").get<long>() <= seg.at("last_point").get<long>());
+    CHECK(seg.at("start_time").get<double>() <= seg.at("end_time").get<double>());
+    CHECK(seg.at("time_scale").get<double>() >= 1.0);
+    CHECK(seg.at("pairing").is_null() == (seg.at("kind") == "two_arm_transit"));
+    CHECK(seg.at("arm").is_null() == (seg.at("kind") != "one_arm_transit"));
+    if (s > 0) CHECK(seg.at("first_point") >= segments[s - 1].at("last_point"));
+  }
+  // trajectory_to_json is the same document
+  CHECK(trajectory_to_json(scene, trajectory, std::nullopt) == doc);
+}
+
+TEST_CASE("a mapping gives the real arms' full vectors, with signs, offsets and held joints",
+          "[trajectory_io]") {
+  const Scene& scene = figure2();
+  const Trajectory& trajectory = figure2_trajectory();
+  const TrajectoryMapping mapping = parse_mapping(kMapping, scene);
+  const json doc = json::parse(write_trajectory_json(scene, trajectory, mapping, -1));
+  REQUIRE(doc.at("joint_names").size() == 8);
+  CHECK(doc.at("joint_names")[5] == "scara_r_shoulder");
+  CHECK(doc.at("arms")[0].at("name") == "scara_l");
+  CHECK(doc.at("arms")[0].at("arm") == "left");
+  const json& points = doc.at("points");
+  REQUIRE(points.size() == trajectory.samples.size());
+  bool moved = false;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const TrajectorySample& s = trajectory.samples[k];
+    const json& q = points[k].at("positions");
+    const json& v = points[k].at("velocities");
+    const json& a = points[k].at("accelerations");
+    INFO("point " << k);
+    REQUIRE(q.size() == 8);
+    // left (scara_l): lift held 0.2, shoulder = q0 + 1.5, elbow = -q1, wrist held 0.7
+    CHECK(q[0].get<double>() == 0.2);
+    CHECK(q[1].get<double>() == s.config.arms[0][0] + 1.5);
+    CHECK(q[2].get<double>() == -s.config.arms[0][1]);
+    CHECK(q[3].get<double>() == 0.7);
+    CHECK(v[1].get<double>() == s.velocity[0][0]);
+    CHECK(v[2].get<double>() == -s.velocity[0][1]);
+    CHECK(a[2].get<double>() == -s.acceleration[0][1]);
+    // right (scara_r): lift 0.1, shoulder = -q0 + 0.5, elbow = q1 - 0.25, wrist -0.3
+    CHECK(q[4].get<double>() == 0.1);
+    CHECK(q[5].get<double>() == -s.config.arms[1][0] + 0.5);
+    CHECK(q[6].get<double>() == s.config.arms[1][1] - 0.25);
+    CHECK(q[7].get<double>() == -0.3);
+    CHECK(v[5].get<double>() == -s.velocity[1][0]);
+    CHECK(a[5].get<double>() == -s.acceleration[1][0]);
+    // held joints stand still
+    for (const std::size_t held : {0u, 3u, 4u, 7u}) {
+      CHECK(v[held].get<double>() == 0.0);
+      CHECK(a[held].get<double>() == 0.0);
+    }
+    moved = moved || s.velocity[0][1] != 0.0;
+  }
+  CHECK(moved);  // the signs were applied to something
+}
+
+TEST_CASE("the CSV and the JSON agree sample for sample, with and without a mapping",
+          "[trajectory_io]") {
+  const Scene& scene = figure2();
+  const Trajectory& trajectory = figure2_trajectory();
+  const bool mapped = GENERATE(false, true);
+  std::optional<TrajectoryMapping> mapping;
+  if (mapped) mapping = parse_mapping(kMapping, scene);
+  INFO("mapping: " << mapped);
+  const json doc = json::parse(write_trajectory_json(scene, trajectory, mapping, 2));
+  const std::string csv = write_trajectory_csv(scene, trajectory, mapping);
+  REQUIRE(!csv.empty());
+  CHECK(csv.back() == '\n');
+  const std::vector<std::string> rows = lines_of(csv);
+  REQUIRE(rows.size() == doc.at("points").size() + 1);
+
+  std::vector<std::string> header = {"time"};
+  for (const json& name : doc.at("joint_names")) header.push_back(name.get<std::string>());
+  header.push_back(mapped ? "scara_l_grip" : "left_grip");
+  header.push_back(mapped ? "scara_r_grip" : "right_grip");
+  CHECK(split(rows[0], ',') == header);
+
+  for (std::size_t k = 0; k + 1 < rows.size(); ++k) {
+    const std::vector<std::string> fields = split(rows[k + 1], ',');
+    const json& point = doc.at("points")[k];
+    INFO("row " << k + 1 << ": " << rows[k + 1]);
+    REQUIRE(fields.size() == header.size());
+    CHECK_THAT(std::strtod(fields[0].c_str(), nullptr),
+               Catch::Matchers::WithinAbs(seconds(point.at("time_from_start")), 1e-9));
+    const json& q = point.at("positions");
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      // %.17g and the JSON writer's shortest form both read back to the same double
+      CHECK(std::strtod(fields[j + 1].c_str(), nullptr) == q[j].get<double>());
+    }
+    CHECK(fields[q.size() + 1] == (doc.at("grips")[k][0].get<bool>() ? "1" : "0"));
+    CHECK(fields[q.size() + 2] == (doc.at("grips")[k][1].get<bool>() ? "1" : "0"));
+  }
+}
+
+TEST_CASE("the plot has one panel per joint, its limits dashed and a line per event time",
+          "[trajectory_io]") {
+  const Scene& scene = figure2();
+  const Trajectory& trajectory = figure2_trajectory();
+  const std::string svg = render_trajectory_svg(scene, trajectory);
+  CHECK_THAT(svg, StartsWith("<?xml"));
+  CHECK_THAT(svg, Contains("</svg>\n"));
+  CHECK(count_of(svg, "<g class=\"joint\"") == 4);
+  CHECK_THAT(svg, Contains(">left joint 1 (no stop)<"));
+  CHECK_THAT(svg, Contains(">right joint 2 (no stop)<"));
+  CHECK(count_of(svg, "<polyline class=\"position\"") == 4);
+  CHECK(count_of(svg, "<polyline class=\"velocity\"") == 4);
+  // figure 2's joints have no stops: only +-max_velocity is dashed
+  CHECK(count_of(svg, "data-limit=\"max_velocity\"") == 4);
+  CHECK(count_of(svg, "data-limit=\"-max_velocity\"") == 4);
+  CHECK(count_of(svg, "data-limit=\"lo\"") == 0);
+  const std::size_t times = distinct_event_times(trajectory);
+  REQUIRE(times >= 2);
+  CHECK(count_of(svg, "<g class=\"event-label\"") == times);
+  CHECK(count_of(svg, "<line class=\"event\"") == times * 2 * 4);
+  CHECK_THAT(svg, Contains("grasps point"));
+  CHECK_THAT(svg, Contains("releases point"));
+  CHECK_THAT(svg, Contains(">time (s)<"));
+  // the same trajectory draws the same bytes
+  CHECK(render_trajectory_svg(scene, trajectory) == svg);
+}
+
+TEST_CASE("the plot dashes a limited joint's stops", "[trajectory_io]") {
+  // figure 1's arms have stops on all three joints; a hand-made trajectory of two samples suffices
+  const Scene scene = parse_scene(read_repo_file("scenes/figure-1.json"));
+  Trajectory trajectory;
+  trajectory.scene = scene.name;
+  trajectory.duration = 0.01;
+  for (int k = 0; k < 2; ++k) {
+    TrajectorySample s;
+    s.time = k * 0.01;
+    s.config = scene.start;
+    for (std::size_t arm = 0; arm < 2; ++arm) {
+      s.velocity[arm].assign(3, 0.0);
+      s.acceleration[arm].assign(3, 0.0);
+    }
+    trajectory.samples.push_back(s);
+  }
+  const std::string svg = render_trajectory_svg(scene, trajectory);
+  CHECK(count_of(svg, "<g class=\"joint\"") == 6);
+  CHECK(count_of(svg, "data-limit=\"lo\"") == 6);
+  CHECK(count_of(svg, "data-limit=\"hi\"") == 6);
+  CHECK_THAT(svg, !Contains("(no stop)"));
+  CHECK(count_of(svg, "<g class=\"event-label\"") == 0);
+}
+
+TEST_CASE("export_trajectory writes what the format writers write", "[trajectory_io]") {
+  const std::string plan = write_plan(figure2_plan());
+  const Trajectory& trajectory = figure2_trajectory();
+  CHECK(api::export_trajectory(figure2_text(), plan, "") ==
+        write_trajectory_json(figure2(), trajectory, std::nullopt, 2) + "\n");
+  CHECK(api::export_trajectory(figure2_text(), plan, R"({"format": "csv"})") ==
+        write_trajectory_csv(figure2(), trajectory, std::nullopt));
+  const std::string options = std::string(R"({"format": "csv", "mapping": )") + kMapping + "}";
+  CHECK(api::export_trajectory(figure2_text(), plan, options) ==
+        write_trajectory_csv(figure2(), trajectory, parse_mapping(kMapping, figure2())));
+  CHECK(api::trajectory_svg(figure2_text(), plan, "") ==
+        render_trajectory_svg(figure2(), trajectory));
+  // another rate: another clock
+  const json doc = json::parse(api::export_trajectory(figure2_text(), plan, R"({"rate_hz": 50})"));
+  CHECK(doc.at("rate_hz") == 50.0);
+  CHECK(doc.at("points")[1].at("time_from_start").at("nanosec") == 20'000'000);
+}
+
+TEST_CASE("export_trajectory refuses what cannot be timed, naming the document and the rule",
+          "[trajectory_io]") {
+  const std::string basic = read_repo_file("tests/data/scenes/check-basic.json");
+  struct Case {
+    std::string plan_file;
+    std::string options;
+    std::string message;
+  };
+  const Case c = GENERATE(values<Case>({
+      {"collision-with-block", "",
+       "plan: rejected by the path checker at segment 4, waypoint 1 (t="},
+      {"collision-with-block", "", ": collision: "},
+      {"closure-off-at-waypoint", "", ": closure: "},
+      {"status-failed", "", "plan.status: must be solved to be timed (got failed"},
+      {"basic-valid", R"({"speed": 2})", "options.speed: unknown key"},
+      {"basic-valid", R"({"rate_hz": 0})", "options.rate_hz: must be from 1 to 10000 (got 0)"},
+      {"basic-valid", R"({"format": "xml"})", "options.format: must be \"json\" or \"csv\""},
+      {"basic-valid", R"({"limit_fraction": 0})", "options.limit_fraction: must be > 0"},
+      {"basic-valid", R"({"blend_deviation": -1})", "options.blend_deviation: must be from 0"},
+      {"basic-valid", R"({"mapping": []})", "options.mapping: must be an object"},
+      {"basic-valid", R"({"mapping": {"format": "dualarm-mapping/1", "arms": []}})",
+       "mapping.arms: must have exactly 2"},
+      {"basic-valid", "{", "options: "},
+  }));
+  const std::string plan = read_repo_file("tests/data/plans/" + c.plan_file + ".json");
+  INFO(c.plan_file << " " << c.options);
+  CHECK_THROWS_AS(api::export_trajectory(basic, plan, c.options), InputError);
+  CHECK_THROWS_WITH(api::export_trajectory(basic, plan, c.options), Contains(c.message));
+  CHECK_THROWS_WITH(api::trajectory_svg(basic, plan, c.options), Contains(c.message));
+}
+
+TEST_CASE("export_trajectory reports the scene's, the plan's and the options' issues together",
+          "[trajectory_io]") {
+  const std::string bad_scene = replaced(figure2_text(), "\"links\": [", "\"links\": [-1, ");
+  try {
+    api::export_trajectory(bad_scene, "{}", R"({"rate_hz": -5})");
+    FAIL("accepted");
+  } catch (const InputError& error) {
+    CHECK_THAT(error.what(), Contains("options.rate_hz: "));
+    CHECK_THAT(error.what(), Contains("scene.arms[0].links"));
+  }
+  const std::string basic = read_repo_file("tests/data/scenes/check-basic.json");
+  CHECK_THROWS_WITH(api::export_trajectory(basic, R"({"format": "dualarm-plan/1"})", ""),
+                    StartsWith("plan"));
+  CHECK_THROWS_WITH(api::export_trajectory(basic, "", ""), StartsWith("plan"));
+}
+
+}  // namespace dualarm

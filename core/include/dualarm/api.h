@@ -12,10 +12,13 @@
 #include "dualarm/planner3.h"
 #include "dualarm/render_svg.h"
 #include "dualarm/scene_io.h"
+#include "dualarm/trajectory.h"
+#include "dualarm/trajectory_io.h"
 
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -127,5 +130,59 @@ Plan plan_result(std::string_view scene_text, std::string_view options_text,
                  const std::function<void(PlanOptions&)>& adjust, ProgressFn progress);
 /// The JSON text `plan` returns for a plan (compact, one line).
 std::string plan_json(const Plan& plan);
+
+// ---- timed trajectories (issue 7) ----
+
+/// The timed trajectory of a solved plan, as a controller reads it (docs/trajectory-format.md):
+/// the `dualarm-trajectory/1` JSON document (indented) or the CSV text, each ending in a newline,
+/// exactly what `dualarm export` writes. `options_text` is a JSON object (empty text for the
+/// defaults): {"format": "json" | "csv", "rate_hz", "blend_deviation", "limit_fraction",
+/// "mapping": {a dualarm-mapping/1 document}}. Throws InputError: paths starting with "scene",
+/// "plan" (also a plan that is not solved, or one the path checker rejects, its violation
+/// named), "options", "mapping" or "trajectory" (too long, or not certifiable).
+std::string export_trajectory(std::string_view scene_text, std::string_view plan_text,
+                              std::string_view options_text);
+
+/// The SVG plot of the same trajectory: each planar joint's position and velocity over time, its
+/// limits dashed, the grip events marked. The options are export_trajectory's (format and mapping
+/// are read and checked, and do not change the plot). Throws like export_trajectory.
+std::string trajectory_svg(std::string_view scene_text, std::string_view plan_text,
+                           std::string_view options_text);
+
+enum class TrajectoryFormat { Json, Csv };
+
+/// The options document of export_trajectory, read.
+struct ExportOptions {
+  TrajectoryFormat format = TrajectoryFormat::Json;
+  TrajectorySettings settings{};  // rate_hz, blend_deviation, limit_fraction
+  std::string mapping_text;       // a dualarm-mapping/1 document; empty for none
+};
+
+// Bounds of the export's settings, also the CLI's.
+inline constexpr double kMinRateHz = 1.0;
+inline constexpr double kMaxRateHz = 10000.0;
+inline constexpr double kMaxBlendDeviation = 1.0;  // rad and m: a blend that leaves the path more
+                                                   // than this is no longer a corner's
+
+/// Reads an options document; empty text gives the defaults. Throws InputError with paths that
+/// start with "options" (unknown keys are errors); a `mapping` is kept as text for
+/// time_plan_documents, which reads it against the scene.
+ExportOptions read_export_options(std::string_view options_text);
+
+/// A trajectory with what its writers need.
+struct TimedPlan {
+  Scene scene;
+  Trajectory trajectory;
+  std::optional<TrajectoryMapping> mapping;
+};
+
+/// Reads the scene, the plan and the mapping (their issues reported together, each path starting
+/// with its document), refuses a plan that is not solved or that the checker rejects, and times
+/// it. Throws like export_trajectory.
+TimedPlan time_plan_documents(std::string_view scene_text, std::string_view plan_text,
+                              const ExportOptions& options);
+
+/// The text export_trajectory returns for a timed plan, in `format`.
+std::string trajectory_text(const TimedPlan& timed, TrajectoryFormat format);
 
 }  // namespace dualarm::api

@@ -1,0 +1,236 @@
+// The api's trajectory door: reads the scene, the plan, the options and the mapping, refuses a plan
+// that cannot be timed, times it and writes it for controllers.
+
+#include "api_detail.h"
+#include "dualarm/api.h"
+#include "dualarm/check.h"
+#include "dualarm/plan_io.h"
+#include "dualarm/trajectory.h"
+#include "dualarm/trajectory_io.h"
+#include "json_util.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace dualarm::api {
+namespace {
+
+using json_util::Issues;
+using json_util::Sign;
+
+const std::initializer_list<std::string_view> kExportKeys = {"format", "rate_hz", "blend_deviation",
+                                                             "limit_fraction", "mapping"};
+// In the order of TrajectoryFormat, so that read_choice's index casts to it.
+const std::initializer_list<std::string_view> kFormatNames = {"json", "csv"};
+
+std::string bound_text(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+
+// A finite number in [lo, hi] (in (lo, hi] when `open_low`).
+std::optional<double> read_in(const json_util::Json& value, const std::string& path, Issues& issues,
+                              double lo, double hi, bool open_low) {
+  const std::optional<double> x = json_util::read_number(value, path, issues);
+  if (!x) return std::nullopt;
+  if ((open_low ? *x <= lo : *x < lo) || *x > hi) {
+    const std::string rule = open_low ? "must be > " + bound_text(lo) + " and at most "
+                                      : "must be from " + bound_text(lo) + " to ";
+    add_error(issues, path,
+              rule + bound_text(hi) + " (got " + json_util::format_value(value) + ")");
+    return std::nullopt;
+  }
+  return x;
+}
+
+void read_options(const json_util::Json& root, Issues& issues, ExportOptions& out) {
+  using json_util::optional_member;
+  if (!json_util::expect_object(root, "", issues)) return;
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    if (std::find(kExportKeys.begin(), kExportKeys.end(), it.key()) != kExportKeys.end()) continue;
+    std::string known;
+    for (const std::string_view key : kExportKeys) {
+      if (!known.empty()) known += ", ";
+      known += key;
+    }
+    add_error(issues, json_util::key_path("", it.key()),
+              "unknown key (the export options are " + known + ")");
+  }
+  if (const auto* v = optional_member(root, "format")) {
+    if (const auto k = json_util::read_choice(*v, "format", issues, kFormatNames)) {
+      out.format = static_cast<TrajectoryFormat>(*k);
+    }
+  }
+  if (const auto* v = optional_member(root, "rate_hz")) {
+    if (const auto x = read_in(*v, "rate_hz", issues, kMinRateHz, kMaxRateHz, false)) {
+      out.settings.rate_hz = *x;
+    }
+  }
+  if (const auto* v = optional_member(root, "blend_deviation")) {
+    if (const auto x = read_in(*v, "blend_deviation", issues, 0.0, kMaxBlendDeviation, false)) {
+      out.settings.blend_deviation = *x;
+    }
+  }
+  if (const auto* v = optional_member(root, "limit_fraction")) {
+    if (const auto x = read_in(*v, "limit_fraction", issues, 0.0, 1.0, true)) {
+      out.settings.limit_fraction = *x;
+    }
+  }
+  if (const auto* v = optional_member(root, "mapping")) {
+    // read against the scene later, with paths starting "mapping"
+    if (json_util::expect_object(*v, "mapping", issues)) out.mapping_text = v->dump();
+  }
+}
+
+// The issues of `error` added to `issues`.
+void add_issues(std::vector<InputIssue>& issues, const InputError& error) {
+  issues.insert(issues.end(), error.issues().begin(), error.issues().end());
+}
+
+// What can be read of the three documents; every issue goes to `issues`.
+struct Documents {
+  std::optional<Scene> scene;
+  std::optional<Plan> plan;
+  std::optional<TrajectoryMapping> mapping;
+};
+
+void read_documents(std::string_view scene_text, std::string_view plan_text,
+                    const std::string& mapping_text, std::vector<InputIssue>& issues,
+                    Documents& out) {
+  try {
+    out.scene = detail::parse_scene_of(scene_text);
+  } catch (const InputError& error) {
+    add_issues(issues, error);
+  }
+  if (!out.scene) return;  // the plan and the mapping are read against the scene
+  try {
+    out.plan = parse_plan(plan_text, *out.scene);
+  } catch (const InputError& error) {
+    add_issues(issues, detail::in_document(error, "plan"));
+  }
+  if (mapping_text.empty()) return;
+  try {
+    out.mapping = parse_mapping(mapping_text, *out.scene);
+  } catch (const InputError& error) {
+    add_issues(issues, error);
+  }
+}
+
+// "segment 2, waypoint 5 (t=0.40)", as `dualarm check` prints it.
+std::string violation_place(const Violation& v) {
+  if (v.segment < 0) return "the plan";
+  std::string place = "segment " + std::to_string(v.segment);
+  if (v.waypoint < 0) return place;
+  char t[32];
+  std::snprintf(t, sizeof t, "%.2f", v.t);
+  return place + ", waypoint " + std::to_string(v.waypoint) + " (t=" + t + ")";
+}
+
+// A plan that is not solved, or that the checker rejects, has no trajectory.
+void refuse_untimeable(const Scene& scene, const Plan& plan) {
+  if (plan.status != PlanStatus::Solved) {
+    std::string rule = "must be solved to be timed (got ";
+    rule += to_string(plan.status);
+    if (!plan.message.empty()) rule += ": " + plan.message;
+    rule += ")";
+    throw InputError({{"plan.status", std::move(rule)}});
+  }
+  CheckSettings settings;
+  settings.max_violations = 1;
+  const CheckReport report = check_plan(scene, plan, settings);
+  if (report.valid) return;
+  std::string rule = "rejected by the path checker";
+  if (!report.violations.empty()) {
+    const Violation& v = report.violations.front();
+    rule += " at " + violation_place(v) + ": " + v.rule + ": " + v.message;
+  }
+  throw InputError({{"plan", std::move(rule)}});
+}
+
+// time_plan's "settings" are the options here.
+Trajectory timed(const Scene& scene, const Plan& plan, const TrajectorySettings& settings) {
+  try {
+    return time_plan(scene, plan, settings);
+  } catch (const InputError& error) {
+    std::vector<InputIssue> issues = error.issues();
+    for (InputIssue& issue : issues) {
+      if (issue.path.rfind("settings", 0) == 0) issue.path = "options" + issue.path.substr(8);
+    }
+    throw InputError(std::move(issues));
+  }
+}
+
+// A read plan refused or timed.
+TimedPlan time_documents(Documents docs, const TrajectorySettings& settings) {
+  refuse_untimeable(*docs.scene, *docs.plan);
+  Trajectory trajectory = timed(*docs.scene, *docs.plan, settings);
+  return {std::move(*docs.scene), std::move(trajectory), std::move(docs.mapping)};
+}
+
+// The options, then the documents, all their issues in one answer.
+TimedPlan read_and_time(std::string_view scene_text, std::string_view plan_text,
+                        std::string_view options_text) {
+  std::vector<InputIssue> issues;
+  ExportOptions options;
+  try {
+    options = read_export_options(options_text);
+  } catch (const InputError& error) {
+    add_issues(issues, error);
+  }
+  Documents docs;
+  read_documents(scene_text, plan_text, options.mapping_text, issues, docs);
+  if (!issues.empty()) throw InputError(std::move(issues));
+  return time_documents(std::move(docs), options.settings);
+}
+
+}  // namespace
+
+ExportOptions read_export_options(std::string_view options_text) {
+  ExportOptions options;
+  if (options_text.empty()) return options;
+  Issues issues;
+  if (const std::optional<json_util::Json> doc = json_util::parse_document(options_text, issues)) {
+    read_options(*doc, issues, options);
+  }
+  json_util::close_issues(issues);
+  if (json_util::has_errors(issues)) {
+    throw detail::in_document(InputError(std::move(issues.errors)), "options");
+  }
+  return options;
+}
+
+TimedPlan time_plan_documents(std::string_view scene_text, std::string_view plan_text,
+                              const ExportOptions& options) {
+  std::vector<InputIssue> issues;
+  Documents docs;
+  read_documents(scene_text, plan_text, options.mapping_text, issues, docs);
+  if (!issues.empty()) throw InputError(std::move(issues));
+  return time_documents(std::move(docs), options.settings);
+}
+
+std::string trajectory_text(const TimedPlan& timed, TrajectoryFormat format) {
+  if (format == TrajectoryFormat::Csv) {
+    return write_trajectory_csv(timed.scene, timed.trajectory, timed.mapping);
+  }
+  return write_trajectory_json(timed.scene, timed.trajectory, timed.mapping, 2) + "\n";
+}
+
+std::string export_trajectory(std::string_view scene_text, std::string_view plan_text,
+                              std::string_view options_text) {
+  const TimedPlan timed = read_and_time(scene_text, plan_text, options_text);
+  return trajectory_text(timed, read_export_options(options_text).format);
+}
+
+std::string trajectory_svg(std::string_view scene_text, std::string_view plan_text,
+                           std::string_view options_text) {
+  const TimedPlan timed = read_and_time(scene_text, plan_text, options_text);
+  return render_trajectory_svg(timed.scene, timed.trajectory);
+}
+
+}  // namespace dualarm::api
