@@ -423,6 +423,136 @@ Verb add_plan(CLI::App& app) {
           }};
 }
 
+CLI::Validator rate_validator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double x = 0.0;
+        const bool number = CLI::detail::lexical_cast(text, x) && std::isfinite(x);
+        if (number && x >= api::kMinRateHz && x <= api::kMaxRateHz) return "";
+        char range[64];
+        std::snprintf(range, sizeof range, "must be from %g to %g", api::kMinRateHz,
+                      api::kMaxRateHz);
+        return std::string(range) + " samples per second (got " + text + ")";
+      },
+      "HZ");
+}
+
+CLI::Validator blend_validator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double x = 0.0;
+        const bool number = CLI::detail::lexical_cast(text, x) && std::isfinite(x);
+        if (number && x >= 0.0 && x <= api::kMaxBlendDeviation) return "";
+        char range[64];
+        std::snprintf(range, sizeof range, "must be from 0 to %g", api::kMaxBlendDeviation);
+        return std::string(range) + " (got " + text + ")";
+      },
+      "DEV");
+}
+
+CLI::Validator format_validator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        return text == "json" || text == "csv"
+                   ? ""
+                   : "unknown format '" + text + "' (formats: json, csv)";
+      },
+      "json|csv");
+}
+
+// "wrote trajectory.json (12.34 s, 1235 samples at 100 Hz, 6 grip events)".
+std::string export_summary(const Trajectory& trajectory) {
+  char text[160];
+  std::snprintf(text, sizeof text, "%.2f s, %ld samples at %g Hz, %ld grip event%s",
+                trajectory.duration, static_cast<long>(trajectory.samples.size()),
+                trajectory.rate_hz, static_cast<long>(trajectory.events.size()),
+                trajectory.events.size() == 1 ? "" : "s");
+  return text;
+}
+
+Verb add_export(CLI::App& app) {
+  struct Options {
+    std::string scene;
+    std::string plan;
+    std::string output;
+    std::string format = "json";
+    double rate_hz = TrajectorySettings{}.rate_hz;
+    double blend = TrajectorySettings{}.blend_deviation;
+    std::string mapping;
+    std::string plot;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "export", "Time a solved plan and write the joint trajectory for the lab's controllers");
+  command
+      ->add_option("SCENE", options->scene,
+                   "Scene file (dualarm-scene/1), or a share link (...#scene=...)")
+      ->required();
+  command->add_option("PLAN", options->plan, "Plan file (dualarm-plan/1), solved")->required();
+  command->add_option("--format", options->format, "json (dualarm-trajectory/1) or csv")
+      ->check(format_validator())
+      ->capture_default_str();
+  command->add_option("--rate", options->rate_hz, "Samples per second, 1 to 10000")
+      ->check(rate_validator())
+      ->capture_default_str();
+  command
+      ->add_option("--blend", options->blend,
+                   "How far (rad, m) a corner's blend may leave the path, 0 to 1; 0 stops at "
+                   "every waypoint")
+      ->check(blend_validator())
+      ->capture_default_str();
+  command->add_option("--mapping", options->mapping,
+                      "Mapping file (dualarm-mapping/1): the real arms' full joint vectors");
+  command->add_option("-o,--output", options->output, "Trajectory file to write ('-' for stdout)")
+      ->required();
+  command->add_option("--plot", options->plot,
+                      "SVG file to write: every joint's position and velocity over time");
+  command->footer(
+      "Times the plan (both arms on one clock, every joint within its max_velocity and\n"
+      "max_acceleration, a stop at every grasp and release) and writes it: JSON shaped like ROS\n"
+      "trajectory_msgs/JointTrajectory with the grip events and segments, or CSV with one row per\n"
+      "sample (docs/trajectory-format.md). Prints 'wrote OUT (...)' and 'wrote PLOT', on\n"
+      "stderr when either is '-' (standard output).\n"
+      "Exit 0 written, 2 unusable input (unreadable file, invalid scene, malformed plan or\n"
+      "mapping, a plan that is not solved or that the path checker rejects, its violation\n"
+      "named), output that cannot be written, or bad usage. Nothing is written on exit 2.");
+  return {command, [options] {
+            const std::string scene = read_scene_argument(options->scene).scene_text;
+            const std::string plan = read_document(options->plan);
+            api::ExportOptions settings;
+            settings.format =
+                options->format == "csv" ? api::TrajectoryFormat::Csv : api::TrajectoryFormat::Json;
+            settings.settings.rate_hz = options->rate_hz;
+            settings.settings.blend_deviation = options->blend;
+            if (!options->mapping.empty()) {
+              settings.mapping_text = read_document(options->mapping);
+              // an empty mapping text means "no mapping" to the api; an empty file is a mistake
+              if (settings.mapping_text.empty())
+                throw FileError("cannot read '" + options->mapping + "': file is empty");
+            }
+            if (options->output == "-" && options->plot == "-")
+              throw FileError("-o and --plot cannot both be '-' (standard output)");
+            const api::TimedPlan timed = api::time_plan_documents(scene, plan, settings);
+            // both texts before either file, so that nothing is written when one fails
+            const std::string text = api::trajectory_text(timed, settings.format);
+            const std::string svg =
+                options->plot.empty() ? "" : render_trajectory_svg(timed.scene, timed.trajectory);
+            write_text_file(options->output, text);
+            if (!options->plot.empty()) write_text_file(options->plot, svg);
+            // what goes to standard output keeps it to itself
+            const bool piped = options->output == "-" || options->plot == "-";
+            std::ostream& said = piped ? std::cerr : std::cout;
+            if (options->output != "-") {
+              said << "wrote " << options->output << " (" << export_summary(timed.trajectory)
+                   << ")\n";
+            }
+            if (!options->plot.empty() && options->plot != "-") {
+              said << "wrote " << options->plot << '\n';
+            }
+            return kExitOk;
+          }};
+}
+
 // Issues of an unreadable scene, every path starting with "scene" as in the api's two-document
 // functions.
 std::vector<InputIssue> scene_issues(std::string_view text) {
@@ -646,6 +776,7 @@ int run(int argc, char** argv) {
   verbs.push_back(add_check(app));
   verbs.push_back(add_render(app));
   verbs.push_back(add_plan(app));
+  verbs.push_back(add_export(app));
   verbs.push_back(add_link(app));
   verbs.push_back(add_bench(app));
   verbs.push_back(add_generate(app));

@@ -81,7 +81,7 @@ grep -q -- '-1' "$TMP/bad-scene.json" || { echo "could not make the bad scene" >
 # ---- top level ----
 run "top-level help" 0 --help
 out_has '^Usage: dualarm '
-for verb in validate check render plan link bench generate; do out_has "^  $verb "; done
+for verb in validate check render plan export link bench generate; do out_has "^  $verb "; done
 run "version" 0 --version
 out_has '^dualarm [0-9]+\.[0-9]+\.[0-9]+$'
 run "no verb" 2
@@ -305,6 +305,123 @@ err_has '--time-limit: must be > 0'
 run "plan with an unknown planner" 2 plan "$FREE" --planner 9
 err_has '--planner: unknown planner 9 \(available: 1, 2, 3\)'
 
+# ---- export ----
+FIG2="$ROOT/scenes/figure-2.json"
+FIG5="$ROOT/scenes/figure-5.json"
+SCARA="$ROOT/tests/data/mappings/figure-2-scara.json"
+PUMA="$ROOT/docs/examples/puma-mapping.json"
+BASIC="$ROOT/tests/data/scenes/check-basic.json"
+sed 's/"sign": -1, "offset": 0.5/"sign": 2, "offset": 0.5/' "$SCARA" >"$TMP/bad-mapping.json"
+grep -q '"sign": 2' "$TMP/bad-mapping.json" || { echo "could not make the bad mapping" >&2; exit 2; }
+
+run "export help" 0 export --help
+out_has '^Usage: dualarm export \[OPTIONS\] SCENE PLAN'
+for option in --format --rate --blend --mapping --output --plot; do out_has "$option"; done
+run "plan figure 2 to export it" 0 plan "$FIG2" -o "$TMP/fig2-plan.json"
+run "export a plan as JSON" 0 export "$FIG2" "$TMP/fig2-plan.json" -o "$TMP/fig2.json"
+out_has "^wrote $TMP/fig2.json \([0-9]+\.[0-9]{2} s, [0-9]+ samples at 100 Hz, [0-9]+ grip events\)\$"
+out_lines 1
+if grep -q '^  "format": "dualarm-trajectory/1",$' "$TMP/fig2.json" &&
+  grep -q '"joint_names": \["left_joint1", "left_joint2", "right_joint1", "right_joint2"\]' \
+    "$TMP/fig2.json" && grep -q '"type": "grasp"' "$TMP/fig2.json" &&
+  grep -q '"type": "release"' "$TMP/fig2.json"; then
+  pass
+else
+  fail "fig2.json lacks the format, the joint names or the grip events"
+fi
+run "export a plan as CSV at 50 Hz" 0 export "$FIG2" "$TMP/fig2-plan.json" --format csv \
+  --rate 50 -o "$TMP/fig2.csv"
+out_has "^wrote $TMP/fig2.csv \(.* samples at 50 Hz, "
+if [[ $(head -n 1 "$TMP/fig2.csv") == "time,left_joint1,left_joint2,right_joint1,right_joint2,left_grip,right_grip" ]]; then
+  pass
+else
+  fail "the CSV header is $(head -n 1 "$TMP/fig2.csv")"
+fi
+if sed -n 2p "$TMP/fig2.csv" | grep -Eq '^0,.*,[01],[01]$' && sed -n 3p "$TMP/fig2.csv" | grep -q '^0.02,'; then
+  pass
+else
+  fail "the CSV's first rows are not at 0 and 0.02 s"
+fi
+run "export the same plan as JSON at 50 Hz" 0 export "$FIG2" "$TMP/fig2-plan.json" --rate 50 -o "$TMP/fig2-50.json"
+points=$(grep -c '"time_from_start"' "$TMP/fig2-50.json" || true)
+events=$(grep -c '"type": ' "$TMP/fig2-50.json" || true)
+rows=$(($(wc -l <"$TMP/fig2.csv") - 1))
+if [[ $rows -eq $((points - events)) && $rows -gt 1 ]]; then pass; else
+  fail "$rows CSV rows, $((points - events)) JSON points"
+fi
+run "export to standard output" 0 export "$FIG2" "$TMP/fig2-plan.json" --format csv -o -
+out_has '^time,left_joint1,'
+if cmp -s "$OUT" <("$BIN" export "$FIG2" "$TMP/fig2-plan.json" --format csv -o - 2>/dev/null); then
+  pass
+else
+  fail "two exports of one plan differ"
+fi
+run "export with a plot" 0 export "$FIG2" "$TMP/fig2-plan.json" -o "$TMP/fig2b.json" --plot "$TMP/fig2.svg"
+out_has "^wrote $TMP/fig2.svg\$"
+panels=$(grep -c '<g class="joint"' "$TMP/fig2.svg" || true)
+if [[ $panels -eq 4 ]]; then pass; else fail "$panels joint panels, expected 4"; fi
+if grep -q 'class="event-label"' "$TMP/fig2.svg" && tail -n 1 "$TMP/fig2.svg" | grep -q '</svg>'; then
+  pass
+else
+  fail "fig2.svg is not a whole plot with its events"
+fi
+if cmp -s "$TMP/fig2.json" "$TMP/fig2b.json"; then pass; else fail "--plot changed the trajectory"; fi
+run "export with a mapping" 0 export "$FIG2" "$TMP/fig2-plan.json" --mapping "$SCARA" --format csv \
+  -o "$TMP/fig2-scara.csv"
+if head -n 1 "$TMP/fig2-scara.csv" | grep -q '^time,scara_l_lift,scara_l_shoulder,scara_l_elbow,scara_l_wrist,scara_r_lift,scara_r_shoulder,scara_r_elbow,scara_r_wrist,scara_l_grip,scara_r_grip$'; then
+  pass
+else
+  fail "the mapped CSV header is $(head -n 1 "$TMP/fig2-scara.csv")"
+fi
+# held joints at their values in every row: scara_l's lift (0.2) and scara_r's wrist (-0.3)
+if awk -F, 'NR > 1 && ($2 != "0.20000000000000001" || $9 != "-0.29999999999999999") { bad = 1 } END { exit bad }' \
+  "$TMP/fig2-scara.csv"; then
+  pass
+else
+  fail "a held joint moved"
+fi
+run "plan figure 5 with planner 3 to export it" 0 plan "$FIG5" --planner 3 --seed 1 -o "$TMP/fig5-plan.json"
+run "export figure 5 onto the documented PUMA arms" 0 export "$FIG5" "$TMP/fig5-plan.json" \
+  --mapping "$PUMA" -o "$TMP/fig5.json" --blend 0
+if grep -q '^    "puma_left_joint_1",$' "$TMP/fig5.json" && grep -q '^    "puma_right_joint_6"$' "$TMP/fig5.json" &&
+  grep -q '"name": "puma_right"' "$TMP/fig5.json"; then
+  pass
+else
+  fail "fig5.json lacks the PUMA joints"
+fi
+run "export a plan the checker rejects" 2 export "$BASIC" "$ROOT/tests/data/plans/collision-with-block.json" \
+  -o "$TMP/rejected.json"
+err_has '^plan: rejected by the path checker at segment 4, waypoint 1 \(t=[0-9.]+\): collision: '
+out_empty
+if [[ ! -e "$TMP/rejected.json" ]]; then pass; else fail "a trajectory was written for a rejected plan"; fi
+run "export a plan that is not solved" 2 export "$SIMPLE" "$TMP/failed-plan.json" -o "$TMP/x.json"
+err_has '^plan\.status: must be solved to be timed \(got failed: no way around <the block>\)$'
+run "export a malformed plan" 2 export "$SIMPLE" "$TMP/malformed-plan.json" -o "$TMP/x.json"
+err_has '^plan\.segments\[0\]\.kind: '
+run "export against a bad scene" 2 export "$TMP/bad-scene.json" "$TMP/good-plan.json" -o "$TMP/x.json"
+err_has '^scene\.arms\[0\]\.links\[1\]: '
+run "export with a bad mapping" 2 export "$FIG2" "$TMP/fig2-plan.json" --mapping "$TMP/bad-mapping.json" \
+  -o "$TMP/x.json" --plot "$TMP/x.svg"
+err_has '^mapping\.arms\[0\]\.map\[0\]\.sign: must be 1 or -1 \(got 2\)$'
+run "export with an empty mapping file" 2 export "$FIG2" "$TMP/fig2-plan.json" --mapping "$TMP/empty.json" \
+  -o "$TMP/x.json"
+err_has "^cannot read '$TMP/empty.json': file is empty$"
+run "export at a rate of 0" 2 export "$FIG2" "$TMP/fig2-plan.json" --rate 0 -o "$TMP/x.json"
+err_has 'rate: must be from 1 to 10000 samples per second \(got 0\)'
+run "export at a rate that is not a number" 2 export "$FIG2" "$TMP/fig2-plan.json" --rate fast -o "$TMP/x.json"
+err_has 'rate'
+run "export at too high a rate" 2 export "$FIG2" "$TMP/fig2-plan.json" --rate 20000 -o "$TMP/x.json"
+err_has 'rate'
+run "export an unknown format" 2 export "$FIG2" "$TMP/fig2-plan.json" --format xml -o "$TMP/x.json"
+err_has "unknown format 'xml' \(formats: json, csv\)"
+run "export with a negative blend" 2 export "$FIG2" "$TMP/fig2-plan.json" --blend -1 -o "$TMP/x.json"
+err_has 'blend'
+run "export without an output" 2 export "$FIG2" "$TMP/fig2-plan.json"
+err_has 'output is required'
+run "export without a plan" 2 export "$FIG2" -o "$TMP/x.json"
+err_has 'PLAN is required'
+if [[ ! -e "$TMP/x.json" && ! -e "$TMP/x.svg" ]]; then pass; else fail "a file was written for bad input"; fi
+
 # ---- link, and links in place of a scene ----
 BASE_URL="http://127.0.0.1:8080/"
 echo '{"grid": [32, 32, 40], "seed": 5}' >"$TMP/seed5.json"
@@ -492,7 +609,7 @@ out_empty
 
 # ---- docs/cli.md stays true to --help ----
 DOC="$ROOT/docs/cli.md"
-for verb in validate check render plan link bench generate; do
+for verb in validate check render plan export link bench generate; do
   CASE="docs of $verb"
   "$BIN" "$verb" --help >"$OUT" 2>"$ERR"
   if grep -q "^## \`dualarm $verb " "$DOC"; then pass; else fail "no section for $verb"; fi
