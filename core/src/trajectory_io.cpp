@@ -398,6 +398,31 @@ OrderedJson trajectory_document(const Scene& scene, const Trajectory& trajectory
   return doc;
 }
 
+// ---- JSON text ----
+
+// Numbers in their shortest exact form, null for what JSON cannot hold; strings escaped.
+std::string scalar_text(const OrderedJson& value) {
+  return value.dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace);
+}
+
+// One line, with a space after each comma and colon.
+void write_inline(const OrderedJson& value, std::string& out) {
+  if (!value.is_structured()) {
+    out += scalar_text(value);
+    return;
+  }
+  const bool object = value.is_object();
+  out += object ? '{' : '[';
+  bool first = true;
+  for (auto it = value.begin(); it != value.end(); ++it) {
+    if (!first) out += ", ";
+    first = false;
+    if (object) out += scalar_text(OrderedJson(it.key())) + ": ";
+    write_inline(it.value(), out);
+  }
+  out += object ? '}' : ']';
+}
+
 // ---- CSV ----
 
 // RFC 4180: a field with a comma, a quote or a line break is quoted, its quotes doubled.
@@ -721,7 +746,31 @@ nlohmann::json trajectory_to_json(const Scene& scene, const Trajectory& trajecto
 
 std::string write_trajectory_json(const Scene& scene, const Trajectory& trajectory,
                                   const std::optional<TrajectoryMapping>& mapping, int indent) {
-  return json_util::dump_pretty(trajectory_document(scene, trajectory, mapping), indent);
+  const OrderedJson doc = trajectory_document(scene, trajectory, mapping);
+  if (indent < 0) return json_util::dump_pretty(doc, -1);
+  // one key per line, and one entry per line in the long lists: a point, a pose, an event
+  const std::string pad(static_cast<std::size_t>(indent), ' ');
+  std::string out = "{";
+  bool first = true;
+  for (auto it = doc.begin(); it != doc.end(); ++it) {
+    out += first ? "\n" : ",\n";
+    first = false;
+    out += pad + scalar_text(OrderedJson(it.key())) + ": ";
+    const OrderedJson& value = it.value();
+    if (!value.is_array() || value.empty() || !value.front().is_structured()) {
+      write_inline(value, out);
+      continue;
+    }
+    out += "[";
+    for (std::size_t k = 0; k < value.size(); ++k) {
+      out += k == 0 ? "\n" : ",\n";
+      out += pad + pad;
+      write_inline(value[k], out);
+    }
+    out += "\n" + pad + "]";
+  }
+  out += "\n}";
+  return out;
 }
 
 std::string write_trajectory_csv(const Scene& scene, const Trajectory& trajectory,

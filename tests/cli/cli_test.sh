@@ -383,7 +383,8 @@ fi
 run "plan figure 5 with planner 3 to export it" 0 plan "$FIG5" --planner 3 --seed 1 -o "$TMP/fig5-plan.json"
 run "export figure 5 onto the documented PUMA arms" 0 export "$FIG5" "$TMP/fig5-plan.json" \
   --mapping "$PUMA" -o "$TMP/fig5.json" --blend 0
-if grep -q '^    "puma_left_joint_1",$' "$TMP/fig5.json" && grep -q '^    "puma_right_joint_6"$' "$TMP/fig5.json" &&
+if grep -q '^  "joint_names": \["puma_left_joint_1", "puma_left_joint_2", ' "$TMP/fig5.json" &&
+  grep -q ', "puma_right_joint_6"\],$' "$TMP/fig5.json" &&
   grep -q '"name": "puma_right"' "$TMP/fig5.json"; then
   pass
 else
