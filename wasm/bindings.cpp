@@ -69,6 +69,15 @@ val read_plan_options(const std::string& options) {
   return guarded([&] { return dualarm::api::normalized_plan_options(options); });
 }
 
+val export_trajectory(const std::string& scene, const std::string& plan,
+                      const std::string& options) {
+  return guarded([&] { return dualarm::api::export_trajectory(scene, plan, options); });
+}
+
+val trajectory_svg(const std::string& scene, const std::string& plan, const std::string& options) {
+  return guarded([&] { return dualarm::api::trajectory_svg(scene, plan, options); });
+}
+
 val version() {
   return guarded([] { return dualarm::api::version(); });
 }
@@ -88,6 +97,8 @@ EMSCRIPTEN_BINDINGS(dualarm) {
   emscripten::function("planDigest", &plan_digest);
   emscripten::function("encodeLink", &encode_link);
   emscripten::function("readPlanOptions", &read_plan_options);
+  emscripten::function("exportTrajectory", &export_trajectory);
+  emscripten::function("trajectorySvg", &trajectory_svg);
   emscripten::function("version", &version);
   emscripten::function("buildInfo", &build_info);
 }

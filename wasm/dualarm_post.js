@@ -12,6 +12,25 @@ addOnPostRun(() => {
     };
   }
 
+  // exportTrajectory(sceneText, planText, options) and trajectorySvg(...): options as for plan
+  // (JSON text, an object, or omitted), a `mapping` inside it as an object.
+  for (const name of ['exportTrajectory', 'trajectorySvg']) {
+    const binding = Module[name];
+    Module[name] = (sceneText, planText, options) => {
+      let optionsText = options;
+      if (options === undefined || options === null) {
+        optionsText = '';
+      } else if (typeof options === 'object') {
+        optionsText = JSON.stringify(options);
+      } else if (typeof options !== 'string') {
+        throw new TypeError(`${name}: options must be JSON text or an object`);
+      }
+      const result = binding(sceneText, planText, optionsText);
+      if (result instanceof Error) throw result;
+      return result;
+    };
+  }
+
   // plan(sceneText, options, onProgress): options is JSON text, an object (stringified here) or
   // omitted; onProgress(fraction, phase) must return a truthy value to go on. What onProgress
   // throws cancels the run and is thrown again once the core has unwound.
