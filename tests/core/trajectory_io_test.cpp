@@ -465,6 +465,36 @@ TEST_CASE("the plot dashes a limited joint's stops", "[trajectory_io]") {
   CHECK(count_of(svg, "<g class=\"event-label\"") == 0);
 }
 
+TEST_CASE("names with commas, quotes and markup are quoted in the CSV and escaped in the plot",
+          "[trajectory_io]") {
+  const std::string text =
+      replaced(read_repo_file("scenes/figure-1.json"), R"("name": "left")", R"("name": "l,\"<&>")");
+  const Scene scene = parse_scene(text);
+  Trajectory trajectory;
+  trajectory.scene = scene.name;
+  trajectory.duration = 0.01;
+  for (int k = 0; k < 2; ++k) {
+    TrajectorySample s;
+    s.time = k * 0.01;
+    s.config = scene.start;
+    for (std::size_t arm = 0; arm < 2; ++arm) {
+      s.velocity[arm].assign(3, 0.0);
+      s.acceleration[arm].assign(3, 0.0);
+    }
+    trajectory.samples.push_back(s);
+  }
+  const std::string csv = write_trajectory_csv(scene, trajectory, std::nullopt);
+  CHECK_THAT(
+      csv, StartsWith(R"(time,"l,""<&>_joint1","l,""<&>_joint2","l,""<&>_joint3",right_joint1,)"));
+  CHECK_THAT(csv, Contains(R"(,"l,""<&>_grip",right_grip)"));
+  CHECK(lines_of(csv).size() == 3);
+  const std::string svg = render_trajectory_svg(scene, trajectory);
+  CHECK_THAT(svg, Contains(">l,&quot;&lt;&amp;&gt; joint 1<"));
+  CHECK_THAT(svg, !Contains("<&>"));
+  const json doc = json::parse(write_trajectory_json(scene, trajectory, std::nullopt, 2));
+  CHECK(doc.at("joint_names")[0] == "l,\"<&>_joint1");
+}
+
 TEST_CASE("export_trajectory writes what the format writers write", "[trajectory_io]") {
   const std::string plan = write_plan(figure2_plan());
   const Trajectory& trajectory = figure2_trajectory();
