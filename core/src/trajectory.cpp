@@ -295,6 +295,9 @@ struct Profile {
   std::vector<double> x;
   std::vector<double> t;   // time at each grid point, from 0
   std::vector<int> piece;  // the piece of interval i (s[i] to s[i+1])
+  // the grid points where the path stops (its ends and its stop corners), in order: each stretch
+  // between two of them is sampled in whole samples, so that a sample falls on every stop
+  std::vector<std::size_t> stops;
   double duration = 0.0;
 };
 
@@ -304,6 +307,7 @@ Profile time_law(const Path& path, const Limits& lim) {
     pr.s = {0.0};
     pr.x = {0.0};
     pr.t = {0.0};
+    pr.stops = {0};
     return pr;
   }
   // the grid: every piece cut in equal intervals, fine enough along s and around arcs
@@ -338,7 +342,9 @@ Profile time_law(const Path& path, const Limits& lim) {
     xmax[i + 1] = std::min(xmax[i + 1], x_limit(lim, dq1[i], ddq1[i]));
   }
   for (std::size_t g = 0; g <= n_int; ++g) {
-    if (stop_at[g]) xmax[g] = 0.0;
+    if (!stop_at[g]) continue;
+    xmax[g] = 0.0;
+    pr.stops.push_back(g);
   }
   // forward: accelerate as hard as the limits allow
   pr.x.assign(n_int + 1, 0.0);
@@ -365,61 +371,159 @@ Profile time_law(const Path& path, const Limits& lim) {
   return pr;
 }
 
-// Moves the arm's joints q (min-norm Gauss-Newton) until its effector is on `target`.
-bool project_arm(const Arm& arm, Vec& q, const Vec2& target, double tol) {
-  const std::size_t n = arm.links.size();
-  std::array<double, kMaxLinks> jx{};
-  std::array<double, kMaxLinks> jy{};
+// Solves the 4 x 4 system m w = r by Gaussian elimination with partial pivoting (plain loops, so
+// that every build rounds alike). False when m is singular.
+bool solve4(std::array<std::array<double, 4>, 4> m, std::array<double, 4> r,
+            std::array<double, 4>& w) {
+  for (std::size_t c = 0; c < 4; ++c) {
+    std::size_t p = c;
+    for (std::size_t i = c + 1; i < 4; ++i) {
+      if (std::abs(m[i][c]) > std::abs(m[p][c])) p = i;
+    }
+    if (!(std::abs(m[p][c]) > 0.0)) return false;
+    std::swap(m[p], m[c]);
+    std::swap(r[p], r[c]);
+    for (std::size_t i = c + 1; i < 4; ++i) {
+      const double f = m[i][c] / m[c][c];
+      for (std::size_t k = c; k < 4; ++k) m[i][k] -= f * m[c][k];
+      r[i] -= f * r[c];
+    }
+  }
+  for (std::size_t c = 4; c-- > 0;) {
+    double v = r[c];
+    for (std::size_t k = c + 1; k < 4; ++k) v -= m[c][k] * w[k];
+    w[c] = v / m[c][c];
+  }
+  return true;
+}
+
+// The first joint of c beyond its stop, as {arm, joint}, or {-1, -1}.
+std::pair<int, int> joint_beyond_limit(const Scene& scene, const Config& c) {
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Arm& arm = scene.arms[i];
+    for (std::size_t j = 0; j < arm.limits.size() && j < c.arms[i].size(); ++j) {
+      const JointLimit& l = arm.limits[j];
+      if (l.limited && !(l.lo <= c.arms[i][j] && c.arms[i][j] <= l.hi)) {
+        return {static_cast<int>(i), static_cast<int>(j)};
+      }
+    }
+  }
+  return {-1, -1};
+}
+
+// The closed chain onto its grasp points with the joints in `frozen` held: min-norm Gauss-Newton
+// over the other joints of both arms and the bar's pose together (4 equations), for when a joint
+// stop leaves an arm too few joints of its own (a 2-link arm has none to spare).
+bool project_chain(const Scene& scene, Config& c, std::array<int, 2> pairing,
+                   const std::array<std::array<bool, kMaxLinks>, 2>& frozen, double tol) {
+  const Bar& bar = scene.object;
   for (int step = 0; step <= kProjectionSteps; ++step) {
-    const ArmPoints pts = forward_kinematics(arm, q);
-    const Vec2 e = target - pts.effector();
-    if (e.norm() <= tol) return true;
+    double st = 0.0;
+    double ct = 0.0;
+    dm::sincos(c.object.theta, st, ct);
+    // the residual: each effector minus its grasp point
+    std::array<double, 4> f{};
+    std::array<std::array<double, kMaxLinks>, 2> jx{};
+    std::array<std::array<double, kMaxLinks>, 2> jy{};
+    std::array<Vec2, 2> dg_dtheta{};
+    double worst = 0.0;
+    for (std::size_t i = 0; i < 2; ++i) {
+      const Arm& arm = scene.arms[i];
+      const ArmPoints pts = forward_kinematics(arm, c.arms[i]);
+      const int g = pairing[i];
+      const Vec2 e = pts.effector() - grasp_point(bar, c.object, g, st, ct);
+      f[2 * i] = e.x();
+      f[2 * i + 1] = e.y();
+      worst = std::max(worst, e.norm());
+      const Vec2& gp = bar.grasp_points[static_cast<std::size_t>(g)];
+      dg_dtheta[i] = Vec2{-st * gp.x() - ct * gp.y(), ct * gp.x() - st * gp.y()};
+      double phi = 0.0;
+      const std::size_t n = arm.links.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        phi += c.arms[i][k];
+        double s = 0.0;
+        double co = 0.0;
+        dm::sincos(phi, s, co);
+        jx[i][k] = -arm.links[k] * s;
+        jy[i][k] = arm.links[k] * co;
+      }
+      for (std::size_t k = n - 1; k-- > 0;) {
+        jx[i][k] += jx[i][k + 1];
+        jy[i][k] += jy[i][k + 1];
+      }
+      for (std::size_t k = 0; k < n; ++k) {
+        if (frozen[i][k]) jx[i][k] = jy[i][k] = 0.0;
+      }
+    }
+    if (worst <= tol) return true;
     if (step == kProjectionSteps) break;
-    // J's columns: d effector / d q_m = sum over links k >= m of l_k (-sin phi_k, cos phi_k)
-    double phi = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
-      phi += q[k];
-      double s = 0.0;
-      double c = 0.0;
-      dm::sincos(phi, s, c);
-      jx[k] = -arm.links[k] * s;
-      jy[k] = arm.links[k] * c;
+    // J J^T: the arms' rows meet only through the bar's columns (-1, -1 for x, y; -dg/dtheta)
+    std::array<std::array<double, 4>, 4> m{};
+    for (std::size_t i = 0; i < 2; ++i) {
+      for (std::size_t k = 0; k < scene.arms[i].links.size(); ++k) {
+        const double a[2] = {jx[i][k], jy[i][k]};
+        for (std::size_t r = 0; r < 2; ++r) {
+          for (std::size_t q = 0; q < 2; ++q) m[2 * i + r][2 * i + q] += a[r] * a[q];
+        }
+      }
     }
-    for (std::size_t k = n - 1; k-- > 0;) {
-      jx[k] += jx[k + 1];
-      jy[k] += jy[k + 1];
+    for (std::size_t i = 0; i < 2; ++i) {
+      for (std::size_t h = 0; h < 2; ++h) {
+        const double bi[3][2] = {{-1.0, 0.0}, {0.0, -1.0}, {-dg_dtheta[i].x(), -dg_dtheta[i].y()}};
+        const double bh[3][2] = {{-1.0, 0.0}, {0.0, -1.0}, {-dg_dtheta[h].x(), -dg_dtheta[h].y()}};
+        for (std::size_t v = 0; v < 3; ++v) {
+          for (std::size_t r = 0; r < 2; ++r) {
+            for (std::size_t q = 0; q < 2; ++q) m[2 * i + r][2 * h + q] += bi[v][r] * bh[v][q];
+          }
+        }
+      }
     }
-    double a = 0.0;
-    double b = 0.0;
-    double c = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
-      a += jx[k] * jx[k];
-      b += jx[k] * jy[k];
-      c += jy[k] * jy[k];
-    }
-    const double det = a * c - b * b;
-    if (!(det > 0.0)) return false;
-    const double wx = (c * e.x() - b * e.y()) / det;
-    const double wy = (a * e.y() - b * e.x()) / det;
+    std::array<double, 4> w{};
+    if (!solve4(m, f, w)) return false;
+    // the step -J^T w
     double largest = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const double dqk = jx[k] * wx + jy[k] * wy;
-      largest = std::max(largest, std::abs(dqk));
-      q[k] += dqk;
+    for (std::size_t i = 0; i < 2; ++i) {
+      for (std::size_t k = 0; k < scene.arms[i].links.size(); ++k) {
+        const double d = -(jx[i][k] * w[2 * i] + jy[i][k] * w[2 * i + 1]);
+        largest = std::max(largest, std::abs(d));
+        c.arms[i][k] += d;
+      }
     }
+    double dx = 0.0;
+    double dy = 0.0;
+    double dt = 0.0;
+    for (std::size_t i = 0; i < 2; ++i) {
+      dx += w[2 * i];
+      dy += w[2 * i + 1];
+      dt += dg_dtheta[i].x() * w[2 * i] + dg_dtheta[i].y() * w[2 * i + 1];
+    }
+    c.object.x += dx;
+    c.object.y += dy;
+    c.object.theta += dt;
+    largest = std::max({largest, std::abs(dx), std::abs(dy), std::abs(dt)});
     if (!(largest <= kMaxProjectionStepRad)) return false;
   }
   return false;
 }
 
-// Both arms of c onto their grasp points at c's bar pose.
+// Both arms of c onto their grasp points at c's bar pose. A joint the correction pushes past its
+// stop is held on it, and then the bar's pose gives way as little as it can with the other joints
+// (the closure's exact solution may lie a hair beyond a stop that the plan touches).
 bool project_config(const Scene& scene, Config& c, std::array<int, 2> pairing) {
   const double tol = kProjectionTolFraction * scene.diagonal();
-  for (std::size_t i = 0; i < 2; ++i) {
-    const Vec2 target = grasp_point(scene.object, c.object, pairing[i]);
-    if (!project_arm(scene.arms[i], c.arms[i], target, tol)) return false;
+  std::array<std::array<bool, kMaxLinks>, 2> frozen{};
+  if (!project_chain(scene, c, pairing, frozen, tol)) return false;
+  for (int round = 0; round < 2 * kMaxLinks; ++round) {
+    const auto [arm, joint] = joint_beyond_limit(scene, c);
+    if (arm < 0) return true;
+    const auto i = static_cast<std::size_t>(arm);
+    const auto j = static_cast<std::size_t>(joint);
+    const JointLimit& l = scene.arms[i].limits[j];
+    c.arms[i][j] = c.arms[i][j] < l.lo ? l.lo : l.hi;
+    frozen[i][j] = true;
+    if (!project_chain(scene, c, pairing, frozen, tol)) return false;
   }
-  return true;
+  return false;
 }
 
 std::array<bool, 2> grip_of(const PlanSegment& seg) {
@@ -505,21 +609,34 @@ std::string segment_name(const Plan& plan, std::size_t s) {
   return "segment " + std::to_string(s) + " (" + to_string(plan.segments[s].kind) + ")";
 }
 
-// Samples segment s's time law at the rate, slowed by timing.sigma. False when a transfer sample
-// cannot be re-projected.
+// Samples segment s's time law at the rate, slowed by timing.sigma: each stretch between two
+// stops lasts whole samples. False when a transfer sample cannot be re-projected.
 bool sample_segment(Run& run, std::size_t s, const Path& path, const Profile& pr,
                     long samples_before) {
   const PlanSegment& seg = run.plan.segments[s];
   SegmentTiming& tm = run.timing[s];
   const double rate = run.settings.rate_hz;
-  const double wanted = pr.duration * tm.sigma * rate;
+  // the samples of each stretch, and the slowing that its whole samples give
+  const std::size_t runs = pr.stops.size() - 1;
+  std::vector<long> counts(runs);
+  std::vector<double> scales(runs);
+  double wanted = 0.0;
+  long k_count = 0;
+  for (std::size_t r = 0; r < runs; ++r) {
+    const double length = pr.t[pr.stops[r + 1]] - pr.t[pr.stops[r]];
+    const double w = length * tm.sigma * rate;
+    wanted += w;
+    counts[r] = std::max(1L, static_cast<long>(std::ceil(std::min(w, 1e15))));
+    scales[r] = static_cast<double>(counts[r]) / (rate * length);
+    k_count += counts[r];
+  }
   const double budget = static_cast<double>(run.settings.max_samples - samples_before);
-  if (!(wanted <= budget)) {
-    fail("trajectory", segment_name(run.plan, s) + " needs " + num(wanted) +
+  if (!(wanted <= budget) || !(static_cast<double>(k_count) <= budget)) {
+    fail("trajectory", segment_name(run.plan, s) + " needs " + num(std::max(wanted, 1.0)) +
                            " samples, more than the " + std::to_string(run.settings.max_samples) +
                            " allowed (max_samples) in all");
   }
-  const long k_count = std::max(1L, static_cast<long>(std::ceil(wanted)));
+  if (runs == 0) k_count = 1;  // nothing moves: the segment still lasts one sample
   tm.scale = pr.duration > 0.0 ? static_cast<double>(k_count) / (rate * pr.duration) : 1.0;
   const Config& first = run.boundary[s];
   const Config& last = run.boundary[s + 1];
@@ -529,61 +646,75 @@ bool sample_segment(Run& run, std::size_t s, const Path& path, const Profile& pr
   const std::array<bool, 2> grip = grip_of(seg);
 
   tm.samples.assign(static_cast<std::size_t>(k_count) + 1, TrajectorySample{});
-  Vec q;
-  Vec dq;
-  Vec ddq;
-  std::size_t interval = 0;
-  for (long k = 0; k <= k_count; ++k) {
-    TrajectorySample& out = tm.samples[static_cast<std::size_t>(k)];
+  for (TrajectorySample& out : tm.samples) {
     out.holding = grip;
     for (std::size_t i = 0; i < 2; ++i) {
       out.velocity[i].assign(run.scene.arms[i].links.size(), 0.0);
       out.acceleration[i].assign(run.scene.arms[i].links.size(), 0.0);
     }
-    if (k == 0 || k == k_count) {
-      out.config = k == 0 ? first : last;  // at rest on the boundary
-      continue;
-    }
-    // the profile's time, its interval, then s, ds/dt and d2s/dt2 under constant u
-    const double t = pr.duration * (static_cast<double>(k) / static_cast<double>(k_count));
-    while (interval + 2 < pr.t.size() && pr.t[interval + 1] <= t) ++interval;
-    const double ds = pr.s[interval + 1] - pr.s[interval];
-    const double u = (pr.x[interval + 1] - pr.x[interval]) / (2.0 * ds);
-    const double tau = t - pr.t[interval];
-    const double v0 = std::sqrt(pr.x[interval]);
-    const double sv = std::clamp(pr.s[interval] + v0 * tau + 0.5 * u * tau * tau, pr.s[interval],
-                                 pr.s[interval + 1]);
-    const double sdot = std::max(0.0, v0 + u * tau);
-    const Piece& pc = path.pieces[static_cast<std::size_t>(pr.piece[interval])];
-    evaluate(pc, sv - pc.s0, q, dq, ddq);
-    if (seg.kind != SegmentKind::Transfer) {
-      const double f = path.length > 0.0 ? sv / path.length : 0.0;
-      for (std::size_t j = 0; j + 3 < q.size(); ++j) {
-        q[j] += std::lerp(start_shift[j], end_shift[j], f);
+  }
+  tm.samples.front().config = first;  // at rest on the boundaries
+  tm.samples.back().config = last;
+  Vec q;
+  Vec dq;
+  Vec ddq;
+  std::size_t interval = 0;
+  long at = 0;  // the stretch's first sample in the segment
+  for (std::size_t r = 0; r < runs; ++r) {
+    const double t0 = pr.t[pr.stops[r]];
+    const double length = pr.t[pr.stops[r + 1]] - t0;
+    const long count = counts[r];
+    const double inv = 1.0 / scales[r];
+    for (long k = 1; k <= count && at + k < k_count; ++k) {
+      TrajectorySample& out = tm.samples[static_cast<std::size_t>(at + k)];
+      // the profile's time, its interval, then s, ds/dt and d2s/dt2 under constant u; a stop
+      // corner is reached exactly
+      const bool stop = k == count;
+      const double t = stop ? pr.t[pr.stops[r + 1]]
+                            : t0 + length * (static_cast<double>(k) / static_cast<double>(count));
+      while (interval + 2 < pr.t.size() && pr.t[interval + 1] <= t) ++interval;
+      if (stop) interval = pr.stops[r + 1] - 1;
+      const double ds = pr.s[interval + 1] - pr.s[interval];
+      const double u = (pr.x[interval + 1] - pr.x[interval]) / (2.0 * ds);
+      const double tau = t - pr.t[interval];
+      const double v0 = std::sqrt(pr.x[interval]);
+      const double sv = stop ? pr.s[interval + 1]
+                             : std::clamp(pr.s[interval] + v0 * tau + 0.5 * u * tau * tau,
+                                          pr.s[interval], pr.s[interval + 1]);
+      const double sdot = stop ? 0.0 : std::max(0.0, v0 + u * tau);
+      const Piece& pc = path.pieces[static_cast<std::size_t>(pr.piece[interval])];
+      evaluate(pc, sv - pc.s0, q, dq, ddq);
+      if (seg.kind != SegmentKind::Transfer) {
+        const double f = path.length > 0.0 ? sv / path.length : 0.0;
+        for (std::size_t j = 0; j + 3 < q.size(); ++j) {
+          q[j] += std::lerp(start_shift[j], end_shift[j], f);
+        }
+      }
+      out.config = first;  // for the vectors' sizes
+      from_vec(q, out.config);
+      // what stays still stays exactly as in the plan
+      if (seg.kind != SegmentKind::Transfer) out.config.object = first.object;
+      if (seg.kind == SegmentKind::OneArmTransit) {
+        const std::size_t holder = seg.arm == 0 ? 1 : 0;
+        out.config.arms[holder] = first.arms[holder];
+      }
+      if (seg.kind == SegmentKind::Transfer &&
+          !project_config(run.scene, out.config, seg.pairing)) {
+        return false;
+      }
+      if (stop) continue;  // at rest
+      // velocities and accelerations of the path, slowed by the stretch's scale
+      std::size_t j = 0;
+      for (std::size_t i = 0; i < 2; ++i) {
+        const bool still = seg.kind == SegmentKind::OneArmTransit && static_cast<int>(i) != seg.arm;
+        for (std::size_t m = 0; m < run.scene.arms[i].links.size(); ++m, ++j) {
+          if (still) continue;
+          out.velocity[i][m] = dq[j] * sdot * inv;
+          out.acceleration[i][m] = (dq[j] * u + ddq[j] * sdot * sdot) * inv * inv;
+        }
       }
     }
-    out.config = first;  // for the vectors' sizes
-    from_vec(q, out.config);
-    // what stays still stays exactly as in the plan
-    if (seg.kind != SegmentKind::Transfer) out.config.object = first.object;
-    if (seg.kind == SegmentKind::OneArmTransit) {
-      const std::size_t holder = seg.arm == 0 ? 1 : 0;
-      out.config.arms[holder] = first.arms[holder];
-    }
-    if (seg.kind == SegmentKind::Transfer && !project_config(run.scene, out.config, seg.pairing)) {
-      return false;
-    }
-    // velocities and accelerations of the path, slowed by the scale
-    const double inv = 1.0 / tm.scale;
-    std::size_t j = 0;
-    for (std::size_t i = 0; i < 2; ++i) {
-      const bool still = seg.kind == SegmentKind::OneArmTransit && static_cast<int>(i) != seg.arm;
-      for (std::size_t m = 0; m < run.scene.arms[i].links.size(); ++m, ++j) {
-        if (still) continue;
-        out.velocity[i][m] = dq[j] * sdot * inv;
-        out.acceleration[i][m] = (dq[j] * u + ddq[j] * sdot * sdot) * inv * inv;
-      }
-    }
+    at += count;
   }
   return true;
 }
