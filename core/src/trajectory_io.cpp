@@ -449,7 +449,7 @@ constexpr double kSvgWidth = 1000.0;  // px
 constexpr double kMarginPx = 16.0;
 constexpr double kTitlePx = 26.0;
 constexpr double kSubtitlePx = 18.0;
-constexpr double kEventBandPx = 96.0;  // rotated event labels above the first row
+constexpr double kEventBandPx = 130.0;  // rotated event labels above the first row
 constexpr double kRowLabelPx = 18.0;
 constexpr double kPlotHeightPx = 90.0;
 constexpr double kTickLabelPx = 16.0;
@@ -601,36 +601,55 @@ struct EventMark {
   std::string label;
 };
 
+// "grasp: left 0, right 1": the events at one time, by kind, each arm with its grasp point.
 std::vector<EventMark> event_marks(const Scene& scene, const Trajectory& trajectory) {
   std::vector<EventMark> marks;
-  for (const TrajectoryEvent& e : trajectory.events) {
-    std::string text = scene.arms[static_cast<std::size_t>(e.arm & 1)].name;
-    text += e.kind == GripKind::Grasp ? " grasps point " : " releases point ";
-    text += std::to_string(e.grasp_point);
-    if (!marks.empty() && marks.back().time == e.time) {
-      marks.back().label += ", " + text;
-    } else {
-      marks.push_back({e.time, std::move(text)});
+  std::size_t i = 0;
+  while (i < trajectory.events.size()) {
+    const double time = trajectory.events[i].time;
+    std::size_t end = i;
+    while (end < trajectory.events.size() && trajectory.events[end].time == time) ++end;
+    std::string label;
+    for (const GripKind kind : {GripKind::Release, GripKind::Grasp}) {
+      std::string arms;
+      for (std::size_t k = i; k < end; ++k) {
+        const TrajectoryEvent& e = trajectory.events[k];
+        if (e.kind != kind) continue;
+        if (!arms.empty()) arms += ", ";
+        arms += scene.arms[static_cast<std::size_t>(e.arm & 1)].name + " " +
+                std::to_string(e.grasp_point);
+      }
+      if (arms.empty()) continue;
+      if (!label.empty()) label += "; ";
+      label += kind_text(kind) + std::string(": ") + arms;
     }
+    marks.push_back({time, std::move(label)});
+    i = end;
   }
   return marks;
 }
 
-void plot_frame(std::string& svg, const Plot& plot, const char* title) {
+// The plot's frame with its title and the values `marked` on its axis (its limits), and zero
+// where it is inside and clear of them.
+void plot_frame(std::string& svg, const Plot& plot, const char* title,
+                const std::vector<double>& marked) {
   svg += "<rect class=\"frame\" x=\"" + num(plot.x0) + "\" y=\"" + num(plot.y0) + "\" width=\"" +
          num(kPlotWidthPx) + "\" height=\"" + num(kPlotHeightPx) +
          "\" fill=\"#ffffff\" stroke=\"#999999\" stroke-width=\"1\"/>\n";
   svg += "<text class=\"plot-title\" x=\"" + num(plot.x0 + kPlotWidthPx) + "\" y=\"" +
          num(plot.y0 - 4.0) + "\" text-anchor=\"end\" font-size=\"11\" fill=\"#555555\">" + title +
          "</text>\n";
-  // the value axis: its ends and zero when it is inside
-  std::vector<double> ticks = {plot.range.lo, plot.range.hi};
-  if (plot.range.lo < 0.0 && plot.range.hi > 0.0) ticks.push_back(0.0);
+  std::vector<double> ticks = marked;
+  const bool zero_inside = plot.range.lo < 0.0 && plot.range.hi > 0.0;
+  const bool zero_clear = std::all_of(ticks.begin(), ticks.end(), [&](double v) {
+    return std::abs(plot.y(v) - plot.y(0.0)) >= 12.0;
+  });
+  if (zero_inside && zero_clear) ticks.push_back(0.0);
   for (const double v : ticks) {
-    svg += "<text x=\"" + num(plot.x0 - 4.0) + "\" y=\"" + num(plot.y(v) + 4.0) +
+    svg += "<text x=\"" + num(plot.x0 - 4.0) + "\" y=\"" + num(plot.y(v) + 3.5) +
            "\" text-anchor=\"end\" font-size=\"10\">" + label_number(v) + "</text>\n";
   }
-  if (plot.range.lo < 0.0 && plot.range.hi > 0.0) {
+  if (zero_inside) {
     svg += "<line x1=\"" + num(plot.x0) + "\" y1=\"" + num(plot.y(0.0)) + "\" x2=\"" +
            num(plot.x0 + kPlotWidthPx) + "\" y2=\"" + num(plot.y(0.0)) +
            "\" stroke=\"#dddddd\" stroke-width=\"1\"/>\n";
@@ -822,7 +841,7 @@ std::string render_trajectory_svg(const Scene& scene, const Trajectory& trajecto
   char line[200];
   std::snprintf(line, sizeof line,
                 "%.3f s, %ld samples at %.6g Hz; dashed: joint limits (rad) and &#177;max "
-                "velocity (rad/s); green: grip events",
+                "velocity (rad/s); green: grip events, each arm with its grasp point",
                 trajectory.duration, static_cast<long>(trajectory.samples.size()),
                 trajectory.rate_hz);
   svg += "<text class=\"subtitle\" x=\"" + num(kMarginPx) + "\" y=\"" +
@@ -872,12 +891,15 @@ std::string render_trajectory_svg(const Scene& scene, const Trajectory& trajecto
       const Plot velocity{column_x[1], y0, duration, padded(vr, 0.08, 0.1)};
       svg += "<g class=\"joint\" data-arm=\"" + std::to_string(arm) + "\" data-joint=\"" +
              std::to_string(j) + "\">\n";
-      svg += "<text class=\"joint-name\" x=\"" + num(kMarginPx) + "\" y=\"" + num(y0 - 4.0) +
+      svg += "<text class=\"joint-name\" x=\"" + num(kMarginPx) + "\" y=\"" + num(y0 - 7.0) +
              "\" font-size=\"12\" font-weight=\"bold\" fill=\"" + kArmColors[arm] + "\">" +
              xml_text(a.name) + " joint " + std::to_string(j + 1) +
              (limit.limited ? "" : " (no stop)") + "</text>\n";
-      plot_frame(svg, position, "position (rad)");
-      plot_frame(svg, velocity, "velocity (rad/s)");
+      // the stops, or without them the range the joint covers; +-max_velocity
+      plot_frame(svg, position, "position (rad)",
+                 limit.limited ? std::vector<double>{limit.lo, limit.hi}
+                               : std::vector<double>{qr.lo, qr.hi});
+      plot_frame(svg, velocity, "velocity (rad/s)", {-vmax, vmax});
       if (limit.limited) {
         dashed_level(svg, position, limit.lo, "lo");
         dashed_level(svg, position, limit.hi, "hi");

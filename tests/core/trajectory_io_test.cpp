@@ -434,8 +434,8 @@ TEST_CASE("the plot has one panel per joint, its limits dashed and a line per ev
   REQUIRE(times >= 2);
   CHECK(count_of(svg, "<g class=\"event-label\"") == times);
   CHECK(count_of(svg, "<line class=\"event\"") == times * 2 * 4);
-  CHECK_THAT(svg, Contains("grasps point"));
-  CHECK_THAT(svg, Contains("releases point"));
+  CHECK_THAT(svg, Contains(">grasp: left 0, right 1<"));
+  CHECK_THAT(svg, Contains(">release: "));
   CHECK_THAT(svg, Contains(">time (s)<"));
   // the same trajectory draws the same bytes
   CHECK(render_trajectory_svg(scene, trajectory) == svg);
