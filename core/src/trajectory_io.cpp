@@ -54,15 +54,15 @@ void refuse_unknown_keys(const Json& object, const std::string& path,
 bool read_arm_mapping(const Json& value, const std::string& path, const Scene& scene,
                       Issues& issues, int& scene_arm, ArmMapping& out) {
   if (!json_util::expect_object(value, path, issues)) return false;
-  refuse_unknown_keys(value, path, {"arm", "name", "joints", "map", "hold"}, issues);
   const std::size_t errors_before = issues.errors.size();
+  refuse_unknown_keys(value, path, {"arm", "name", "joints", "map", "hold"}, issues);
 
   scene_arm = -1;
   if (const Json* arm = json_util::required_member(value, "arm", path, issues)) {
     const std::string arm_path = path + ".arm";
     if (const auto name = json_util::read_string(*arm, arm_path, issues, 1, kMaxNameChars)) {
       for (int i = 0; i < 2; ++i) {
-        if (scene.arms[static_cast<std::size_t>(i)].name == *name) scene_arm = i;
+        if (scene_arm < 0 && scene.arms[static_cast<std::size_t>(i)].name == *name) scene_arm = i;
       }
       if (scene_arm < 0) {
         add_error(issues, arm_path,
@@ -218,9 +218,16 @@ bool read_arm_mapping(const Json& value, const std::string& path, const Scene& s
 }
 
 // The name of each arm as the export calls it: the real arm's, or the scene's without a mapping.
+// A scene arm's name in the export's columns: its name, with its number (1 or 2) after it when
+// both arms have the same name.
+std::string scene_arm_label(const Scene& scene, std::size_t arm) {
+  const bool same = scene.arms[0].name == scene.arms[1].name;
+  return same ? scene.arms[arm].name + std::to_string(arm + 1) : scene.arms[arm].name;
+}
+
 std::string output_arm_name(const Scene& scene, const std::optional<TrajectoryMapping>& mapping,
                             std::size_t arm) {
-  return mapping ? mapping->arms[arm].name : scene.arms[arm].name;
+  return mapping ? mapping->arms[arm].name : scene_arm_label(scene, arm);
 }
 
 // Two real arms with a joint name in common: every name is then prefixed with its arm's.
@@ -239,7 +246,7 @@ std::vector<std::string> arm_joint_names(const Scene& scene,
   std::vector<std::string> names;
   if (!mapping) {
     for (int k = 1; k <= scene.arms[arm].joints(); ++k) {
-      names.push_back(scene.arms[arm].name + "_joint" + std::to_string(k));
+      names.push_back(scene_arm_label(scene, arm) + "_joint" + std::to_string(k));
     }
     return names;
   }
@@ -616,7 +623,7 @@ std::vector<EventMark> event_marks(const Scene& scene, const Trajectory& traject
         const TrajectoryEvent& e = trajectory.events[k];
         if (e.kind != kind) continue;
         if (!arms.empty()) arms += ", ";
-        arms += scene.arms[static_cast<std::size_t>(e.arm & 1)].name + " " +
+        arms += scene_arm_label(scene, static_cast<std::size_t>(e.arm & 1)) + " " +
                 std::to_string(e.grasp_point);
       }
       if (arms.empty()) continue;
@@ -710,7 +717,9 @@ TrajectoryMapping parse_mapping(std::string_view text, const Scene& scene) {
         ArmMapping arm;
         all_read = read_arm_mapping((*list)[k], path, scene, issues, scene_arm, arm) && all_read;
         if (scene_arm < 0) continue;
-        const auto index = static_cast<std::size_t>(scene_arm);
+        auto index = static_cast<std::size_t>(scene_arm);
+        // two scene arms of one name: the document's first entry of that name is arm 0
+        if (have[index] && scene.arms[0].name == scene.arms[1].name) index = 1;
         if (have[index]) {
           add_error(issues, path + ".arm",
                     "arm " + json_util::quote(scene.arms[index].name) + " is mapped twice");
@@ -893,7 +902,7 @@ std::string render_trajectory_svg(const Scene& scene, const Trajectory& trajecto
              std::to_string(j) + "\">\n";
       svg += "<text class=\"joint-name\" x=\"" + num(kMarginPx) + "\" y=\"" + num(y0 - 7.0) +
              "\" font-size=\"12\" font-weight=\"bold\" fill=\"" + kArmColors[arm] + "\">" +
-             xml_text(a.name) + " joint " + std::to_string(j + 1) +
+             xml_text(scene_arm_label(scene, arm)) + " joint " + std::to_string(j + 1) +
              (limit.limited ? "" : " (no stop)") + "</text>\n";
       // the stops, or without them the range the joint covers; +-max_velocity
       plot_frame(svg, position, "position (rad)",

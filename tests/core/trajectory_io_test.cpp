@@ -173,6 +173,19 @@ TEST_CASE("the documented PUMA mapping gives figure 1's arms six joints each", "
   CHECK(mapping.arms[1].held[0].second == kPi);
 }
 
+TEST_CASE("two scene arms of one name get their numbers in the export, and map in order",
+          "[trajectory_io]") {
+  const Scene twins =
+      parse_scene(replaced(figure2_text(), R"("name": "right")", R"("name": "left")"));
+  CHECK(trajectory_joint_names(twins, std::nullopt) ==
+        std::vector<std::string>{"left1_joint1", "left1_joint2", "left2_joint1", "left2_joint2"});
+  // the document's first entry is arm 0, its second arm 1
+  const TrajectoryMapping mapping =
+      parse_mapping(replaced(kMapping, R"("arm": "right")", R"("arm": "left")"), twins);
+  CHECK(mapping.arms[0].name == "scara_r");
+  CHECK(mapping.arms[1].name == "scara_l");
+}
+
 TEST_CASE("a mapping that breaks a rule is refused with the path and the rule", "[trajectory_io]") {
   struct Case {
     std::string from;
