@@ -34,18 +34,19 @@ run_ctest() {
 
 # clang, -O1 and line tables only: the shortest build that gives readable traces. Warnings are not
 # errors here, since flow warnings misfire under the sanitizers (the native build holds -Werror).
+# The fuzz target is built in the same folder: one sanitized, coverage-instrumented core serves both.
 sanitizer_tests() {
   configure_native build-asan -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DDUALARM_SANITIZE=ON -DDUALARM_WERROR=OFF
-  build build-asan --target dualarm_tests
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DDUALARM_SANITIZE=ON -DDUALARM_FUZZ=ON \
+    -DDUALARM_WERROR=OFF
+  build build-asan --target dualarm_tests scene_reader_fuzz
   (cd "$DUALARM_ROOT" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     build-asan/tests/dualarm_tests "[scene_io],[plan_io],[check],[cgrasp],[chain3],[planner2]")
 }
 
+# The target sanitizer_tests built.
 fuzz_scene_reader() {
-  configure_native build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DDUALARM_FUZZ=ON -DDUALARM_TESTS=ON
-  build build-fuzz --target scene_reader_fuzz
   [ -d "$DUALARM_ROOT/tests/fuzz/corpus" ] || die "tests/fuzz/corpus is missing"
   # A copy, since libFuzzer adds what it finds to the corpus folder.
   local corpus
@@ -53,7 +54,7 @@ fuzz_scene_reader() {
   cp -R "$DUALARM_ROOT/tests/fuzz/corpus/." "$corpus/"
   mkdir -p "$artifacts"
   local rc=0
-  "$DUALARM_ROOT/build-fuzz/tests/scene_reader_fuzz" -max_total_time="$fuzz_seconds" -timeout=10 \
+  "$DUALARM_ROOT/build-asan/tests/scene_reader_fuzz" -max_total_time="$fuzz_seconds" -timeout=10 \
     -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/fuzz-" "$corpus" || rc=$?
   rm -rf "$corpus"
   if [ "$rc" -ne 0 ]; then
