@@ -34,6 +34,7 @@ constexpr double kMaxProjectionStepRad = 0.5;     // a larger correction jumps b
 constexpr double kRescaleMargin = 1.01;           // slowing by the measured ratio, a little more
 constexpr int kMaxRescales = 60;
 constexpr double kDeviationFloorFraction = 1.0 / 64.0;  // halving below this goes to 0
+constexpr int kMaxLocalRelaxations = 12;  // per segment, then its blends are halved all at once
 
 std::string num(double v) {
   char buf[32];
@@ -102,6 +103,9 @@ struct Piece {
 struct Path {
   std::vector<Piece> pieces;
   double length = 0.0;
+  // each interior corner: the plan's waypoint index and where the path passes it (the arc's middle)
+  std::vector<std::size_t> corner_waypoint;
+  std::vector<double> corner_s;
 };
 
 // q(s), q'(s), q''(s) on one piece, s measured from the piece's start.
@@ -136,11 +140,14 @@ void evaluate(const Piece& p, double s, Vec& q, Vec& dq, Vec& ddq) {
 }
 
 // The waypoints' polyline with each interior corner blended by a circular arc (Kunz and Stilman
-// 2012), repeated waypoints dropped.
-Path build_path(const std::vector<Vec>& waypoints, double deviation) {
+// 2012) that leaves it by at most deviation[i] at waypoint i, repeated waypoints dropped.
+Path build_path(const std::vector<Vec>& waypoints, const std::vector<double>& deviation) {
   std::vector<Vec> pts;
-  for (const Vec& w : waypoints) {
-    if (pts.empty() || norm(minus(w, pts.back())) > 0.0) pts.push_back(w);
+  std::vector<std::size_t> index;  // each kept point's waypoint
+  for (std::size_t w = 0; w < waypoints.size(); ++w) {
+    if (!pts.empty() && !(norm(minus(waypoints[w], pts.back())) > 0.0)) continue;
+    pts.push_back(waypoints[w]);
+    index.push_back(w);
   }
   Path path;
   if (pts.size() < 2) return path;
@@ -172,7 +179,8 @@ Path build_path(const std::vector<Vec>& waypoints, double deviation) {
     const double nn = norm(n);
     const double a = dm::atan2(nn, cos_a);
     if (a < kCollinearRad) continue;  // straight on, no arc
-    if (deviation <= 0.0 || a > kPi - kReversalRad) {
+    const double deviation_i = deviation[index[i]];
+    if (deviation_i <= 0.0 || a > kPi - kReversalRad) {
       c.stop = true;
       continue;
     }
@@ -183,7 +191,7 @@ Path build_path(const std::vector<Vec>& waypoints, double deviation) {
     double c4 = 0.0;
     dm::sincos(0.25 * a, s4, c4);
     const double one_minus_cos_half = 2.0 * s4 * s4;
-    c.l = std::min({0.5 * len[i - 1], 0.5 * len[i], deviation * s2 / one_minus_cos_half});
+    c.l = std::min({0.5 * len[i - 1], 0.5 * len[i], deviation_i * s2 / one_minus_cos_half});
     c.radius = c.l * c2 / s2;
     if (!(c.l > 0.0) || !(c.radius > 0.0) || !(nn > 0.0)) {
       c.stop = true;
@@ -210,6 +218,11 @@ Path build_path(const std::vector<Vec>& waypoints, double deviation) {
       path.pieces.push_back(std::move(line));
     } else if (!path.pieces.empty()) {
       path.pieces.back().stop_after = path.pieces.back().stop_after || corners[i + 1].stop;
+    }
+    if (i + 1 < m) {
+      path.corner_waypoint.push_back(index[i + 1]);
+      path.corner_s.push_back(l1 > 0.0 ? s + 0.5 * corners[i + 1].radius * corners[i + 1].angle
+                                       : s);
     }
     if (l1 > 0.0) {
       const Corner& c = corners[i + 1];
@@ -589,10 +602,16 @@ double acceleration_ratio_at(const Scene& scene, const std::vector<TrajectorySam
 
 // One segment as timed: its samples from its first to its last (both included).
 struct SegmentTiming {
-  double deviation = 0.0;
+  std::vector<double> deviation;             // per waypoint of the plan's segment (its corners')
+  std::vector<std::size_t> corner_waypoint;  // the last path's corners, as Path has them
+  std::vector<double> corner_s;
+  std::vector<double> sample_s;  // each sample's s along the last path
+  double failed_s = 0.0;         // where the last re-projection failed
+  int local_relaxations = 0;
   double sigma = 1.0;  // the slowing asked for
   double scale = 1.0;  // the slowing applied (>= sigma, whole samples)
   bool dirty = true;
+  bool certified = false;  // its samples alone pass the checker
   std::vector<TrajectorySample> samples;
 };
 
@@ -655,6 +674,8 @@ bool sample_segment(Run& run, std::size_t s, const Path& path, const Profile& pr
   }
   tm.samples.front().config = first;  // at rest on the boundaries
   tm.samples.back().config = last;
+  tm.sample_s.assign(tm.samples.size(), 0.0);
+  tm.sample_s.back() = path.length;
   Vec q;
   Vec dq;
   Vec ddq;
@@ -684,6 +705,7 @@ bool sample_segment(Run& run, std::size_t s, const Path& path, const Profile& pr
       const double sdot = stop ? 0.0 : std::max(0.0, v0 + u * tau);
       const Piece& pc = path.pieces[static_cast<std::size_t>(pr.piece[interval])];
       evaluate(pc, sv - pc.s0, q, dq, ddq);
+      tm.sample_s[static_cast<std::size_t>(at + k)] = sv;
       if (seg.kind != SegmentKind::Transfer) {
         const double f = path.length > 0.0 ? sv / path.length : 0.0;
         for (std::size_t j = 0; j + 3 < q.size(); ++j) {
@@ -700,6 +722,7 @@ bool sample_segment(Run& run, std::size_t s, const Path& path, const Profile& pr
       }
       if (seg.kind == SegmentKind::Transfer &&
           !project_config(run.scene, out.config, seg.pairing)) {
+        tm.failed_s = sv;
         return false;
       }
       if (stop) continue;  // at rest
@@ -731,12 +754,83 @@ double halved(double deviation, double initial) {
   return h < initial * kDeviationFloorFraction ? 0.0 : h;
 }
 
+// Halves the blends near each place of `at` along segment s's path (the nearest corner and its
+// neighbours), or, once that has been done kMaxLocalRelaxations times or changes nothing, every
+// blend of the segment. False when every corner is already a stop.
+bool relax_blends(Run& run, std::size_t s, const std::vector<double>& at) {
+  SegmentTiming& tm = run.timing[s];
+  const double initial = run.settings.blend_deviation;
+  const std::size_t corners = tm.corner_s.size();
+  bool changed = false;
+  if (corners > 0 && tm.local_relaxations < kMaxLocalRelaxations) {
+    std::vector<char> near(corners, 0);
+    for (double s_at : at) {
+      // corner_s is increasing: the first corner past s_at and the one before it
+      const auto it = std::lower_bound(tm.corner_s.begin(), tm.corner_s.end(), s_at);
+      const auto c = static_cast<std::size_t>(it - tm.corner_s.begin());
+      for (std::size_t k = c >= 2 ? c - 2 : 0; k <= c + 1 && k < corners; ++k) near[k] = 1;
+    }
+    for (std::size_t c = 0; c < corners; ++c) {
+      if (!near[c]) continue;
+      double& d = tm.deviation[tm.corner_waypoint[c]];
+      if (d > 0.0) changed = true;
+      d = halved(d, initial);
+    }
+    ++tm.local_relaxations;
+  }
+  if (!changed) {
+    for (double& d : tm.deviation) {
+      if (d > 0.0) changed = true;
+      d = halved(d, initial);
+    }
+  }
+  tm.sigma = 1.0;
+  tm.dirty = true;
+  return changed;
+}
+
+// Where along segment s's path the violation is.
+double violation_s(const SegmentTiming& tm, const Violation& v) {
+  if (v.waypoint < 0 || tm.sample_s.empty()) return 0.0;
+  const std::vector<double>& ss = tm.sample_s;
+  const auto w = std::min(static_cast<std::size_t>(v.waypoint), ss.size() - 1);
+  return w + 1 < ss.size() ? std::lerp(ss[w], ss[w + 1], v.t) : ss[w];
+}
+
+std::string violation_text(const Violation& v) {
+  return "rule '" + v.rule + "' at segment " + std::to_string(v.segment) + ", waypoint " +
+         std::to_string(v.waypoint) + ": " + v.message;
+}
+
+// The checker's violations of segment s's samples alone, read as a plan of that one segment (so
+// that the rules of the start and the goal do not apply): every stretch, to relax them at once.
+std::vector<Violation> segment_violations(const Run& run, std::size_t s) {
+  Plan one = run.plan;
+  one.segments.clear();
+  const PlanSegment& src = run.plan.segments[s];
+  PlanSegment seg{src.kind, src.pairing, src.arm, {}};
+  for (const TrajectorySample& sample : run.timing[s].samples)
+    seg.waypoints.push_back(sample.config);
+  one.segments.push_back(std::move(seg));
+  CheckSettings settings;
+  settings.max_violations = 1000;
+  std::vector<Violation> out;
+  for (Violation& v : check_plan(run.scene, one, settings).violations) {
+    if (v.rule == "start" || v.rule == "goal") continue;
+    v.segment = static_cast<int>(s);
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
 // Times segment s: blends, time law, sampling, then slowing until the samples keep the limits.
 void time_segment(Run& run, std::size_t s, long samples_before) {
   SegmentTiming& tm = run.timing[s];
   const std::vector<Vec> waypoints = waypoint_vectors(run.plan.segments[s]);
   for (;;) {
     const Path path = build_path(waypoints, tm.deviation);
+    tm.corner_waypoint = path.corner_waypoint;
+    tm.corner_s = path.corner_s;
     const Profile pr = time_law(path, run.limits);
     bool projected = true;
     for (int attempt = 0; attempt < kMaxRescales; ++attempt) {
@@ -757,13 +851,11 @@ void time_segment(Run& run, std::size_t s, long samples_before) {
       fail("trajectory", segment_name(run.plan, s) + " still exceeds the joint limits after " +
                              std::to_string(kMaxRescales) + " slowings");
     }
-    if (tm.deviation == 0.0) {
+    if (!relax_blends(run, s, {tm.failed_s})) {
       fail("trajectory", segment_name(run.plan, s) +
                              ": a sample of the plan's own motion cannot be re-projected onto "
                              "the grasp points");
     }
-    tm.deviation = halved(tm.deviation, run.settings.blend_deviation);
-    tm.sigma = 1.0;
   }
 }
 
@@ -852,7 +944,10 @@ Trajectory assemble(const Run& run) {
     out.last_sample = static_cast<long>(tr.samples.size()) - 1;
     out.start_time = static_cast<double>(out.first_sample) / rate;
     out.end_time = static_cast<double>(out.last_sample) / rate;
-    out.blend_deviation = tm.deviation;
+    // the largest deviation of its corners (the setting's when it has none)
+    out.blend_deviation = seg.waypoints.size() > 2
+                              ? *std::max_element(tm.deviation.begin() + 1, tm.deviation.end() - 1)
+                              : run.settings.blend_deviation;
     out.time_scale = tm.scale;
     tr.segments.push_back(out);
   }
@@ -891,19 +986,24 @@ Trajectory time_plan(const Scene& scene, const Plan& plan, const TrajectorySetti
       scene, plan, settings, path_limits(scene, settings.limit_fraction), boundaries(scene, plan),
       {}};
   run.timing.resize(plan.segments.size());
-  for (SegmentTiming& tm : run.timing) tm.deviation = settings.blend_deviation;
+  for (std::size_t s = 0; s < run.timing.size(); ++s) {
+    run.timing[s].deviation.assign(plan.segments[s].waypoints.size(), settings.blend_deviation);
+  }
 
-  // a bound on the rounds: every round retimes or slows at least one segment
-  const int max_rounds = 16 * static_cast<int>(plan.segments.size()) + 16;
+  // a bound on the rounds: every round slows a segment or halves blends, which end at 0
+  const int max_rounds = (kMaxLocalRelaxations + 32) * static_cast<int>(plan.segments.size()) + 16;
   for (int round = 0; round < max_rounds; ++round) {
     long before = 0;
     for (std::size_t s = 0; s < run.timing.size(); ++s) {
-      if (run.timing[s].dirty) time_segment(run, s, before);
+      if (run.timing[s].dirty) {
+        time_segment(run, s, before);
+        run.timing[s].certified = false;
+      }
       before += static_cast<long>(run.timing[s].samples.size()) - 1;
     }
     Trajectory tr = assemble(run);
     // the finite differences across each boundary: slow both neighbours if they exceed
-    bool slowed = false;
+    bool again = false;
     for (std::size_t s = 1; s < tr.segments.size(); ++s) {
       const std::size_t k = static_cast<std::size_t>(tr.segments[s].first_sample);
       const double r = acceleration_ratio_at(scene, tr.samples, settings.rate_hz, k);
@@ -912,23 +1012,37 @@ Trajectory time_plan(const Scene& scene, const Plan& plan, const TrajectorySetti
           run.timing[t].sigma = run.timing[t].scale * std::sqrt(r) * kRescaleMargin;
           run.timing[t].dirty = true;
         }
-        slowed = true;
+        again = true;
       }
     }
-    if (slowed) continue;
-    // certify: the samples read as a plan must pass the checker
+    if (again) continue;
+    // certify each newly timed segment's samples; relax the blends wherever the checker objects
+    for (std::size_t s = 0; s < run.timing.size(); ++s) {
+      SegmentTiming& tm = run.timing[s];
+      if (tm.certified) continue;
+      const std::vector<Violation> found = segment_violations(run, s);
+      if (found.empty()) {
+        tm.certified = true;
+        continue;
+      }
+      std::vector<double> at;
+      for (const Violation& v : found) at.push_back(violation_s(tm, v));
+      if (!relax_blends(run, s, at)) {
+        fail("trajectory", "the checker rejects the timed samples even without blends: " +
+                               violation_text(found.front()));
+      }
+      again = true;
+    }
+    if (again) continue;
+    // and the whole, as the exporters will hand it on
     const CheckReport report = check_plan(scene, trajectory_as_plan(tr, plan));
     if (report.valid) return tr;
     const Violation& v = report.violations.front();
     const std::size_t s = v.segment >= 0 ? static_cast<std::size_t>(v.segment) : 0;
-    if (v.segment < 0 || run.timing[s].deviation == 0.0) {
-      fail("trajectory", "the checker rejects the timed samples even without blends: rule '" +
-                             v.rule + "' at segment " + std::to_string(v.segment) +
-                             ", sample waypoint " + std::to_string(v.waypoint) + ": " + v.message);
+    if (v.segment < 0 || !relax_blends(run, s, {violation_s(run.timing[s], v)})) {
+      fail("trajectory",
+           "the checker rejects the timed samples even without blends: " + violation_text(v));
     }
-    run.timing[s].deviation = halved(run.timing[s].deviation, settings.blend_deviation);
-    run.timing[s].sigma = 1.0;
-    run.timing[s].dirty = true;
   }
   fail("trajectory", "the timing did not settle after " + std::to_string(max_rounds) + " rounds");
 }
