@@ -1,6 +1,7 @@
 // The trajectory's timeline (web/trajectory.js): the player's clock is the trajectory's, the
 // configuration at a time is interpolated between the two samples around it, the event marks sit
-// at the grip times, and a document that does not fit the scene is refused with its path named.
+// at the grip times, and a document that does not fit the scene is refused with its path named;
+// on figure-2's trajectory from the module, every sample reads as its CSV row.
 
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
@@ -8,6 +9,7 @@ import { test } from 'node:test';
 import { drawable, newScene } from '../../web/scene.js';
 import { configAt, heldGrasps, nextEventTime, segmentAt } from '../../web/timeline.js';
 import { pointTime, trajectorySummary, trajectoryTimeline } from '../../web/trajectory.js';
+import { loadModule, readRepoFile } from './support.mjs';
 
 const close = (a, b, tol = 1e-12) => assert.ok(Math.abs(a - b) <= tol, `${a} != ${b}`);
 
@@ -131,4 +133,37 @@ test('a document that does not fit is refused with what is wrong', () => {
     assert.throws(() => trajectoryTimeline(scene, doc), (error) => message.test(error.message),
       message.source);
   }
+});
+
+test('figure-2\'s trajectory from the module: the timeline reads every sample as the CSV has it', async () => {
+  const api = await loadModule();
+  const figure = readRepoFile('scenes/figure-2.json');
+  const planText = api.plan(figure, { grid: [128, 128, 120] });
+  assert.equal(JSON.parse(planText).status, 'solved');
+  const doc = JSON.parse(api.exportTrajectory(figure, planText, { format: 'json' }));
+  const csv = api.exportTrajectory(figure, planText, { format: 'csv' }).trimEnd().split('\n');
+  const timeline = trajectoryTimeline(drawable(JSON.parse(figure)), doc);
+  assert.equal(timeline.duration, doc.duration);
+  assert.equal(timeline.samples, doc.points.length);
+  assert.equal(csv.length, doc.points.length + 1);
+  const width = doc.points[0].positions.length;
+  // At each sample's time the drawn configuration is that CSV row: time, the joints, the grips.
+  for (let k = 0; k < doc.points.length; ++k) {
+    const row = csv[k + 1].split(',').map(Number);
+    const t = pointTime(doc.points[k]);
+    close(row[0], t, 1e-9);
+    const config = configAt(timeline, t);
+    const q = [...config.arms[0], ...config.arms[1]];
+    assert.equal(q.length, width);
+    q.forEach((x, j) => close(x, row[1 + j], 1e-9));
+    assert.deepEqual(config.object, doc.object_poses[k]);
+  }
+  // The marks sit on grip times; the transfers hold both grasp points.
+  const grips = new Set(doc.events.map((e) => e.time));
+  const marks = timeline.events.filter((e) => e.kind !== 'start' && e.kind !== 'goal');
+  assert.ok(marks.length >= 4, `${marks.length} marks`);
+  for (const mark of marks) assert.ok(grips.has(mark.time), `${mark.kind} at ${mark.time}`);
+  timeline.segments.forEach((seg, s) => {
+    if (seg.kind === 'transfer') assert.equal(heldGrasps(timeline, s).length, 2);
+  });
 });
