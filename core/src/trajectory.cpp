@@ -26,7 +26,7 @@ constexpr double kTinySlope = 1e-12;        // |dq_j/ds| below this: joint j doe
 constexpr double kSpeedCap = 1e4;           // ds/dt where no joint binds (a bar-only motion)
 constexpr double kAccelCap = 1e8;           // d2s/dt2 where no joint binds
 constexpr int kIntervalsPerSegment = 2000;  // the s grid's resolution along a segment
-constexpr double kArcStepRad = 0.02;        // and at most this much turn per interval on an arc
+constexpr double kArcStepRad = 0.005;       // and at most this much turn per interval on an arc
 constexpr int kMinIntervalsPerPiece = 2;    // so that a piece between two stops gets under way
 constexpr int kProjectionSteps = 30;        // Gauss-Newton steps of the re-projection
 constexpr double kProjectionTolFraction = 1e-12;  // of the workspace diagonal
@@ -363,13 +363,13 @@ Profile time_law(const Path& path, const Limits& lim) {
   pr.x.assign(n_int + 1, 0.0);
   for (std::size_t i = 0; i < n_int; ++i) {
     const double ds = pr.s[i + 1] - pr.s[i];
-    const double u = u_range(lim, dq0[i], ddq0[i], pr.x[i]).second;
+    double u = u_range(lim, dq0[i], ddq0[i], pr.x[i]).second;
     pr.x[i + 1] = std::clamp(pr.x[i] + 2.0 * u * ds, 0.0, xmax[i + 1]);
   }
   // backward: decelerate as hard as the limits allow into every stop; keep the lower
   for (std::size_t i = n_int; i-- > 0;) {
     const double ds = pr.s[i + 1] - pr.s[i];
-    const double u = u_range(lim, dq1[i], ddq1[i], pr.x[i + 1]).first;
+    double u = u_range(lim, dq1[i], ddq1[i], pr.x[i + 1]).first;
     pr.x[i] = std::min(pr.x[i], std::max(0.0, pr.x[i + 1] - 2.0 * u * ds));
   }
   // time from the grid: dt = 2 ds / (sqrt(x_i) + sqrt(x_i+1))
@@ -428,7 +428,8 @@ std::pair<int, int> joint_beyond_limit(const Scene& scene, const Config& c) {
 // over the other joints of both arms and the bar's pose together (4 equations), for when a joint
 // stop leaves an arm too few joints of its own (a 2-link arm has none to spare).
 bool project_chain(const Scene& scene, Config& c, std::array<int, 2> pairing,
-                   const std::array<std::array<bool, kMaxLinks>, 2>& frozen, double tol) {
+                   const std::array<std::array<bool, kMaxLinks>, 2>& frozen, bool bar_free,
+                   double tol) {
   const Bar& bar = scene.object;
   for (int step = 0; step <= kProjectionSteps; ++step) {
     double st = 0.0;
@@ -480,7 +481,7 @@ bool project_chain(const Scene& scene, Config& c, std::array<int, 2> pairing,
         }
       }
     }
-    for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t i = 0; i < 2 && bar_free; ++i) {
       for (std::size_t h = 0; h < 2; ++h) {
         const double bi[3][2] = {{-1.0, 0.0}, {0.0, -1.0}, {-dg_dtheta[i].x(), -dg_dtheta[i].y()}};
         const double bh[3][2] = {{-1.0, 0.0}, {0.0, -1.0}, {-dg_dtheta[h].x(), -dg_dtheta[h].y()}};
@@ -510,6 +511,7 @@ bool project_chain(const Scene& scene, Config& c, std::array<int, 2> pairing,
       dy += w[2 * i + 1];
       dt += dg_dtheta[i].x() * w[2 * i] + dg_dtheta[i].y() * w[2 * i + 1];
     }
+    if (!bar_free) dx = dy = dt = 0.0;
     c.object.x += dx;
     c.object.y += dy;
     c.object.theta += dt;
@@ -519,13 +521,13 @@ bool project_chain(const Scene& scene, Config& c, std::array<int, 2> pairing,
   return false;
 }
 
-// Both arms of c onto their grasp points at c's bar pose. A joint the correction pushes past its
-// stop is held on it, and then the bar's pose gives way as little as it can with the other joints
-// (the closure's exact solution may lie a hair beyond a stop that the plan touches).
-bool project_config(const Scene& scene, Config& c, std::array<int, 2> pairing) {
+// Both arms of c onto their grasp points. A joint the correction pushes past its stop is held on
+// it, the other joints making up for it (the closure's exact solution may lie a hair beyond a stop
+// that the plan touches).
+bool project_with(const Scene& scene, Config& c, std::array<int, 2> pairing, bool bar_free) {
   const double tol = kProjectionTolFraction * scene.diagonal();
   std::array<std::array<bool, kMaxLinks>, 2> frozen{};
-  if (!project_chain(scene, c, pairing, frozen, tol)) return false;
+  if (!project_chain(scene, c, pairing, frozen, bar_free, tol)) return false;
   for (int round = 0; round < 2 * kMaxLinks; ++round) {
     const auto [arm, joint] = joint_beyond_limit(scene, c);
     if (arm < 0) return true;
@@ -534,9 +536,20 @@ bool project_config(const Scene& scene, Config& c, std::array<int, 2> pairing) {
     const JointLimit& l = scene.arms[i].limits[j];
     c.arms[i][j] = c.arms[i][j] < l.lo ? l.lo : l.hi;
     frozen[i][j] = true;
-    if (!project_chain(scene, c, pairing, frozen, tol)) return false;
+    if (!project_chain(scene, c, pairing, frozen, bar_free, tol)) return false;
   }
   return false;
+}
+
+// A transfer sample: the whole closed chain, bar included, so that the correction is smooth along
+// the path even where a blend has left a stretched arm short of its grasp point. A boundary (a
+// plan's waypoint, which a transit shares): the bar held first, so that the transit keeps it.
+bool project_config(const Scene& scene, Config& c, std::array<int, 2> pairing,
+                    bool hold_bar_first = false) {
+  const Config start = c;
+  if (hold_bar_first && project_with(scene, c, pairing, false)) return true;
+  c = start;
+  return project_with(scene, c, pairing, true);
 }
 
 std::array<bool, 2> grip_of(const PlanSegment& seg) {
@@ -915,7 +928,7 @@ std::vector<Config> boundaries(const Scene& scene, const Plan& plan) {
     } else if (s < n && plan.segments[s].kind == SegmentKind::Transfer) {
       transfer = &plan.segments[s];
     }
-    if (transfer != nullptr && !project_config(scene, b[s], transfer->pairing)) {
+    if (transfer != nullptr && !project_config(scene, b[s], transfer->pairing, true)) {
       fail("trajectory", "the plan's waypoint at the start of segment " + std::to_string(s) +
                              " cannot be re-projected onto its grasp points");
     }

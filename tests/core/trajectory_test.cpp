@@ -135,11 +135,37 @@ void require_sound_trajectory(const Scene& scene, const Plan& plan, const Trajec
   const LimitUse use = measure_limits(scene, tr);
   CHECK_THAT(use.velocity, Catch::Matchers::WithinRel(worst_v, 1e-12));
   CHECK_THAT(use.acceleration, Catch::Matchers::WithinRel(worst_a, 1e-12));
+  // the velocities and accelerations given with the samples keep the limits too, and the
+  // velocities agree with the positions' central differences (which differ from the derivative by
+  // at most max_acceleration / rate; twice that leaves room for the transfers' re-projection)
+  double given_v = 0.0;
+  double given_a = 0.0;
+  double worst_fit = 0.0;
+  for (std::size_t k = 1; k + 1 < tr.samples.size(); ++k) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      const Arm& arm = scene.arms[i];
+      for (std::size_t j = 0; j < arm.links.size(); ++j) {
+        const TrajectorySample& at = tr.samples[k];
+        given_v = std::max(given_v, std::abs(at.velocity[i][j]) / arm.max_velocity[j]);
+        given_a = std::max(given_a, std::abs(at.acceleration[i][j]) / arm.max_acceleration[j]);
+        const double central =
+            (tr.samples[k + 1].config.arms[i][j] - tr.samples[k - 1].config.arms[i][j]) * rate / 2;
+        worst_fit = std::max(worst_fit, std::abs(central - at.velocity[i][j]) /
+                                            (2.0 * arm.max_acceleration[j] / rate));
+      }
+    }
+  }
+  INFO("given velocity ratio " << given_v << ", acceleration ratio " << given_a
+                               << ", velocity against positions " << worst_fit);
+  CHECK(given_v <= 1.0);
+  CHECK(given_a <= 1.0);
+  CHECK(worst_fit <= 1.0);
   // rest (zero velocity and acceleration) at every segment boundary, so at every event
   for (const TrajectorySegment& seg : tr.segments) {
     for (long k : {seg.first_sample, seg.last_sample}) {
       for (std::size_t i = 0; i < 2; ++i) {
         for (double v : tr.samples[static_cast<std::size_t>(k)].velocity[i]) REQUIRE(v == 0.0);
+        for (double a : tr.samples[static_cast<std::size_t>(k)].acceleration[i]) REQUIRE(a == 0.0);
       }
     }
   }
@@ -425,7 +451,7 @@ TEST_CASE("the figure-2 trajectory is the same on every run, natively and in was
   CHECK(trajectory_digest(again) == trajectory_digest(figure2_trajectory()));
   // Golden: a change to the blends, the time law, the sampling or the re-projection shows here,
   // in both builds.
-  CHECK(trajectory_digest(figure2_trajectory()) == "692af6cd373fbf85");
+  CHECK(trajectory_digest(figure2_trajectory()) == "d62d5cdfc46644ed");
 }
 
 }  // namespace dualarm
