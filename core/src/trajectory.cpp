@@ -962,6 +962,11 @@ Trajectory assemble(const Run& run) {
                               ? *std::max_element(tm.deviation.begin() + 1, tm.deviation.end() - 1)
                               : run.settings.blend_deviation;
     out.time_scale = tm.scale;
+    out.relaxed_corners = static_cast<int>(
+        seg.waypoints.size() > 2
+            ? std::count_if(tm.deviation.begin() + 1, tm.deviation.end() - 1,
+                            [&](double d) { return d < run.settings.blend_deviation; })
+            : 0);
     tr.segments.push_back(out);
   }
   for (std::size_t k = 0; k < tr.samples.size(); ++k) {

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace dualarm {
 namespace {
@@ -71,6 +72,11 @@ const Case& figure5() {
 
 const Trajectory& figure2_trajectory() {
   static const Trajectory t = time_plan(figure2().scene, figure2().plan);
+  return t;
+}
+
+const Trajectory& figure4_trajectory() {
+  static const Trajectory t = time_plan(figure4().scene, figure4().plan);
   return t;
 }
 
@@ -246,8 +252,62 @@ TEST_CASE("planner 2's figure-4 plan times within the limits, closed and certifi
           "[trajectory]") {
   const Case& c = figure4();
   REQUIRE(c.plan.status == PlanStatus::Solved);
-  const Trajectory tr = time_plan(c.scene, c.plan);
-  require_sound_trajectory(c.scene, c.plan, tr);
+  require_sound_trajectory(c.scene, c.plan, figure4_trajectory());
+}
+
+TEST_CASE("blends the checker objects to are narrowed near where it objects", "[trajectory]") {
+  // figure-4's transfers hold the bar against the arms' last links, where some blends would make
+  // them touch: the corners near those places are narrowed, the others keep their blends
+  const Case& c = figure4();
+  const Trajectory& tr = figure4_trajectory();
+  int relaxed = 0;
+  int corners = 0;
+  for (std::size_t s = 0; s < tr.segments.size(); ++s) {
+    relaxed += tr.segments[s].relaxed_corners;
+    corners += static_cast<int>(c.plan.segments[s].waypoints.size()) - 2;
+    CHECK(tr.segments[s].blend_deviation == 0.02);
+  }
+  INFO(relaxed << " of " << corners << " corners narrowed");
+  CHECK(relaxed > 0);
+  CHECK(relaxed < corners);
+  // what blends are left still save time over stopping at every waypoint
+  TrajectorySettings stop;
+  stop.blend_deviation = 0.0;
+  const Trajectory slow = time_plan(c.scene, c.plan, stop);
+  INFO("blended " << tr.duration << " s, stopping " << slow.duration << " s");
+  CHECK(tr.duration < 0.9 * slow.duration);
+  CHECK(figure2_trajectory().segments[1].relaxed_corners == 0);
+}
+
+TEST_CASE("repeated waypoints are passed over and a segment that does not move lasts one sample",
+          "[trajectory]") {
+  const Case& c = figure2();
+  Plan plan = c.plan;
+  // a waypoint of the long transfer said twice, and a still two-arm transit after it
+  PlanSegment& transfer = plan.segments[1];
+  REQUIRE(transfer.kind == SegmentKind::Transfer);
+  std::vector<Config> waypoints;
+  for (std::size_t w = 0; w < transfer.waypoints.size(); ++w) {
+    waypoints.push_back(transfer.waypoints[w]);
+    if (w == 5) waypoints.push_back(transfer.waypoints[w]);
+  }
+  transfer.waypoints = waypoints;
+  PlanSegment still{SegmentKind::TwoArmTransit, {0, 1}, -1, {}};
+  still.waypoints.push_back(waypoints.back());
+  still.waypoints.push_back(waypoints.back());
+  plan.segments.insert(plan.segments.begin() + 2, still);
+  REQUIRE(check_plan(c.scene, plan).valid);
+  const Trajectory tr = time_plan(c.scene, plan);
+  require_sound_trajectory(c.scene, plan, tr);
+  CHECK(tr.segments[2].last_sample == tr.segments[2].first_sample + 1);
+  // the still transit opens both grippers, and the next transit keeps them open
+  const long k = tr.segments[2].first_sample;
+  int releases = 0;
+  for (const TrajectoryEvent& e : tr.events) {
+    if (e.sample == k && e.kind == GripKind::Release) ++releases;
+  }
+  CHECK(releases == 2);
+  CHECK(tr.duration == Approx(figure2_trajectory().duration + 0.01).margin(0.05));
 }
 
 TEST_CASE("planner 3's figure-5 plan times within the limits, closed and certified",

@@ -94,6 +94,9 @@ struct TrajectorySegment {
   double blend_deviation = 0.0;
   // >= 1: how much the profile was slowed in all (whole samples per stretch, measured limits)
   double time_scale = 1.0;
+  // corners whose blend was narrowed (or made a stop) because the checker or the re-projection
+  // objected to it
+  int relaxed_corners = 0;
 };
 
 struct TrajectorySample {
