@@ -33,6 +33,7 @@ constexpr double kProjectionTolFraction = 1e-12;  // of the workspace diagonal
 constexpr double kMaxProjectionStepRad = 0.5;     // a larger correction jumps branches: failure
 constexpr double kRescaleMargin = 1.01;           // slowing by the measured ratio, a little more
 constexpr int kMaxRescales = 60;
+constexpr int kSlowingsBeforeNarrowing = 4;
 constexpr double kDeviationFloorFraction = 1.0 / 64.0;  // halving below this goes to 0
 constexpr int kMaxLocalRelaxations = 12;  // per segment, then its blends are halved all at once
 
@@ -792,7 +793,8 @@ bool relax_blends(Run& run, std::size_t s, const std::vector<double>& at) {
     ++tm.local_relaxations;
   }
   if (!changed) {
-    for (double& d : tm.deviation) {
+    for (std::size_t w = 1; w + 1 < tm.deviation.size(); ++w) {  // the ends are no corners
+      double& d = tm.deviation[w];
       if (d > 0.0) changed = true;
       d = halved(d, initial);
     }
@@ -837,6 +839,8 @@ std::vector<Violation> segment_violations(const Run& run, std::size_t s) {
 }
 
 // Times segment s: blends, time law, sampling, then slowing until the samples keep the limits.
+// Slowing cannot mend a jump (a re-projection that changes branch at a tight blend): when a few
+// slowings have not sufficed, the blends near the worst sample are narrowed instead.
 void time_segment(Run& run, std::size_t s, long samples_before) {
   SegmentTiming& tm = run.timing[s];
   const std::vector<Vec> waypoints = waypoint_vectors(run.plan.segments[s]);
@@ -845,10 +849,13 @@ void time_segment(Run& run, std::size_t s, long samples_before) {
     tm.corner_waypoint = path.corner_waypoint;
     tm.corner_s = path.corner_s;
     const Profile pr = time_law(path, run.limits);
-    bool projected = true;
-    for (int attempt = 0; attempt < kMaxRescales; ++attempt) {
+    for (int attempt = 0;; ++attempt) {
       if (!sample_segment(run, s, path, pr, samples_before)) {
-        projected = false;
+        if (!relax_blends(run, s, {tm.failed_s})) {
+          fail("trajectory", segment_name(run.plan, s) +
+                                 ": a sample of the plan's own motion cannot be re-projected "
+                                 "onto the grasp points");
+        }
         break;
       }
       const LimitUse use =
@@ -858,16 +865,16 @@ void time_segment(Run& run, std::size_t s, long samples_before) {
         tm.dirty = false;
         return;
       }
+      if (attempt >= kSlowingsBeforeNarrowing &&
+          relax_blends(run, s, {tm.sample_s[static_cast<std::size_t>(use.sample)]})) {
+        break;
+      }
+      if (attempt >= kMaxRescales) {
+        fail("trajectory", segment_name(run.plan, s) + " still exceeds the joint limits after " +
+                               std::to_string(kMaxRescales) + " slowings (by " + num(need) +
+                               " at sample " + std::to_string(use.sample) + ")");
+      }
       tm.sigma = tm.scale * need * kRescaleMargin;
-    }
-    if (projected) {
-      fail("trajectory", segment_name(run.plan, s) + " still exceeds the joint limits after " +
-                             std::to_string(kMaxRescales) + " slowings");
-    }
-    if (!relax_blends(run, s, {tm.failed_s})) {
-      fail("trajectory", segment_name(run.plan, s) +
-                             ": a sample of the plan's own motion cannot be re-projected onto "
-                             "the grasp points");
     }
   }
 }
