@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dualarm {
@@ -363,26 +364,33 @@ TEST_CASE("a trajectory's grip events follow the segments: grasp, release, arm 0
 
 TEST_CASE("a transit keeps the bar, and a one-arm transit its holding arm, exactly as planned",
           "[trajectory]") {
-  const Case& c = figure5();
-  const Trajectory tr = time_plan(c.scene, c.plan);
+  // figure-2's plan has a one-arm transit, figure-5's two-arm transits of 3-link arms
+  const Trajectory five = time_plan(figure5().scene, figure5().plan);
   int transits = 0;
-  for (std::size_t s = 0; s < tr.segments.size(); ++s) {
-    const TrajectorySegment& seg = tr.segments[s];
-    if (seg.kind == SegmentKind::Transfer) continue;
-    ++transits;
-    const Config& w0 = c.plan.segments[s].waypoints.front();
-    for (long k = seg.first_sample; k <= seg.last_sample; ++k) {
-      const Config& q = tr.samples[static_cast<std::size_t>(k)].config;
-      REQUIRE(q.object.x == w0.object.x);
-      REQUIRE(q.object.y == w0.object.y);
-      REQUIRE(q.object.theta == w0.object.theta);
-      if (seg.kind == SegmentKind::OneArmTransit) {
-        const std::size_t holder = seg.arm == 0 ? 1 : 0;
-        REQUIRE(q.arms[holder] == w0.arms[holder]);
+  int one_arm = 0;
+  for (const auto& [plan, tr] :
+       {std::pair<const Plan*, const Trajectory*>{&figure2().plan, &figure2_trajectory()},
+        {&figure5().plan, &five}}) {
+    for (std::size_t s = 0; s < tr->segments.size(); ++s) {
+      const TrajectorySegment& seg = tr->segments[s];
+      if (seg.kind == SegmentKind::Transfer) continue;
+      ++transits;
+      if (seg.kind == SegmentKind::OneArmTransit) ++one_arm;
+      const Config& w0 = plan->segments[s].waypoints.front();
+      for (long k = seg.first_sample; k <= seg.last_sample; ++k) {
+        const Config& q = tr->samples[static_cast<std::size_t>(k)].config;
+        REQUIRE(q.object.x == w0.object.x);
+        REQUIRE(q.object.y == w0.object.y);
+        REQUIRE(q.object.theta == w0.object.theta);
+        if (seg.kind == SegmentKind::OneArmTransit) {
+          const std::size_t holder = seg.arm == 0 ? 1 : 0;
+          REQUIRE(q.arms[holder] == w0.arms[holder]);
+        }
       }
     }
   }
-  CHECK(transits >= 1);
+  CHECK(transits >= 4);
+  CHECK(one_arm >= 1);
 }
 
 TEST_CASE("the blends make a trajectory faster than stopping at every waypoint", "[trajectory]") {
