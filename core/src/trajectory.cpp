@@ -35,7 +35,9 @@ constexpr double kRescaleMargin = 1.01;           // slowing by the measured rat
 constexpr int kMaxRescales = 60;
 constexpr int kSlowingsBeforeNarrowing = 4;
 constexpr double kDeviationFloorFraction = 1.0 / 64.0;  // halving below this goes to 0
-constexpr int kMaxLocalRelaxations = 12;  // per segment, then its blends are halved all at once
+constexpr int kMaxLocalRelaxations = 24;
+constexpr double kChordSlowing = 1.25;  // shorter chords between samples, for the checker
+constexpr int kMaxChordSlowings = 4;    // per segment, then its blends are halved all at once
 
 std::string num(double v) {
   char buf[32];
@@ -107,6 +109,8 @@ struct Path {
   // each interior corner: the plan's waypoint index and where the path passes it (the arc's middle)
   std::vector<std::size_t> corner_waypoint;
   std::vector<double> corner_s;
+  // whether its arc is as long as the deviation allows (so that halving it narrows the arc)
+  std::vector<char> corner_arc;
 };
 
 // q(s), q'(s), q''(s) on one piece, s measured from the piece's start.
@@ -167,6 +171,7 @@ Path build_path(const std::vector<Vec>& waypoints, const std::vector<double>& de
     double radius = 0.0;
     Vec n;
     bool stop = false;
+    bool by_deviation = false;  // its length is the deviation's, not half a line's
   };
   std::vector<Corner> corners(m + 1);
   for (std::size_t i = 1; i < m; ++i) {
@@ -192,7 +197,9 @@ Path build_path(const std::vector<Vec>& waypoints, const std::vector<double>& de
     double c4 = 0.0;
     dm::sincos(0.25 * a, s4, c4);
     const double one_minus_cos_half = 2.0 * s4 * s4;
-    c.l = std::min({0.5 * len[i - 1], 0.5 * len[i], deviation_i * s2 / one_minus_cos_half});
+    const double by_deviation = deviation_i * s2 / one_minus_cos_half;
+    c.l = std::min({0.5 * len[i - 1], 0.5 * len[i], by_deviation});
+    c.by_deviation = c.l == by_deviation;
     c.radius = c.l * c2 / s2;
     if (!(c.l > 0.0) || !(c.radius > 0.0) || !(nn > 0.0)) {
       c.stop = true;
@@ -222,6 +229,7 @@ Path build_path(const std::vector<Vec>& waypoints, const std::vector<double>& de
     }
     if (i + 1 < m) {
       path.corner_waypoint.push_back(index[i + 1]);
+      path.corner_arc.push_back(l1 > 0.0 && corners[i + 1].by_deviation ? 1 : 0);
       path.corner_s.push_back(l1 > 0.0 ? s + 0.5 * corners[i + 1].radius * corners[i + 1].angle
                                        : s);
     }
@@ -425,109 +433,170 @@ std::pair<int, int> joint_beyond_limit(const Scene& scene, const Config& c) {
   return {-1, -1};
 }
 
-// The closed chain onto its grasp points with the joints in `frozen` held: min-norm Gauss-Newton
-// over the other joints of both arms and the bar's pose together (4 equations), for when a joint
-// stop leaves an arm too few joints of its own (a 2-link arm has none to spare).
-bool project_chain(const Scene& scene, Config& c, std::array<int, 2> pairing,
-                   const std::array<std::array<bool, kMaxLinks>, 2>& frozen, bool bar_free,
-                   double tol) {
+using Frozen = std::array<std::array<bool, kMaxLinks>, 2>;
+
+// The closure's residual (each effector minus its grasp point) and its Jacobian: per arm the
+// joints' columns (zero for a frozen joint), and for the bar (x, y, theta) the columns -1, -1 and
+// -dg/dtheta.
+struct ChainJacobian {
+  std::array<double, 4> f{};
+  std::array<std::array<double, kMaxLinks>, 2> jx{};
+  std::array<std::array<double, kMaxLinks>, 2> jy{};
+  std::array<Vec2, 2> dg_dtheta{};
+  double worst = 0.0;  // the larger effector's distance to its grasp point
+};
+
+ChainJacobian chain_jacobian(const Scene& scene, const Config& c, std::array<int, 2> pairing,
+                             const Frozen& frozen) {
+  ChainJacobian j;
   const Bar& bar = scene.object;
-  for (int step = 0; step <= kProjectionSteps; ++step) {
-    double st = 0.0;
-    double ct = 0.0;
-    dm::sincos(c.object.theta, st, ct);
-    // the residual: each effector minus its grasp point
-    std::array<double, 4> f{};
-    std::array<std::array<double, kMaxLinks>, 2> jx{};
-    std::array<std::array<double, kMaxLinks>, 2> jy{};
-    std::array<Vec2, 2> dg_dtheta{};
-    double worst = 0.0;
-    for (std::size_t i = 0; i < 2; ++i) {
-      const Arm& arm = scene.arms[i];
-      const ArmPoints pts = forward_kinematics(arm, c.arms[i]);
-      const int g = pairing[i];
-      const Vec2 e = pts.effector() - grasp_point(bar, c.object, g, st, ct);
-      f[2 * i] = e.x();
-      f[2 * i + 1] = e.y();
-      worst = std::max(worst, e.norm());
-      const Vec2& gp = bar.grasp_points[static_cast<std::size_t>(g)];
-      dg_dtheta[i] = Vec2{-st * gp.x() - ct * gp.y(), ct * gp.x() - st * gp.y()};
-      double phi = 0.0;
-      const std::size_t n = arm.links.size();
-      for (std::size_t k = 0; k < n; ++k) {
-        phi += c.arms[i][k];
-        double s = 0.0;
-        double co = 0.0;
-        dm::sincos(phi, s, co);
-        jx[i][k] = -arm.links[k] * s;
-        jy[i][k] = arm.links[k] * co;
-      }
-      for (std::size_t k = n - 1; k-- > 0;) {
-        jx[i][k] += jx[i][k + 1];
-        jy[i][k] += jy[i][k + 1];
-      }
-      for (std::size_t k = 0; k < n; ++k) {
-        if (frozen[i][k]) jx[i][k] = jy[i][k] = 0.0;
+  double st = 0.0;
+  double ct = 0.0;
+  dm::sincos(c.object.theta, st, ct);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Arm& arm = scene.arms[i];
+    const ArmPoints pts = forward_kinematics(arm, c.arms[i]);
+    const int g = pairing[i];
+    const Vec2 e = pts.effector() - grasp_point(bar, c.object, g, st, ct);
+    j.f[2 * i] = e.x();
+    j.f[2 * i + 1] = e.y();
+    j.worst = std::max(j.worst, e.norm());
+    const Vec2& gp = bar.grasp_points[static_cast<std::size_t>(g)];
+    j.dg_dtheta[i] = Vec2{-st * gp.x() - ct * gp.y(), ct * gp.x() - st * gp.y()};
+    // d effector / d q_m = sum over links k >= m of l_k (-sin phi_k, cos phi_k)
+    double phi = 0.0;
+    const std::size_t n = arm.links.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      phi += c.arms[i][k];
+      double s = 0.0;
+      double co = 0.0;
+      dm::sincos(phi, s, co);
+      j.jx[i][k] = -arm.links[k] * s;
+      j.jy[i][k] = arm.links[k] * co;
+    }
+    for (std::size_t k = n - 1; k-- > 0;) {
+      j.jx[i][k] += j.jx[i][k + 1];
+      j.jy[i][k] += j.jy[i][k + 1];
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      if (frozen[i][k]) j.jx[i][k] = j.jy[i][k] = 0.0;
+    }
+  }
+  return j;
+}
+
+// J J^T; the arms' rows meet only through the bar's columns.
+std::array<std::array<double, 4>, 4> chain_gram(const Scene& scene, const ChainJacobian& j,
+                                                bool bar_free) {
+  std::array<std::array<double, 4>, 4> m{};
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t k = 0; k < scene.arms[i].links.size(); ++k) {
+      const double a[2] = {j.jx[i][k], j.jy[i][k]};
+      for (std::size_t r = 0; r < 2; ++r) {
+        for (std::size_t q = 0; q < 2; ++q) m[2 * i + r][2 * i + q] += a[r] * a[q];
       }
     }
-    if (worst <= tol) return true;
-    if (step == kProjectionSteps) break;
-    // J J^T: the arms' rows meet only through the bar's columns (-1, -1 for x, y; -dg/dtheta)
-    std::array<std::array<double, 4>, 4> m{};
-    for (std::size_t i = 0; i < 2; ++i) {
-      for (std::size_t k = 0; k < scene.arms[i].links.size(); ++k) {
-        const double a[2] = {jx[i][k], jy[i][k]};
+  }
+  for (std::size_t i = 0; i < 2 && bar_free; ++i) {
+    for (std::size_t h = 0; h < 2; ++h) {
+      const double bi[3][2] = {
+          {-1.0, 0.0}, {0.0, -1.0}, {-j.dg_dtheta[i].x(), -j.dg_dtheta[i].y()}};
+      const double bh[3][2] = {
+          {-1.0, 0.0}, {0.0, -1.0}, {-j.dg_dtheta[h].x(), -j.dg_dtheta[h].y()}};
+      for (std::size_t v = 0; v < 3; ++v) {
         for (std::size_t r = 0; r < 2; ++r) {
-          for (std::size_t q = 0; q < 2; ++q) m[2 * i + r][2 * i + q] += a[r] * a[q];
+          for (std::size_t q = 0; q < 2; ++q) m[2 * i + r][2 * h + q] += bi[v][r] * bh[v][q];
         }
       }
     }
-    for (std::size_t i = 0; i < 2 && bar_free; ++i) {
-      for (std::size_t h = 0; h < 2; ++h) {
-        const double bi[3][2] = {{-1.0, 0.0}, {0.0, -1.0}, {-dg_dtheta[i].x(), -dg_dtheta[i].y()}};
-        const double bh[3][2] = {{-1.0, 0.0}, {0.0, -1.0}, {-dg_dtheta[h].x(), -dg_dtheta[h].y()}};
-        for (std::size_t v = 0; v < 3; ++v) {
-          for (std::size_t r = 0; r < 2; ++r) {
-            for (std::size_t q = 0; q < 2; ++q) m[2 * i + r][2 * h + q] += bi[v][r] * bh[v][q];
-          }
-        }
-      }
+  }
+  return m;
+}
+
+// J^T w added to the path vector d (arm 0's joints, arm 1's, the bar's x, y, theta), times k.
+void add_jacobian_transpose(const Scene& scene, const ChainJacobian& j,
+                            const std::array<double, 4>& w, bool bar_free, double k, Vec& d) {
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t m = 0; m < scene.arms[i].links.size(); ++m, ++at) {
+      d[at] += k * (j.jx[i][m] * w[2 * i] + j.jy[i][m] * w[2 * i + 1]);
     }
+  }
+  if (!bar_free) return;
+  double bx = 0.0;
+  double by = 0.0;
+  double bt = 0.0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    bx -= w[2 * i];
+    by -= w[2 * i + 1];
+    bt -= j.dg_dtheta[i].x() * w[2 * i] + j.dg_dtheta[i].y() * w[2 * i + 1];
+  }
+  d[at] += k * bx;
+  d[at + 1] += k * by;
+  d[at + 2] += k * bt;
+}
+
+// The closed chain onto its grasp points with the joints in `frozen` held: min-norm Gauss-Newton
+// over the other joints of both arms and, when bar_free, the bar's pose together (4 equations),
+// for when a joint stop leaves an arm too few joints of its own (a 2-link arm has none to spare).
+bool project_chain(const Scene& scene, Config& c, std::array<int, 2> pairing, const Frozen& frozen,
+                   bool bar_free, double tol) {
+  Vec d;
+  for (int step = 0; step <= kProjectionSteps; ++step) {
+    const ChainJacobian j = chain_jacobian(scene, c, pairing, frozen);
+    if (j.worst <= tol) return true;
+    if (step == kProjectionSteps) break;
     std::array<double, 4> w{};
-    if (!solve4(m, f, w)) return false;
-    // the step -J^T w
+    if (!solve4(chain_gram(scene, j, bar_free), j.f, w)) return false;
+    // the step -J^T (J J^T)^-1 f
+    d.assign(to_vec(c).size(), 0.0);
+    add_jacobian_transpose(scene, j, w, bar_free, -1.0, d);
     double largest = 0.0;
-    for (std::size_t i = 0; i < 2; ++i) {
-      for (std::size_t k = 0; k < scene.arms[i].links.size(); ++k) {
-        const double d = -(jx[i][k] * w[2 * i] + jy[i][k] * w[2 * i + 1]);
-        largest = std::max(largest, std::abs(d));
-        c.arms[i][k] += d;
-      }
-    }
-    double dx = 0.0;
-    double dy = 0.0;
-    double dt = 0.0;
-    for (std::size_t i = 0; i < 2; ++i) {
-      dx += w[2 * i];
-      dy += w[2 * i + 1];
-      dt += dg_dtheta[i].x() * w[2 * i] + dg_dtheta[i].y() * w[2 * i + 1];
-    }
-    if (!bar_free) dx = dy = dt = 0.0;
-    c.object.x += dx;
-    c.object.y += dy;
-    c.object.theta += dt;
-    largest = std::max({largest, std::abs(dx), std::abs(dy), std::abs(dt)});
+    for (double v : d) largest = std::max(largest, std::abs(v));
     if (!(largest <= kMaxProjectionStepRad)) return false;
+    Vec q = to_vec(c);
+    for (std::size_t k = 0; k < q.size(); ++k) q[k] += d[k];
+    from_vec(q, c);
   }
   return false;
+}
+
+// The path's velocity v (path vector) made tangent to the closure at c: the frozen joints still,
+// then v - J^T (J J^T)^-1 J v, which is how the re-projection carries the path's motion.
+void project_velocity(const Scene& scene, const Config& c, std::array<int, 2> pairing,
+                      const Frozen& frozen, Vec& v) {
+  const ChainJacobian j = chain_jacobian(scene, c, pairing, frozen);
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t m = 0; m < scene.arms[i].links.size(); ++m, ++at) {
+      if (frozen[i][m]) v[at] = 0.0;
+    }
+  }
+  // J v
+  std::array<double, 4> r{};
+  at = 0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t m = 0; m < scene.arms[i].links.size(); ++m, ++at) {
+      r[2 * i] += j.jx[i][m] * v[at];
+      r[2 * i + 1] += j.jy[i][m] * v[at];
+    }
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    r[2 * i] -= v[at] + j.dg_dtheta[i].x() * v[at + 2];
+    r[2 * i + 1] -= v[at + 1] + j.dg_dtheta[i].y() * v[at + 2];
+  }
+  std::array<double, 4> w{};
+  if (!solve4(chain_gram(scene, j, true), r, w)) return;
+  add_jacobian_transpose(scene, j, w, true, -1.0, v);
 }
 
 // Both arms of c onto their grasp points. A joint the correction pushes past its stop is held on
 // it, the other joints making up for it (the closure's exact solution may lie a hair beyond a stop
 // that the plan touches).
-bool project_with(const Scene& scene, Config& c, std::array<int, 2> pairing, bool bar_free) {
+bool project_with(const Scene& scene, Config& c, std::array<int, 2> pairing, bool bar_free,
+                  Frozen& frozen) {
   const double tol = kProjectionTolFraction * scene.diagonal();
-  std::array<std::array<bool, kMaxLinks>, 2> frozen{};
+  frozen = {};
   if (!project_chain(scene, c, pairing, frozen, bar_free, tol)) return false;
   for (int round = 0; round < 2 * kMaxLinks; ++round) {
     const auto [arm, joint] = joint_beyond_limit(scene, c);
@@ -545,12 +614,12 @@ bool project_with(const Scene& scene, Config& c, std::array<int, 2> pairing, boo
 // A transfer sample: the whole closed chain, bar included, so that the correction is smooth along
 // the path even where a blend has left a stretched arm short of its grasp point. A boundary (a
 // plan's waypoint, which a transit shares): the bar held first, so that the transit keeps it.
-bool project_config(const Scene& scene, Config& c, std::array<int, 2> pairing,
+bool project_config(const Scene& scene, Config& c, std::array<int, 2> pairing, Frozen& frozen,
                     bool hold_bar_first = false) {
   const Config start = c;
-  if (hold_bar_first && project_with(scene, c, pairing, false)) return true;
+  if (hold_bar_first && project_with(scene, c, pairing, false, frozen)) return true;
   c = start;
-  return project_with(scene, c, pairing, true);
+  return project_with(scene, c, pairing, true, frozen);
 }
 
 std::array<bool, 2> grip_of(const PlanSegment& seg) {
@@ -619,11 +688,14 @@ struct SegmentTiming {
   std::vector<double> deviation;             // per waypoint of the plan's segment (its corners')
   std::vector<std::size_t> corner_waypoint;  // the last path's corners, as Path has them
   std::vector<double> corner_s;
+  std::vector<char> corner_arc;
   std::vector<double> sample_s;  // each sample's s along the last path
   double failed_s = 0.0;         // where the last re-projection failed
   int local_relaxations = 0;
-  double sigma = 1.0;  // the slowing asked for
-  double scale = 1.0;  // the slowing applied (>= sigma, whole samples)
+  int chord_slowings = 0;
+  double chord_factor = 1.0;  // the slowing the checker's chords asked for
+  double sigma = 1.0;         // the slowing asked for
+  double scale = 1.0;         // the slowing applied (>= sigma, whole samples)
   bool dirty = true;
   bool certified = false;  // its samples alone pass the checker
   std::vector<TrajectorySample> samples;
@@ -693,6 +765,7 @@ bool sample_segment(Run& run, std::size_t s, const Path& path, const Profile& pr
   Vec q;
   Vec dq;
   Vec ddq;
+  Vec velocity(to_vec(first).size(), 0.0);
   std::size_t interval = 0;
   long at = 0;  // the stretch's first sample in the segment
   for (std::size_t r = 0; r < runs; ++r) {
@@ -734,19 +807,25 @@ bool sample_segment(Run& run, std::size_t s, const Path& path, const Profile& pr
         const std::size_t holder = seg.arm == 0 ? 1 : 0;
         out.config.arms[holder] = first.arms[holder];
       }
+      Frozen frozen{};
       if (seg.kind == SegmentKind::Transfer &&
-          !project_config(run.scene, out.config, seg.pairing)) {
+          !project_config(run.scene, out.config, seg.pairing, frozen)) {
         tm.failed_s = sv;
         return false;
       }
       if (stop) continue;  // at rest
-      // velocities and accelerations of the path, slowed by the stretch's scale
+      // velocities of the path, slowed by the stretch's scale, and in a transfer made tangent to
+      // the closure as the re-projection moves; accelerations of the path
+      for (std::size_t j = 0; j < q.size(); ++j) velocity[j] = dq[j] * sdot * inv;
+      if (seg.kind == SegmentKind::Transfer) {
+        project_velocity(run.scene, out.config, seg.pairing, frozen, velocity);
+      }
       std::size_t j = 0;
       for (std::size_t i = 0; i < 2; ++i) {
         const bool still = seg.kind == SegmentKind::OneArmTransit && static_cast<int>(i) != seg.arm;
         for (std::size_t m = 0; m < run.scene.arms[i].links.size(); ++m, ++j) {
           if (still) continue;
-          out.velocity[i][m] = dq[j] * sdot * inv;
+          out.velocity[i][m] = velocity[j];
           out.acceleration[i][m] = (dq[j] * u + ddq[j] * sdot * sdot) * inv * inv;
         }
       }
@@ -768,21 +847,29 @@ double halved(double deviation, double initial) {
   return h < initial * kDeviationFloorFraction ? 0.0 : h;
 }
 
-// Halves the blends near each place of `at` along segment s's path (the nearest corner and its
-// neighbours), or, once that has been done kMaxLocalRelaxations times or changes nothing, every
-// blend of the segment. False when every corner is already a stop.
-bool relax_blends(Run& run, std::size_t s, const std::vector<double>& at) {
+// Halves the blends near each place of `at` along segment s's path (the nearest corners), or,
+// once that has been done kMaxLocalRelaxations times, every blend of the segment. Where no blend
+// is left near a place, the objection is to the straight chords the checker draws between two
+// samples: with `may_slow` the segment is then slowed, which shortens them, a few times at most.
+// Without that, a place with nothing to narrow halves every blend. False when nothing changed.
+bool relax_blends(Run& run, std::size_t s, const std::vector<double>& at, bool may_slow) {
   SegmentTiming& tm = run.timing[s];
   const double initial = run.settings.blend_deviation;
   const std::size_t corners = tm.corner_s.size();
   bool changed = false;
+  bool stuck = corners == 0;  // a place with no blend near it
   if (corners > 0 && tm.local_relaxations < kMaxLocalRelaxations) {
     std::vector<char> near(corners, 0);
     for (double s_at : at) {
-      // corner_s is increasing: the first corner past s_at and the one before it
+      // corner_s is increasing: the two corners on either side of s_at
       const auto it = std::lower_bound(tm.corner_s.begin(), tm.corner_s.end(), s_at);
       const auto c = static_cast<std::size_t>(it - tm.corner_s.begin());
-      for (std::size_t k = c >= 2 ? c - 2 : 0; k <= c + 1 && k < corners; ++k) near[k] = 1;
+      bool blended = false;  // whether halving a deviation here changes the path
+      for (std::size_t k = c >= 2 ? c - 2 : 0; k <= c + 1 && k < corners; ++k) {
+        near[k] = 1;
+        blended = blended || (tm.corner_arc[k] && tm.deviation[tm.corner_waypoint[k]] > 0.0);
+      }
+      stuck = stuck || !blended;
     }
     for (std::size_t c = 0; c < corners; ++c) {
       if (!near[c]) continue;
@@ -792,16 +879,21 @@ bool relax_blends(Run& run, std::size_t s, const std::vector<double>& at) {
     }
     ++tm.local_relaxations;
   }
-  if (!changed) {
+  const bool slow = may_slow && stuck && tm.chord_slowings < kMaxChordSlowings;
+  if (slow) {
+    ++tm.chord_slowings;
+    tm.chord_factor *= kChordSlowing;
+  }
+  if (!changed && !slow) {
     for (std::size_t w = 1; w + 1 < tm.deviation.size(); ++w) {  // the ends are no corners
       double& d = tm.deviation[w];
       if (d > 0.0) changed = true;
       d = halved(d, initial);
     }
   }
-  tm.sigma = 1.0;
+  tm.sigma = tm.chord_factor;
   tm.dirty = true;
-  return changed;
+  return changed || slow;
 }
 
 // Where along segment s's path the violation is.
@@ -812,8 +904,9 @@ double violation_s(const SegmentTiming& tm, const Violation& v) {
   return w + 1 < ss.size() ? std::lerp(ss[w], ss[w + 1], v.t) : ss[w];
 }
 
+// A violation of the samples read as a plan: its waypoints are the segment's samples.
 std::string violation_text(const Violation& v) {
-  return "rule '" + v.rule + "' at segment " + std::to_string(v.segment) + ", waypoint " +
+  return "rule '" + v.rule + "' at segment " + std::to_string(v.segment) + ", its sample " +
          std::to_string(v.waypoint) + ": " + v.message;
 }
 
@@ -833,6 +926,11 @@ std::vector<Violation> segment_violations(const Run& run, std::size_t s) {
   for (Violation& v : check_plan(run.scene, one, settings).violations) {
     if (v.rule == "start" || v.rule == "goal") continue;
     v.segment = static_cast<int>(s);
+    // the checker saw a plan of one segment; name it as the trajectory's
+    const std::string alone = "segment 0 (";
+    if (v.message.compare(0, alone.size(), alone) == 0) {
+      v.message = "segment " + std::to_string(s) + " (" + v.message.substr(alone.size());
+    }
     out.push_back(std::move(v));
   }
   return out;
@@ -848,10 +946,11 @@ void time_segment(Run& run, std::size_t s, long samples_before) {
     const Path path = build_path(waypoints, tm.deviation);
     tm.corner_waypoint = path.corner_waypoint;
     tm.corner_s = path.corner_s;
+    tm.corner_arc = path.corner_arc;
     const Profile pr = time_law(path, run.limits);
     for (int attempt = 0;; ++attempt) {
       if (!sample_segment(run, s, path, pr, samples_before)) {
-        if (!relax_blends(run, s, {tm.failed_s})) {
+        if (!relax_blends(run, s, {tm.failed_s}, false)) {
           fail("trajectory", segment_name(run.plan, s) +
                                  ": a sample of the plan's own motion cannot be re-projected "
                                  "onto the grasp points");
@@ -866,7 +965,7 @@ void time_segment(Run& run, std::size_t s, long samples_before) {
         return;
       }
       if (attempt >= kSlowingsBeforeNarrowing &&
-          relax_blends(run, s, {tm.sample_s[static_cast<std::size_t>(use.sample)]})) {
+          relax_blends(run, s, {tm.sample_s[static_cast<std::size_t>(use.sample)]}, false)) {
         break;
       }
       if (attempt >= kMaxRescales) {
@@ -935,7 +1034,8 @@ std::vector<Config> boundaries(const Scene& scene, const Plan& plan) {
     } else if (s < n && plan.segments[s].kind == SegmentKind::Transfer) {
       transfer = &plan.segments[s];
     }
-    if (transfer != nullptr && !project_config(scene, b[s], transfer->pairing, true)) {
+    Frozen frozen{};
+    if (transfer != nullptr && !project_config(scene, b[s], transfer->pairing, frozen, true)) {
       fail("trajectory", "the plan's waypoint at the start of segment " + std::to_string(s) +
                              " cannot be re-projected onto its grasp points");
     }
@@ -1052,7 +1152,7 @@ Trajectory time_plan(const Scene& scene, const Plan& plan, const TrajectorySetti
       }
       std::vector<double> at;
       for (const Violation& v : found) at.push_back(violation_s(tm, v));
-      if (!relax_blends(run, s, at)) {
+      if (!relax_blends(run, s, at, true)) {
         fail("trajectory", "the checker rejects the timed samples even without blends: " +
                                violation_text(found.front()));
       }
@@ -1064,7 +1164,7 @@ Trajectory time_plan(const Scene& scene, const Plan& plan, const TrajectorySetti
     if (report.valid) return tr;
     const Violation& v = report.violations.front();
     const std::size_t s = v.segment >= 0 ? static_cast<std::size_t>(v.segment) : 0;
-    if (v.segment < 0 || !relax_blends(run, s, {violation_s(run.timing[s], v)})) {
+    if (v.segment < 0 || !relax_blends(run, s, {violation_s(run.timing[s], v)}, true)) {
       fail("trajectory",
            "the checker rejects the timed samples even without blends: " + violation_text(v));
     }

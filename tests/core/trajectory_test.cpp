@@ -519,7 +519,7 @@ TEST_CASE("the figure-2 trajectory is the same on every run, natively and in was
   CHECK(trajectory_digest(again) == trajectory_digest(figure2_trajectory()));
   // Golden: a change to the blends, the time law, the sampling or the re-projection shows here,
   // in both builds.
-  CHECK(trajectory_digest(figure2_trajectory()) == "d62d5cdfc46644ed");
+  CHECK(trajectory_digest(figure2_trajectory()) == "e91441cfaf8876c7");
 }
 
 }  // namespace dualarm

@@ -25,8 +25,9 @@
 /// - Sampling at k / rate_hz: each stretch between two stops is slowed uniformly (by >= 1, which
 ///   only lowers velocities and accelerations) to whole samples, so a sample falls on every stop
 ///   and segments share their boundary samples. Positions from the path at s(t); velocities
-///   q' ds/dt / scale and accelerations (q' u + q'' x) / scale^2 of the path, both exactly 0 at
-///   the samples at rest (segment ends and stops).
+///   q' ds/dt / scale (in a transfer made tangent to the closure, v - J^T (J J^T)^-1 J v, as the
+///   re-projection carries them) and accelerations (q' u + q'' x) / scale^2 of the path, both
+///   exactly 0 at the samples at rest (segment ends and stops).
 /// - Re-projection: every transfer sample is moved onto its grasp points by min-norm
 ///   Gauss-Newton, q += J^T (J J^T)^-1 (target - fk(q)), to 1e-12 of the workspace diagonal, over
 ///   the whole closed chain (both arms' joints and the bar's pose, 4 equations) from the path's
@@ -43,8 +44,11 @@
 ///   at each boundary sample, across two segments, slows both when it exceeds.
 /// - Certify: each newly timed segment's samples are checked by check_plan (start and goal rules
 ///   aside); the corners nearest every violation (or a failed re-projection) have their deviation
-///   halved, to 0 below 1/64 of blend_deviation, and after 12 such rounds a segment's corners are
-///   halved all together. Last, trajectory_as_plan of the whole must pass check_plan.
+///   halved, to 0 below 1/64 of blend_deviation, and after 24 such rounds a segment's corners are
+///   halved all together. Where no corner near a violation has an arc that halving would narrow,
+///   the checker objects to its straight chords between two samples: the segment is slowed by
+///   1.25 (shorter chords), at most 4 times, before its blends are halved all together. Last,
+///   trajectory_as_plan of the whole must pass check_plan.
 
 #include "dualarm/check.h"
 #include "dualarm/plan.h"
