@@ -147,13 +147,6 @@ constexpr std::int64_t kMaxSmoothingTrials = 100'000;    // random shortcuts per
 constexpr std::int64_t kMinPotentialGrid = 8;            // cells along the workspace's longer side
 constexpr std::int64_t kMaxPotentialGrid = 1024;         // as Planner 1's grid axes
 
-// A bound as a person writes it: 30, not 30.0.
-std::string bound_text(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", x);
-  return text;
-}
-
 // A number read with `sign`, then held to `hi` (and to `lo` when it is given).
 std::optional<double> read_bounded(const json_util::Json& value, const std::string& path,
                                    Issues& issues, Sign sign, std::optional<double> lo, double hi) {
@@ -162,10 +155,10 @@ std::optional<double> read_bounded(const json_util::Json& value, const std::stri
   if ((lo && *x < *lo) || *x > hi) {
     std::string rule = lo ? "must be from " : "must be at most ";
     if (lo) {
-      rule += bound_text(*lo);
+      rule += json_util::bound_text(*lo);
       rule += " to ";
     }
-    rule += bound_text(hi);
+    rule += json_util::bound_text(hi);
     rule += " (got ";
     rule += json_util::format_value(value);
     rule += ")";
@@ -178,16 +171,7 @@ std::optional<double> read_bounded(const json_util::Json& value, const std::stri
 void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out) {
   using json_util::optional_member;
   if (!json_util::expect_object(root, "", issues)) return;
-  for (auto it = root.begin(); it != root.end(); ++it) {
-    if (std::find(kOptionKeys.begin(), kOptionKeys.end(), it.key()) != kOptionKeys.end()) continue;
-    std::string known;
-    for (const std::string_view key : kOptionKeys) {
-      if (!known.empty()) known += ", ";
-      known += key;
-    }
-    add_error(issues, json_util::key_path("", it.key()),
-              "unknown key (the options are " + known + ")");
-  }
+  json_util::refuse_unknown_keys(root, "", kOptionKeys, "options", issues);
 
   if (const auto* v = optional_member(root, "planner")) {
     constexpr auto kLo = std::numeric_limits<std::int64_t>::min();

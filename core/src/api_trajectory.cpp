@@ -28,22 +28,16 @@ const std::initializer_list<std::string_view> kExportKeys = {"format", "rate_hz"
 // In the order of TrajectoryFormat, so that read_choice's index casts to it.
 const std::initializer_list<std::string_view> kFormatNames = {"json", "csv"};
 
-std::string bound_text(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", x);
-  return text;
-}
-
 // A finite number in [lo, hi] (in (lo, hi] when `open_low`).
 std::optional<double> read_in(const json_util::Json& value, const std::string& path, Issues& issues,
                               double lo, double hi, bool open_low) {
   const std::optional<double> x = json_util::read_number(value, path, issues);
   if (!x) return std::nullopt;
   if ((open_low ? *x <= lo : *x < lo) || *x > hi) {
-    const std::string rule = open_low ? "must be > " + bound_text(lo) + " and at most "
-                                      : "must be from " + bound_text(lo) + " to ";
+    const std::string rule = open_low ? "must be > " + json_util::bound_text(lo) + " and at most "
+                                      : "must be from " + json_util::bound_text(lo) + " to ";
     add_error(issues, path,
-              rule + bound_text(hi) + " (got " + json_util::format_value(value) + ")");
+              rule + json_util::bound_text(hi) + " (got " + json_util::format_value(value) + ")");
     return std::nullopt;
   }
   return x;
@@ -52,16 +46,7 @@ std::optional<double> read_in(const json_util::Json& value, const std::string& p
 void read_options(const json_util::Json& root, Issues& issues, ExportOptions& out) {
   using json_util::optional_member;
   if (!json_util::expect_object(root, "", issues)) return;
-  for (auto it = root.begin(); it != root.end(); ++it) {
-    if (std::find(kExportKeys.begin(), kExportKeys.end(), it.key()) != kExportKeys.end()) continue;
-    std::string known;
-    for (const std::string_view key : kExportKeys) {
-      if (!known.empty()) known += ", ";
-      known += key;
-    }
-    add_error(issues, json_util::key_path("", it.key()),
-              "unknown key (the export options are " + known + ")");
-  }
+  json_util::refuse_unknown_keys(root, "", kExportKeys, "export options", issues);
   if (const auto* v = optional_member(root, "format")) {
     if (const auto k = json_util::read_choice(*v, "format", issues, kFormatNames)) {
       out.format = static_cast<TrajectoryFormat>(*k);

@@ -44,12 +44,6 @@ std::string valid_utf8(std::string_view s, std::size_t max_bytes) {
   return out;
 }
 
-// Shortest text that reads back to the same double; null for a value JSON cannot hold (inf, nan),
-// so that a bad scene built in code gives a document that is rejected, not one that cannot be read.
-std::string dump_scalar(const OrderedJson& value) {
-  return value.dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace);
-}
-
 // Builds the tree from parser events while knowing where it is, so that a number overflow and a
 // duplicate key can be reported with their JSON path.
 class TreeBuilder {
@@ -410,6 +404,27 @@ void warn_unknown_keys(const Json& object, const std::string& path,
   }
 }
 
+void refuse_unknown_keys(const Json& object, const std::string& path,
+                         std::initializer_list<std::string_view> known, std::string_view what,
+                         Issues& issues) {
+  for (auto it = object.begin(); it != object.end(); ++it) {
+    if (std::find(known.begin(), known.end(), it.key()) != known.end()) continue;
+    std::string names;
+    for (const std::string_view key : known) {
+      if (!names.empty()) names += ", ";
+      names += key;
+    }
+    add_error(issues, key_path(path, it.key()),
+              "unknown key (the " + std::string(what) + " are " + names + ")");
+  }
+}
+
+std::string bound_text(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+
 const Json* required_member(const Json& object, std::string_view key, const std::string& path,
                             Issues& issues) {
   const Json* member = optional_member(object, key);
@@ -623,6 +638,18 @@ void read_config(const Json& value, const std::string& path, const std::array<Ar
 OrderedJson config_to_json(const Config& c) {
   return {{"object", {c.object.x, c.object.y, c.object.theta}},
           {"arms", OrderedJson::array({OrderedJson(c.arms[0]), OrderedJson(c.arms[1])})}};
+}
+
+// Shortest text that reads back to the same double; null for a value JSON cannot hold (inf, nan),
+// so that a bad scene built in code gives a document that is rejected, not one that cannot be read.
+std::string dump_scalar(const OrderedJson& value) {
+  return value.dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace);
+}
+
+std::string dump_inline(const OrderedJson& value) {
+  std::string out;
+  write_inline(value, out, std::string::npos);
+  return out;
 }
 
 std::string dump_pretty(const OrderedJson& value, int indent) {

@@ -66,6 +66,13 @@ bool expect_object(const Json& value, const std::string& path, Issues& issues);
 // Warns "unknown key, ignored" for every key of `object` outside `known`.
 void warn_unknown_keys(const Json& object, const std::string& path,
                        std::initializer_list<std::string_view> known, Issues& issues);
+// Records "unknown key (the <what> are a, b, ...)" for every key of `object` outside `known`: for
+// documents where a misspelt key would otherwise be silently ignored.
+void refuse_unknown_keys(const Json& object, const std::string& path,
+                         std::initializer_list<std::string_view> known, std::string_view what,
+                         Issues& issues);
+// A bound as a person writes it in a message: 30, not 30.0 (%g).
+std::string bound_text(double x);
 // The member `key` of an object, or nullptr. A required one that is absent is recorded.
 const Json* required_member(const Json& object, std::string_view key, const std::string& path,
                             Issues& issues);
@@ -119,5 +126,9 @@ OrderedJson config_to_json(const Config& c);
 // Pretty text for people: containers of scalars and short arrays stay on one line. A negative
 // indent gives the most compact text.
 std::string dump_pretty(const OrderedJson& value, int indent);
+// One line with a space after each comma and colon.
+std::string dump_inline(const OrderedJson& value);
+// A scalar's shortest exact text (null for what JSON cannot hold); a string escaped.
+std::string dump_scalar(const OrderedJson& value);
 
 }  // namespace dualarm::json_util

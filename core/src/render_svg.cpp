@@ -3,6 +3,7 @@
 #include "dualarm/kinematics.h"
 
 #include "json_util.h"
+#include "svg_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -45,51 +46,6 @@ std::string metres(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", std::isfinite(v) ? v : 0.0);
   return buf;
-}
-
-// Names are untrusted: escape markup (attributes are double-quoted) and drop what XML 1.0 cannot
-// hold.
-std::string xml_text(std::string_view s, std::size_t max_bytes = std::string_view::npos) {
-  std::string out;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    if (i >= max_bytes) {
-      out += "\u2026";
-      break;
-    }
-    const std::size_t n = json_util::utf8_sequence_length(s, i);
-    if (n == 0) {
-      out += '?';
-      ++i;
-      continue;
-    }
-    if (n > 1) {
-      out.append(s.substr(i, n));
-      i += n;
-      continue;
-    }
-    const char c = s[i++];
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t')
-          out += ' ';
-        else
-          out += c;
-    }
-  }
-  return out;
 }
 
 // Workspace metres to panel pixels, y up.

@@ -1,6 +1,7 @@
 #include "dualarm/trajectory_io.h"
 
 #include "json_util.h"
+#include "svg_text.h"
 
 #include <nlohmann/json.hpp>
 
@@ -36,26 +37,13 @@ InputError in_mapping(std::vector<InputIssue> issues) {
   return InputError(std::move(issues));
 }
 
-void refuse_unknown_keys(const Json& object, const std::string& path,
-                         std::initializer_list<std::string_view> known, Issues& issues) {
-  for (auto it = object.begin(); it != object.end(); ++it) {
-    if (std::find(known.begin(), known.end(), it.key()) != known.end()) continue;
-    std::string names;
-    for (const std::string_view key : known) {
-      if (!names.empty()) names += ", ";
-      names += key;
-    }
-    add_error(issues, json_util::key_path(path, it.key()),
-              "unknown key (the keys are " + names + ")");
-  }
-}
-
 // The joints of one real arm, read into `out`; false when something was wrong.
 bool read_arm_mapping(const Json& value, const std::string& path, const Scene& scene,
                       Issues& issues, int& scene_arm, ArmMapping& out) {
   if (!json_util::expect_object(value, path, issues)) return false;
   const std::size_t errors_before = issues.errors.size();
-  refuse_unknown_keys(value, path, {"arm", "name", "joints", "map", "hold"}, issues);
+  json_util::refuse_unknown_keys(value, path, {"arm", "name", "joints", "map", "hold"}, "keys",
+                                 issues);
 
   scene_arm = -1;
   if (const Json* arm = json_util::required_member(value, "arm", path, issues)) {
@@ -120,7 +108,8 @@ bool read_arm_mapping(const Json& value, const std::string& path, const Scene& s
         const Json& entry = (*list)[k];
         const std::string entry_path = json_util::index_path(map_path, k);
         if (!json_util::expect_object(entry, entry_path, issues)) continue;
-        refuse_unknown_keys(entry, entry_path, {"planar", "joint", "sign", "offset"}, issues);
+        json_util::refuse_unknown_keys(entry, entry_path, {"planar", "joint", "sign", "offset"},
+                                       "keys", issues);
         JointMapping m;
         if (const Json* planar = json_util::required_member(entry, "planar", entry_path, issues)) {
           const auto p = json_util::read_integer(*planar, entry_path + ".planar", issues, 0,
@@ -405,31 +394,6 @@ OrderedJson trajectory_document(const Scene& scene, const Trajectory& trajectory
   return doc;
 }
 
-// ---- JSON text ----
-
-// Numbers in their shortest exact form, null for what JSON cannot hold; strings escaped.
-std::string scalar_text(const OrderedJson& value) {
-  return value.dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace);
-}
-
-// One line, with a space after each comma and colon.
-void write_inline(const OrderedJson& value, std::string& out) {
-  if (!value.is_structured()) {
-    out += scalar_text(value);
-    return;
-  }
-  const bool object = value.is_object();
-  out += object ? '{' : '[';
-  bool first = true;
-  for (auto it = value.begin(); it != value.end(); ++it) {
-    if (!first) out += ", ";
-    first = false;
-    if (object) out += scalar_text(OrderedJson(it.key())) + ": ";
-    write_inline(it.value(), out);
-  }
-  out += object ? '}' : ']';
-}
-
 // ---- CSV ----
 
 // RFC 4180: a field with a comma, a quote or a line break is quoted, its quotes doubled.
@@ -489,44 +453,6 @@ std::string label_number(double v) {
   std::string s(buf);
   if (s == "-0") s = "0";
   return s;
-}
-
-// Names are untrusted: markup escaped (attributes are double-quoted), control bytes and invalid
-// UTF-8 replaced.
-std::string xml_text(std::string_view s) {
-  std::string out;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const std::size_t n = json_util::utf8_sequence_length(s, i);
-    if (n == 0) {
-      out += '?';
-      ++i;
-      continue;
-    }
-    if (n > 1) {
-      out.append(s.substr(i, n));
-      i += n;
-      continue;
-    }
-    const char c = s[i++];
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
-    }
-  }
-  return out;
 }
 
 // The smallest of 1, 2, 5 times a power of ten that cuts `span` into at most `most` steps.
@@ -694,7 +620,7 @@ TrajectoryMapping parse_mapping(std::string_view text, const Scene& scene) {
   TrajectoryMapping mapping;
   const std::optional<Json> doc = json_util::parse_document(text, issues);
   if (doc && json_util::expect_object(*doc, "", issues)) {
-    refuse_unknown_keys(*doc, "", {"format", "description", "arms"}, issues);
+    json_util::refuse_unknown_keys(*doc, "", {"format", "description", "arms"}, "keys", issues);
     if (const Json* format = json_util::required_member(*doc, "format", "", issues)) {
       if (!format->is_string() || format->get_ref<const std::string&>() != kMappingFormat) {
         add_error(issues, "format",
@@ -783,17 +709,17 @@ std::string write_trajectory_json(const Scene& scene, const Trajectory& trajecto
   for (auto it = doc.begin(); it != doc.end(); ++it) {
     out += first ? "\n" : ",\n";
     first = false;
-    out += pad + scalar_text(OrderedJson(it.key())) + ": ";
+    out += pad + json_util::dump_scalar(OrderedJson(it.key())) + ": ";
     const OrderedJson& value = it.value();
     if (!value.is_array() || value.empty() || !value.front().is_structured()) {
-      write_inline(value, out);
+      out += json_util::dump_inline(value);
       continue;
     }
     out += "[";
     for (std::size_t k = 0; k < value.size(); ++k) {
       out += k == 0 ? "\n" : ",\n";
       out += pad + pad;
-      write_inline(value[k], out);
+      out += json_util::dump_inline(value[k]);
     }
     out += "\n" + pad + "]";
   }
