@@ -106,16 +106,6 @@ Verb add_validate(CLI::App& app) {
           }};
 }
 
-// "segment 2, waypoint 5 (t=0.40)": indices are 0-based, as in the plan's arrays and in --json.
-std::string violation_place(const Violation& v) {
-  if (v.segment < 0) return "plan";
-  std::string place = "segment " + std::to_string(v.segment);
-  if (v.waypoint < 0) return place;
-  char t[32];
-  std::snprintf(t, sizeof t, "%.2f", v.t);
-  return place + ", waypoint " + std::to_string(v.waypoint) + " (t=" + t + ")";
-}
-
 Verb add_check(CLI::App& app) {
   struct Options {
     std::string scene;
@@ -157,7 +147,8 @@ Verb add_check(CLI::App& app) {
                                 : "")
                         << ")\n";
               for (const Violation& v : report.violations) {
-                std::cout << violation_place(v) << ": " << v.rule << ": " << v.message << '\n';
+                std::cout << violation_place(v, "plan") << ": " << v.rule << ": " << v.message
+                          << '\n';
               }
             }
             return report.valid ? kExitOk : kExitRejected;

@@ -1,6 +1,14 @@
 // Placed inside the module factory (--post-js). The bindings return a JS Error instead of throwing
 // it (see bindings.cpp); once embind has registered them, wrap each so that callers get a throw.
 addOnPostRun(() => {
+  // Options as JSON text, an object (stringified here) or omitted (the defaults).
+  const optionsText = (name, options) => {
+    if (options === undefined || options === null) return '';
+    if (typeof options === 'object') return JSON.stringify(options);
+    if (typeof options !== 'string') throw new TypeError(`${name}: options must be JSON text or an object`);
+    return options;
+  };
+
   const names = ['validateScene', 'describeScene', 'checkPlan', 'renderSvg', 'planDigest',
     'encodeLink', 'readPlanOptions', 'version', 'buildInfo'];
   for (const name of names) {
@@ -17,15 +25,7 @@ addOnPostRun(() => {
   for (const name of ['exportTrajectory', 'trajectorySvg']) {
     const binding = Module[name];
     Module[name] = (sceneText, planText, options) => {
-      let optionsText = options;
-      if (options === undefined || options === null) {
-        optionsText = '';
-      } else if (typeof options === 'object') {
-        optionsText = JSON.stringify(options);
-      } else if (typeof options !== 'string') {
-        throw new TypeError(`${name}: options must be JSON text or an object`);
-      }
-      const result = binding(sceneText, planText, optionsText);
+      const result = binding(sceneText, planText, optionsText(name, options));
       if (result instanceof Error) throw result;
       return result;
     };
@@ -36,14 +36,7 @@ addOnPostRun(() => {
   // throws cancels the run and is thrown again once the core has unwound.
   const planBinding = Module.plan;
   Module.plan = (sceneText, options, onProgress) => {
-    let optionsText = options;
-    if (options === undefined || options === null) {
-      optionsText = '';
-    } else if (typeof options === 'object') {
-      optionsText = JSON.stringify(options);
-    } else if (typeof options !== 'string') {
-      throw new TypeError('plan: options must be JSON text or an object');
-    }
+    const text = optionsText('plan', options);
     if (onProgress !== undefined && onProgress !== null && typeof onProgress !== 'function') {
       throw new TypeError('plan: onProgress must be a function');
     }
@@ -56,7 +49,7 @@ addOnPostRun(() => {
         return false;
       }
     } : null;
-    const result = planBinding(sceneText, optionsText, progress);
+    const result = planBinding(sceneText, text, progress);
     if (thrown !== null) throw thrown;
     if (result instanceof Error) throw result;
     return result;

@@ -107,16 +107,6 @@ void read_documents(std::string_view scene_text, std::string_view plan_text,
   }
 }
 
-// "segment 2, waypoint 5 (t=0.40)", as `dualarm check` prints it.
-std::string violation_place(const Violation& v) {
-  if (v.segment < 0) return "the plan";
-  std::string place = "segment " + std::to_string(v.segment);
-  if (v.waypoint < 0) return place;
-  char t[32];
-  std::snprintf(t, sizeof t, "%.2f", v.t);
-  return place + ", waypoint " + std::to_string(v.waypoint) + " (t=" + t + ")";
-}
-
 // A plan that is not solved, or that the checker rejects, has no trajectory.
 void refuse_untimeable(const Scene& scene, const Plan& plan) {
   if (plan.status != PlanStatus::Solved) {
@@ -133,7 +123,7 @@ void refuse_untimeable(const Scene& scene, const Plan& plan) {
   std::string rule = "rejected by the path checker";
   if (!report.violations.empty()) {
     const Violation& v = report.violations.front();
-    rule += " at " + violation_place(v) + ": " + v.rule + ": " + v.message;
+    rule += " at " + violation_place(v, "the plan") + ": " + v.rule + ": " + v.message;
   }
   throw InputError({{"plan", std::move(rule)}});
 }

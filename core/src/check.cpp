@@ -511,4 +511,13 @@ CheckReport check_plan(const Scene& scene, const Plan& plan, const CheckSettings
   return run.report;
 }
 
+std::string violation_place(const Violation& v, const std::string& whole) {
+  if (v.segment < 0) return whole;
+  std::string place = "segment " + std::to_string(v.segment);
+  if (v.waypoint < 0) return place;
+  char t[32];
+  std::snprintf(t, sizeof t, "%.2f", v.t);
+  return place + ", waypoint " + std::to_string(v.waypoint) + " (t=" + t + ")";
+}
+
 }  // namespace dualarm

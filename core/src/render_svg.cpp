@@ -28,17 +28,8 @@ constexpr std::size_t kMaxNoteBytes = 160;
 constexpr const char* kArmColors[2] = {"#1f5fa8", "#c2412d"};
 constexpr const char* kStaticId = "dualarm-static";
 
-// Fixed-point with at most 2 decimals and no trailing zeros, so output is byte-stable.
 std::string num(double v) {
-  if (!std::isfinite(v)) v = 0.0;
-  v = std::clamp(v, -1e7, 1e7);  // nothing drawable lies farther; keeps the text short
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  std::string s(buf);
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  if (s == "-0") s = "0";
-  return s;
+  return svg_number(v);
 }
 
 // Lengths in metres for labels: short and exact enough.

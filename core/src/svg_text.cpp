@@ -2,6 +2,10 @@
 
 #include "json_util.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 namespace dualarm {
 
 std::string xml_text(std::string_view s, std::size_t max_bytes) {
@@ -45,6 +49,18 @@ std::string xml_text(std::string_view s, std::size_t max_bytes) {
     }
   }
   return out;
+}
+
+std::string svg_number(double v) {
+  if (!std::isfinite(v)) v = 0.0;
+  v = std::clamp(v, -1e7, 1e7);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  std::string s(buf);
+  while (s.back() == '0') s.pop_back();
+  if (s.back() == '.') s.pop_back();
+  if (s == "-0") s = "0";
+  return s;
 }
 
 }  // namespace dualarm

@@ -12,4 +12,9 @@ namespace dualarm {
 /// ellipsis ends it.
 std::string xml_text(std::string_view s, std::size_t max_bytes = std::string_view::npos);
 
+/// Coordinates: fixed-point with at most 2 decimals and no trailing zeros, so that the output is
+/// byte-stable; not finite gives 0, and values are clamped to +-1e7 (nothing drawable lies
+/// farther).
+std::string svg_number(double v);
+
 }  // namespace dualarm

@@ -433,17 +433,8 @@ constexpr std::int64_t kMaxPolylinePoints = 2 * 396;  // beyond, min and max per
 
 constexpr const char* kArmColors[2] = {"#1f5fa8", "#c2412d"};
 
-// Fixed-point with at most 2 decimals, no trailing zeros: byte-stable coordinates.
 std::string num(double v) {
-  if (!std::isfinite(v)) v = 0.0;
-  v = std::clamp(v, -1e7, 1e7);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  std::string s(buf);
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  if (s == "-0") s = "0";
-  return s;
+  return svg_number(v);
 }
 
 // Values for labels: three significant digits, fixed format.

@@ -47,4 +47,8 @@ struct CheckReport {
 /// first sample.
 CheckReport check_plan(const Scene& scene, const Plan& plan, const CheckSettings& settings = {});
 
+/// Where a violation is, as messages name it: "segment 2, waypoint 5 (t=0.40)" (0-based, as in the
+/// plan's arrays), "segment 2", or `whole` for one not tied to a segment.
+std::string violation_place(const Violation& v, const std::string& whole);
+
 }  // namespace dualarm
