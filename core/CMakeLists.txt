@@ -42,3 +42,6 @@ if(DUALARM_LINK_DECODER)
   target_link_libraries(dualarm_core PRIVATE ZLIB::ZLIB)
   target_compile_definitions(dualarm_core PUBLIC DUALARM_LINK_DECODER=1)
 endif()
+
+# nlohmann/json is the heaviest header the core parses: once per build, not once per file.
+target_precompile_headers(dualarm_core PRIVATE <nlohmann/json.hpp>)

@@ -27,6 +27,10 @@ set(DUALARM_TEST_SOURCES
 )
 
 add_executable(dualarm_tests ${DUALARM_TEST_SOURCES})
+# Catch2 and nlohmann/json parsed once for all the test files; main.cpp defines CATCH_CONFIG_MAIN
+# before its own include, so it goes without.
+target_precompile_headers(dualarm_tests PRIVATE <catch2/catch.hpp> <nlohmann/json.hpp>)
+set_source_files_properties(core/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_link_libraries(dualarm_tests PRIVATE dualarm_core dualarm_warnings)
 target_compile_definitions(dualarm_tests PRIVATE DUALARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
