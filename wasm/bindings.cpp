@@ -78,6 +78,11 @@ val trajectory_svg(const std::string& scene, const std::string& plan, const std:
   return guarded([&] { return dualarm::api::trajectory_svg(scene, plan, options); });
 }
 
+val trajectory_files(const std::string& scene, const std::string& plan,
+                     const std::string& options) {
+  return guarded([&] { return dualarm::api::trajectory_files(scene, plan, options); });
+}
+
 val version() {
   return guarded([] { return dualarm::api::version(); });
 }
@@ -99,6 +104,7 @@ EMSCRIPTEN_BINDINGS(dualarm) {
   emscripten::function("readPlanOptions", &read_plan_options);
   emscripten::function("exportTrajectory", &export_trajectory);
   emscripten::function("trajectorySvg", &trajectory_svg);
+  emscripten::function("trajectoryFiles", &trajectory_files);
   emscripten::function("version", &version);
   emscripten::function("buildInfo", &build_info);
 }

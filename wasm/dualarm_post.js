@@ -20,9 +20,9 @@ addOnPostRun(() => {
     };
   }
 
-  // exportTrajectory(sceneText, planText, options) and trajectorySvg(...): options as for plan
-  // (JSON text, an object, or omitted), a `mapping` inside it as an object.
-  for (const name of ['exportTrajectory', 'trajectorySvg']) {
+  // exportTrajectory(sceneText, planText, options), trajectorySvg(...) and trajectoryFiles(...):
+  // options as for plan (JSON text, an object, or omitted), a `mapping` inside it as an object.
+  for (const name of ['exportTrajectory', 'trajectorySvg', 'trajectoryFiles']) {
     const binding = Module[name];
     Module[name] = (sceneText, planText, options) => {
       const result = binding(sceneText, planText, optionsText(name, options));

@@ -1,6 +1,6 @@
 // The planner page: edit a scene, plan in a worker, watch the plan on its trajectory's clock,
 // share a link. Every question about a scene or the settings is the core's (validateScene,
-// readPlanOptions, plan, renderSvg, exportTrajectory, trajectorySvg); this file keeps the
+// readPlanOptions, plan, renderSvg, trajectoryFiles); this file keeps the
 // document, its history and the page's state, and wires the controls.
 
 import { drawPicture, fitView } from './draw.js';
@@ -639,9 +639,9 @@ const planClock = 'The animation runs on the plan\'s own clock instead: each ste
   'joint\'s top speed, accelerations left out.';
 
 /**
- * The player's timeline of a solved plan: its trajectory's (the worker's exportTrajectory JSON)
+ * The player's timeline of a solved plan: its trajectory's (the JSON of the worker's trajectoryFiles)
  * when there is one, else planTimeline's max-velocity clock, with the reason in `error`.
- * Returns {timeline, trajectory: {json, csv, svg, svgError, ms, plotUrl} or null, error}.
+ * Returns {timeline, trajectory: {json, csv, svg, ms, plotUrl} or null, error}.
  */
 function timedPlan(scene, doc, exported) {
   const fallback = () => planTimeline(scene, doc);
@@ -692,8 +692,7 @@ function showTrajectory(plan) {
   let kind = 'muted';
   if (plan && trajectory) {
     summary = trajectorySummary(timeline);
-    message = trajectory.svgError !== null ? `Cannot draw the plot: ${trajectory.svgError}` : '';
-    kind = trajectory.svgError !== null ? 'error' : 'muted';
+    message = '';
   } else if (plan && timeline) {
     message = `No trajectory: ${trajectoryError}. ${planClock}`;
     kind = 'error';

@@ -1,12 +1,11 @@
 // The planner's thread: loads the wasm module and runs `plan`, then the timed trajectory of a
-// solved plan (exportTrajectory as JSON and CSV, trajectorySvg), so that the page stays responsive.
+// solved plan (its JSON, CSV and plot, by trajectoryFiles), so that the page stays responsive.
 // Messages in:  {type: 'plan', id, sceneText, options, cancel}  (cancel: a SharedArrayBuffer of one
 //               Int32, set to 1 by the page to stop the run, or null)
 // Messages out: {type: 'progress', id, fraction, phase}, {type: 'done', id, planText, trajectory},
 //               {type: 'error', id, message}
-// trajectory: null for a plan that is not solved, else {json, csv, svg, error, svgError, ms}: the
-// texts the core returned, or the message of what it refused (error for the JSON and CSV, svgError
-// for the plot).
+// trajectory: null for a plan that is not solved, else {json, csv, svg, error, ms}: the texts the
+// core returned (trajectoryFiles: one timing for all three), or the message of what it refused.
 
 let modulePromise = null;
 
@@ -36,24 +35,18 @@ function call(api, name, ...args) {
   return result;
 }
 
-/** The trajectory's texts at the core's default settings (those of `dualarm export`). */
+/** The trajectory's texts at the core's default settings (those of `dualarm export`), from one
+ * timing of the plan. */
 function exportTrajectory(api, sceneText, planText) {
   const started = performance.now();
-  const out = { json: null, csv: null, svg: null, error: null, svgError: null, ms: 0 };
+  const out = { json: null, csv: null, svg: null, error: null, ms: 0 };
   try {
-    out.json = call(api, 'exportTrajectory', sceneText, planText, JSON.stringify({ format: 'json' }));
-    out.csv = call(api, 'exportTrajectory', sceneText, planText, JSON.stringify({ format: 'csv' }));
+    const files = JSON.parse(call(api, 'trajectoryFiles', sceneText, planText, '{}'));
+    out.json = files.json;
+    out.csv = files.csv;
+    out.svg = files.svg;
   } catch (error) {
-    out.json = null;
-    out.csv = null;
     out.error = error?.message ?? String(error);
-  }
-  if (out.error === null) {
-    try {
-      out.svg = call(api, 'trajectorySvg', sceneText, planText, '{}');
-    } catch (error) {
-      out.svgError = error?.message ?? String(error);
-    }
   }
   out.ms = performance.now() - started;
   return out;

@@ -208,4 +208,14 @@ std::string trajectory_svg(std::string_view scene_text, std::string_view plan_te
   return render_trajectory_svg(timed.scene, timed.trajectory);
 }
 
+std::string trajectory_files(std::string_view scene_text, std::string_view plan_text,
+                             std::string_view options_text) {
+  const TimedPlan timed = read_and_time(scene_text, plan_text, options_text);
+  json_util::OrderedJson out;
+  out["json"] = trajectory_text(timed, TrajectoryFormat::Json);
+  out["csv"] = trajectory_text(timed, TrajectoryFormat::Csv);
+  out["svg"] = render_trajectory_svg(timed.scene, timed.trajectory);
+  return json_util::dump_pretty(out, -1);
+}
+
 }  // namespace dualarm::api

@@ -1,7 +1,7 @@
 // Trajectories in wasm: exportTrajectory and trajectorySvg give the native CLI's `export` bytes
 // (JSON and CSV, with and without a mapping, and the plot) for a Planner 1 plan of figure 2 and a
-// Planner 3 plan of figure 5, and a plan the path checker rejects is an Error naming the rule, as
-// the CLI's message is.
+// Planner 3 plan of figure 5, trajectoryFiles the same three texts from one timing, and a plan
+// the path checker rejects is an Error naming the rule, as the CLI's message is.
 
 import assert from 'node:assert/strict';
 import { describe, test } from 'node:test';
@@ -91,6 +91,17 @@ describe('wasm and native trajectories', () => {
       assert.ok(wasm.startsWith('<?xml'));
       assert.equal((wasm.match(/<g class="joint"/g) ?? []).length, c.joints);
       assert.ok(cli.stdout === wasm, `the CLI's plot differs from wasm's`);
+    });
+
+    test(`${c.name}: trajectoryFiles holds the same three texts from one timing`, () => {
+      const files = JSON.parse(api.trajectoryFiles(sceneText, planText, { rate_hz: 50 }));
+      assert.deepEqual(Object.keys(files), ['json', 'csv', 'svg']);
+      assert.ok(files.json === api.exportTrajectory(sceneText, planText, { rate_hz: 50 }));
+      assert.ok(files.csv === api.exportTrajectory(sceneText, planText,
+        { rate_hz: 50, format: 'csv' }));
+      assert.ok(files.svg === api.trajectorySvg(sceneText, planText, { rate_hz: 50 }));
+      assert.throws(() => api.trajectoryFiles(sceneText, planText, { format: 'xml' }),
+        /options\.format/);
     });
   }
 

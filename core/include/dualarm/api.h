@@ -149,6 +149,13 @@ std::string export_trajectory(std::string_view scene_text, std::string_view plan
 std::string trajectory_svg(std::string_view scene_text, std::string_view plan_text,
                            std::string_view options_text);
 
+/// All three from one timing, for a front end that offers them together: {"json": <the JSON
+/// document's text>, "csv": <the CSV text>, "svg": <the plot>}, compact, each text exactly what
+/// export_trajectory and trajectory_svg return. `format` is read and checked, and changes nothing.
+/// Throws like export_trajectory.
+std::string trajectory_files(std::string_view scene_text, std::string_view plan_text,
+                             std::string_view options_text);
+
 enum class TrajectoryFormat { Json, Csv };
 
 /// The options document of export_trajectory, read.
