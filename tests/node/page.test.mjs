@@ -90,7 +90,9 @@ test('the page has every element of its contract, once', () => {
     'timeline', 'show-trace', 'download-svg', 'download-plan', 'copy-link', 'link-output',
     'planner-note', 'grid-field', 'planner2-settings', 'cgrasp-cells-input', 'cgrasp-step-degrees',
     'max-jump-points-input', 'closeness-increments-input', 'successor-order-select', 'plan-stats',
-    'planner3-settings', 'escape-attempts-input', 'walk-probability-input']) {
+    'planner3-settings', 'escape-attempts-input', 'walk-probability-input',
+    'download-trajectory-json', 'download-trajectory-csv', 'download-trajectory-svg',
+    'trajectory-panel', 'trajectory-summary', 'trajectory-message', 'trajectory-plot']) {
     assert.equal(ids.filter((x) => x === id).length, 1, id);
   }
   assert.match(html, /<body data-plan-state="idle">/);
