@@ -262,6 +262,23 @@ export async function waitUntil(page, what, predicate, arg, timeout = timeouts.a
   }
 }
 
+/**
+ * Clicks Copy link and returns the new link and the settings it carries, decoded in the page by
+ * its own codec. The field is emptied first, so that a link already there is not taken for it.
+ */
+export async function copiedLink(page) {
+  await page.locator('#link-output').evaluate((field) => { field.value = ''; });
+  await page.locator('#copy-link').click();
+  await waitUntil(page, 'the link in link-output',
+    () => document.getElementById('link-output').value.includes('#scene='));
+  const link = await page.locator('#link-output').inputValue();
+  const settingsText = await page.evaluate(async (href) => {
+    const { decodeLink } = await import('./link.js');
+    return (await decodeLink(new URL(href).hash)).settingsText;
+  }, link);
+  return { link, settings: JSON.parse(settingsText) };
+}
+
 /** The plan state, outcome and status line, for failure messages. */
 export async function describeState(page) {
   return page.evaluate(() => {

@@ -11,8 +11,8 @@ import { deflateRawSync } from 'node:zlib';
 import { after, before, describe } from 'node:test';
 
 import {
-  checkPlans, describeState, planDigests, readRepoFile, runCli, Session, setInput, showScene, text,
-  timeouts, waitUntil,
+  checkPlans, copiedLink, describeState, planDigests, readRepoFile, runCli, Session, setInput,
+  showScene, text, timeouts, waitUntil,
 } from './harness.mjs';
 
 // Natively Planner 2 takes about 1.7 s on figure-4 and the wasm module about 2.5 s in Node; the
@@ -51,19 +51,6 @@ async function selectPlanner(page, n) {
   await page.locator('#planner-select').selectOption(String(n));
   await waitUntil(page, `planner ${n} in the settings`,
     (want) => window.dualarmPage.settings().planner === want, n);
-}
-
-/** The settings a copied link carries, decoded in the page by its own codec. */
-async function copiedLinkSettings(page) {
-  await page.locator('#copy-link').click();
-  await waitUntil(page, 'the link in link-output',
-    () => document.getElementById('link-output').value.includes('#scene='));
-  const link = await page.locator('#link-output').inputValue();
-  const settingsText = await page.evaluate(async (href) => {
-    const { decodeLink } = await import('./link.js');
-    return (await decodeLink(new URL(href).hash)).settingsText;
-  }, link);
-  return { link, settings: JSON.parse(settingsText) };
 }
 
 describe('Planner 2 in the page', () => {
@@ -120,7 +107,7 @@ describe('Planner 2 in the page', () => {
           `${id} = ${value} changed the settings`);
       }
       // Refused values are not sent: neither in the settings the planner gets nor in a link.
-      assert.deepEqual((await copiedLinkSettings(page)).settings, planner2Defaults);
+      assert.deepEqual((await copiedLink(page)).settings, planner2Defaults);
 
       // Accepted values replace them and clear the messages.
       await setInput(page, 'max-jump-points-input', '12');
@@ -134,11 +121,11 @@ describe('Planner 2 in the page', () => {
       assert.deepEqual(await page.evaluate(() => window.dualarmPage.settings()), wanted);
       assert.equal((await text(page, 'cgrasp-step-degrees')).trim(), '4° a cell');
       assert.equal(await page.locator('[aria-invalid="true"]').count(), 0);
-      assert.deepEqual((await copiedLinkSettings(page)).settings, wanted);
+      assert.deepEqual((await copiedLink(page)).settings, wanted);
 
       // Planner 1's settings do not carry planner 2's, and back again they are still there.
       await selectPlanner(page, 1);
-      const planner1 = (await copiedLinkSettings(page)).settings;
+      const planner1 = (await copiedLink(page)).settings;
       assert.deepEqual(Object.keys(planner1).sort(), ['grid', 'planner', 'seed', 'time_limit_s']);
       await selectPlanner(page, 2);
       assert.deepEqual(await page.evaluate(() => window.dualarmPage.settings()), wanted);
@@ -169,7 +156,7 @@ describe('Planner 2 in the page', () => {
       assert.deepEqual(await second.evaluate(() => window.dualarmPage.settings()), shown);
       assert.equal(await second.locator('#successor-order-select').inputValue(), 'index');
       assert.match(await text(second, 'extra-options'), /"jump_max_expansions":20000/);
-      const copied = await copiedLinkSettings(second);
+      const copied = await copiedLink(second);
       assert.deepEqual(copied.settings, { ...shown, jump_max_expansions: extra });
       const third = await open(copied.link);
       assert.deepEqual(await third.evaluate(() => window.dualarmPage.settings()), shown);

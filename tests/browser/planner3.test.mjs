@@ -11,7 +11,8 @@ import path from 'node:path';
 import { after, before, describe } from 'node:test';
 
 import {
-  describeState, planDigests, runCli, Session, setInput, showScene, text, timeouts, waitUntil,
+  copiedLink, describeState, planDigests, runCli, Session, setInput, showScene, text, timeouts,
+  waitUntil,
 } from './harness.mjs';
 
 // The planner's own time limit, raised from the default so that a slow machine's wasm run does
@@ -48,19 +49,6 @@ async function selectPlanner(page, n) {
 }
 
 const settingsOf = (page) => page.evaluate(() => window.dualarmPage.settings());
-
-/** The settings a copied link carries, decoded in the page by its own codec. */
-async function copiedLinkSettings(page) {
-  await page.locator('#copy-link').click();
-  await waitUntil(page, 'the link in link-output',
-    () => document.getElementById('link-output').value.includes('#scene='));
-  const link = await page.locator('#link-output').inputValue();
-  const settingsText = await page.evaluate(async (href) => {
-    const { decodeLink } = await import('./link.js');
-    return (await decodeLink(new URL(href).hash)).settingsText;
-  }, link);
-  return JSON.parse(settingsText);
-}
 
 /** The plan text with every timing ("time_ms", "search_ms", ...) written as 0. */
 const untimed = (planText) => planText.replace(/("[A-Za-z0-9_]*_ms"):(-?[0-9][0-9.eE+-]*)/g, '$1:0');
@@ -124,7 +112,7 @@ describe('Planner 3 in the page', () => {
         assert.equal(await page.locator(`#${id}`).getAttribute('aria-invalid'), 'true', id);
         assert.deepEqual(await settingsOf(page), planner3Defaults, `${id} = ${value} changed the settings`);
       }
-      assert.deepEqual(await copiedLinkSettings(page), planner3Defaults);
+      assert.deepEqual((await copiedLink(page)).settings, planner3Defaults);
 
       await setInput(page, 'escape-attempts-input', '5');
       await setInput(page, 'walk-probability-input', '0.5');
@@ -132,11 +120,11 @@ describe('Planner 3 in the page', () => {
       const wanted = { ...planner3Defaults, escape_attempts: 5, walk_probability: 0.5, seed: 7 };
       assert.deepEqual(await settingsOf(page), wanted);
       assert.equal(await page.locator('[aria-invalid="true"]').count(), 0);
-      assert.deepEqual(await copiedLinkSettings(page), wanted);
+      assert.deepEqual((await copiedLink(page)).settings, wanted);
 
       // Another planner's link leaves planner 3's keys out; back on planner 3 they are there.
       await selectPlanner(page, 2);
-      assert.equal('escape_attempts' in await copiedLinkSettings(page), false);
+      assert.equal('escape_attempts' in (await copiedLink(page)).settings, false);
       await selectPlanner(page, 3);
       assert.deepEqual(await settingsOf(page), wanted);
     });
