@@ -37,6 +37,16 @@ const linkFragment = (settings, scene) => `#scene=${Buffer.from(deflateRawSync(
 const near = (a, b, tol, what) => assert.ok(Math.abs(a - b) <= tol, `${what}: ${a} != ${b}`);
 const timeOf = (point) => point.time_from_start.sec + point.time_from_start.nanosec / 1e9;
 
+/** A page that has planned figure-2 with Planner 1 and holds its trajectory. */
+async function solvedFigure2(open) {
+  const page = await open();
+  await showScene(page, 'figure-2.json');
+  await page.locator('#planner-select').selectOption('1');
+  assert.match(await planAndWait(page), /^solved\b/, await describeState(page));
+  await waitUntil(page, 'the trajectory', () => window.dualarmPage.trajectoryText() !== null);
+  return page;
+}
+
 describe('the trajectory in the page', () => {
   const session = new Session();
   before(() => session.start(), { timeout: timeouts.launch + timeouts.server });
@@ -44,11 +54,7 @@ describe('the trajectory in the page', () => {
 
   session.test('figure-2\'s trajectory downloads as the native CLI exports it, with its plot',
     async ({ open, shot }) => {
-      const page = await open();
-      await showScene(page, 'figure-2.json');
-      await page.locator('#planner-select').selectOption('1');
-      assert.match(await planAndWait(page), /^solved\b/, await describeState(page));
-      await waitUntil(page, 'the trajectory', () => window.dualarmPage.trajectoryText() !== null);
+      const page = await solvedFigure2(open);
       await shot(page, 'solved');
 
       // The plan as the page offers it, and the trajectory's files.
@@ -118,11 +124,7 @@ describe('the trajectory in the page', () => {
 
   session.test('the player runs on the trajectory\'s clock: its duration, samples and grip times, in real time',
     async ({ open, shot }) => {
-      const page = await open();
-      await showScene(page, 'figure-2.json');
-      await page.locator('#planner-select').selectOption('1');
-      assert.match(await planAndWait(page), /^solved\b/, await describeState(page));
-      await waitUntil(page, 'the trajectory', () => window.dualarmPage.trajectoryText() !== null);
+      const page = await solvedFigure2(open);
       const doc = JSON.parse(await page.evaluate(() => window.dualarmPage.trajectoryText()));
       const hook = (name) => page.evaluate((n) => window.dualarmPage[n](), name);
 

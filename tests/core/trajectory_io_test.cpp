@@ -111,6 +111,25 @@ std::size_t distinct_event_times(const Trajectory& trajectory) {
   return times.size();
 }
 
+// Two samples 0.01 s apart, both at the scene's start, at rest: enough to draw and write (the
+// scene's arms have 3 joints).
+Trajectory standing_still(const Scene& scene) {
+  Trajectory trajectory;
+  trajectory.scene = scene.name;
+  trajectory.duration = 0.01;
+  for (int k = 0; k < 2; ++k) {
+    TrajectorySample s;
+    s.time = k * 0.01;
+    s.config = scene.start;
+    for (std::size_t arm = 0; arm < 2; ++arm) {
+      s.velocity[arm].assign(3, 0.0);
+      s.acceleration[arm].assign(3, 0.0);
+    }
+    trajectory.samples.push_back(s);
+  }
+  return trajectory;
+}
+
 }  // namespace
 
 TEST_CASE("a mapping is read onto the scene's arms by name, its real joints in order",
@@ -457,19 +476,7 @@ TEST_CASE("the plot has one panel per joint, its limits dashed and a line per ev
 TEST_CASE("the plot dashes a limited joint's stops", "[trajectory_io]") {
   // figure 1's arms have stops on all three joints; a hand-made trajectory of two samples suffices
   const Scene scene = parse_scene(read_repo_file("scenes/figure-1.json"));
-  Trajectory trajectory;
-  trajectory.scene = scene.name;
-  trajectory.duration = 0.01;
-  for (int k = 0; k < 2; ++k) {
-    TrajectorySample s;
-    s.time = k * 0.01;
-    s.config = scene.start;
-    for (std::size_t arm = 0; arm < 2; ++arm) {
-      s.velocity[arm].assign(3, 0.0);
-      s.acceleration[arm].assign(3, 0.0);
-    }
-    trajectory.samples.push_back(s);
-  }
+  const Trajectory trajectory = standing_still(scene);
   const std::string svg = render_trajectory_svg(scene, trajectory);
   CHECK(count_of(svg, "<g class=\"joint\"") == 6);
   CHECK(count_of(svg, "data-limit=\"lo\"") == 6);
@@ -483,19 +490,7 @@ TEST_CASE("names with commas, quotes and markup are quoted in the CSV and escape
   const std::string text =
       replaced(read_repo_file("scenes/figure-1.json"), R"("name": "left")", R"("name": "l,\"<&>")");
   const Scene scene = parse_scene(text);
-  Trajectory trajectory;
-  trajectory.scene = scene.name;
-  trajectory.duration = 0.01;
-  for (int k = 0; k < 2; ++k) {
-    TrajectorySample s;
-    s.time = k * 0.01;
-    s.config = scene.start;
-    for (std::size_t arm = 0; arm < 2; ++arm) {
-      s.velocity[arm].assign(3, 0.0);
-      s.acceleration[arm].assign(3, 0.0);
-    }
-    trajectory.samples.push_back(s);
-  }
+  const Trajectory trajectory = standing_still(scene);
   const std::string csv = write_trajectory_csv(scene, trajectory, std::nullopt);
   CHECK_THAT(
       csv, StartsWith(R"(time,"l,""<&>_joint1","l,""<&>_joint2","l,""<&>_joint3",right_joint1,)"));
