@@ -372,15 +372,20 @@ Chain3Scan chain3_scan_pair(const Scene& scene, const Validity& validity, const 
     scan.complete = true;
     return scan;
   }
-  // each arm's usable (phi, elbow) in scan order, solved once
+  // each arm's usable (phi, elbow) in scan order, solved once, with its links' pairs with the
+  // wall, the obstacles and the bar tested once: a pair of arms is free when both are clear and
+  // the arms are clear of each other (is_free's verdict, pair by pair)
   struct Entry {
     int k = 0;
     int elbow = +1;
     std::array<double, 3> q{};
+    ArmPoints points{};
+    bool clear = false;
   };
   double s = 0.0;
   double co = 0.0;
   dm::sincos(pose.theta, s, co);
+  const Segment bar = bar_segment(scene.object, pose, s, co);
   std::array<std::vector<Entry>, 2> entries;
   for (std::size_t i = 0; i < 2; ++i) {
     const Vec2 target = grasp_point(scene.object, pose, pairing[i], s, co);
@@ -391,18 +396,27 @@ Chain3Scan chain3_scan_pair(const Scene& scene, const Validity& validity, const 
           ++scan.unreachable;
           continue;
         }
-        entries[i].push_back({k, b == 0 ? +1 : -1, sol.q[b]});
+        Entry e{k, b == 0 ? +1 : -1, sol.q[b]};
+        forward_kinematics(scene.arms[i], e.q, e.points);
+        const int arm = static_cast<int>(i);
+        e.clear = arm_clear_of_scene(validity.model, arm, e.points) &&
+                  arm_clear_of_bar(validity.model, arm, e.points, bar);
+        entries[i].push_back(e);
       }
     }
   }
   Config work;
   work.object = pose;
   for (const Entry& e0 : entries[0]) {
+    if (!e0.clear) {
+      scan.tested += static_cast<long>(entries[1].size());
+      continue;
+    }
     set_arm(work, 0, e0.q);
     for (const Entry& e1 : entries[1]) {
-      set_arm(work, 1, e1.q);
       ++scan.tested;
-      if (!validity.is_free(work)) continue;
+      if (!e1.clear || !arms_clear_of_each_other(validity.model, {e0.points, e1.points})) continue;
+      set_arm(work, 1, e1.q);
       scan.found.push_back({{e0.k, e1.k}, {e0.elbow, e1.elbow}, work});
       if (static_cast<long>(scan.found.size()) >= max_found) return scan;
     }

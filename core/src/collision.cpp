@@ -195,6 +195,30 @@ CollisionResult check_collision(const CollisionModel& model, const std::array<Ar
   return {};
 }
 
+bool arm_clear_of_bar(const CollisionModel& model, int arm, const ArmPoints& points,
+                      const Segment& bar_axis) {
+  assert(model.scene != nullptr);
+  const Scene& scene = *model.scene;
+  const Capsule bar = make_capsule(bar_axis, scene.object.radius);
+  for (int k = 0; k < points.n; ++k) {
+    Capsule part;
+    if (bar_facing_part(model, arm, points, k, part) && hits_capsule(part, bar)) return false;
+  }
+  return true;
+}
+
+bool arms_clear_of_each_other(const CollisionModel& model, const std::array<ArmPoints, 2>& arms) {
+  assert(model.scene != nullptr);
+  const Scene& scene = *model.scene;
+  for (int k = 0; k < arms[0].n; ++k) {
+    const Capsule a = make_capsule(arms[0].link(k), scene.arms[0].radius);
+    for (int m = 0; m < arms[1].n; ++m) {
+      if (hits_capsule(a, make_capsule(arms[1].link(m), scene.arms[1].radius))) return false;
+    }
+  }
+  return true;
+}
+
 bool arm_clear_of_scene(const CollisionModel& model, int arm, const ArmPoints& points) {
   assert(model.scene != nullptr);
   const Scene& scene = *model.scene;

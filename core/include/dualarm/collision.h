@@ -59,6 +59,14 @@ CollisionResult check_collision(const CollisionModel& model, const std::array<Ar
 /// check_collision, which hold in both layers' sense for layer "same".
 bool arm_clear_of_scene(const CollisionModel& model, int arm, const ArmPoints& points);
 
+/// Whether arm `arm`'s links at `points` are clear of the bar on `bar_axis`: their pairs with the
+/// bar in check_collision (layer "same", the gripping tip exempt as there).
+bool arm_clear_of_bar(const CollisionModel& model, int arm, const ArmPoints& points,
+                      const Segment& bar_axis);
+/// Whether the two arms' links are clear of each other: the last pairs of check_collision. With
+/// the bar's pairs, each arm's arm_clear_of_scene and arm_clear_of_bar, they are all its pairs in
+/// layer "same": a cross-section scan tests each arm once and each pair of arms only here.
+bool arms_clear_of_each_other(const CollisionModel& model, const std::array<ArmPoints, 2>& arms);
 /// The bar's pairs of check_collision alone: the bar, its radius grown by `margin_m`, at `object`
 /// against the wall, then the obstacles. check_collision uses the same test (margin 0), so grids of
 /// the bar's configurations built with it agree with the full query.
