@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -180,6 +181,7 @@ struct BarPotential {
   // (arm_potential_weight): empty when not used
   std::array<std::vector<std::int32_t>, 2> elbow;
   std::array<std::vector<std::int32_t>, 2> wrist;
+  std::vector<std::uint8_t> free_points;  // the grid's cells free of obstacles (radius 0)
 
   double value(const std::vector<std::int32_t>& v, const Vec2& at) const {
     return nf1_value(grid, v, at, unreached);
@@ -238,7 +240,77 @@ struct Step {
   Config exact;  // a grid point's configuration, or the end of a transit
   Config drawn;  // exact drawn back: its form as a transfer waypoint
   double u = 0.0;
-  int transit = -1;  // the transit (index into Search::transits) that led here, or -1: a step
+  int transit = -1;      // the transit (index into Search::transits) that led here, or -1: a step
+  bool on_grid = false;  // exact is the grid point's own configuration (a step of the grid)
+  // a step of a walk taken before its motion was tested (see Search::walk): `from_index` is its
+  // place among the adjacent points of the step before it
+  bool unchecked = false;
+  std::size_t from_index = 0;
+};
+
+// What the search has learnt of the grid, kept because down motions and walks come back to the
+// same points again and again (every escape from a minimum starts at it, and most descend back
+// into it): each point's adjacent points, the potential and collision of a point, and whether
+// the transfer step between two adjacent points is free. Each is a function of the grid points
+// alone (a point's configuration is the same up to whole turns of the joints without stops,
+// which unwrapped_near chooses). Bounded: everything is forgotten when a table is full, so the
+// same search makes the same choices whatever it has forgotten, natively and in wasm alike.
+class GridMemo {
+ public:
+  explicit GridMemo(const Chain3Grid& grid)
+      : usable_(grid.nx < (1 << 12) && grid.ny < (1 << 12) && grid.n < (1 << 10)) {}
+
+  struct Point {
+    bool potential_known = false;
+    double u = 0.0;
+    bool collision_known = false;
+    CollisionResult collision{};  // check_collision's answer
+    bool within_limits = false;   // and within_joint_limits's: is_free is both
+  };
+
+  // The adjacent points of `c` (chain3_neighbours), or nullptr when the memo is not usable.
+  const std::vector<Chain3Coords>* neighbours(const Scene& scene, const Chain3Grid& grid,
+                                              const Chain3Coords& c) {
+    if (!usable_) return nullptr;
+    auto [it, added] = neighbours_.try_emplace(key(c));
+    if (added) chain3_neighbours(scene, grid, c, it->second);
+    return &it->second;
+  }
+  Point* point(const Chain3Coords& c) { return usable_ ? &points_[key(c)] : nullptr; }
+  // -1 unknown, 0 blocked, 1 free: the step from `from` to its k-th adjacent point
+  signed char* step(const Chain3Coords& from, std::size_t k) {
+    return usable_ ? &steps_.try_emplace(key(from) * 64 + k, -1).first->second : nullptr;
+  }
+  // Forgets everything when a table is full; called where no reference into it is held.
+  void bound() {
+    if (neighbours_.size() > kPoints || points_.size() > kFacts || steps_.size() > kFacts) {
+      neighbours_.clear();
+      points_.clear();
+      steps_.clear();
+    }
+  }
+
+ private:
+  static constexpr std::size_t kPoints = 4'096;  // about 2 KB each
+  static constexpr std::size_t kFacts = 131'072;
+
+  // 12 bits each for ix and iy, 10 for itheta and each phi, 2 for the elbows, 1 for the
+  // pairing: 57 bits, so that a step's key (times 64, plus the neighbour's index) fits too
+  static std::uint64_t key(const Chain3Coords& c) {
+    std::uint64_t k = static_cast<std::uint64_t>(c.ix);
+    k = (k << 12) | static_cast<std::uint64_t>(c.iy);
+    k = (k << 10) | static_cast<std::uint64_t>(c.itheta);
+    k = (k << 10) | static_cast<std::uint64_t>(c.iphi[0]);
+    k = (k << 10) | static_cast<std::uint64_t>(c.iphi[1]);
+    k = (k << 1) | (c.elbow[0] > 0 ? 1u : 0u);
+    k = (k << 1) | (c.elbow[1] > 0 ? 1u : 0u);
+    return (k << 1) | (c.pairing[0] == 0 ? 0u : 1u);
+  }
+
+  bool usable_;
+  std::unordered_map<std::uint64_t, std::vector<Chain3Coords>> neighbours_;
+  std::unordered_map<std::uint64_t, Point> points_;
+  std::unordered_map<std::uint64_t, signed char> steps_;
 };
 
 struct TransitPath {
@@ -296,7 +368,8 @@ class Search {
         potential_(potential),
         validity_(validity),
         context_(context),
-        rng_(derive_seed(context.seed(), 3)) {}
+        rng_(derive_seed(context.seed(), 3)),
+        memo_(grid) {}
 
   std::vector<Step> path;
   std::vector<TransitPath> transits;
@@ -379,45 +452,121 @@ class Search {
   // Down motion from branch.back(): to the lowest free adjacent point while one is lower. The
   // collisions of the points it explores are counted into `hits`.
   void descend(std::vector<Step>& branch, Hits& hits) {
-    std::vector<Chain3Coords> next;
+    std::vector<Chain3Coords> own;
     std::vector<std::pair<double, std::size_t>> order;
     std::vector<Config> scratch;
     std::vector<Config> configs;
+    std::vector<char> solved;
     for (;;) {
       if (!context_.keep_going(progress(), "transfer search")) return;
+      memo_.bound();
       const Step& at = branch.back();
-      chain3_neighbours(scene_, grid_, at.coords, next);
+      const std::vector<Chain3Coords>& next = neighbours(at.coords, own);
       order.clear();
       configs.resize(next.size());
+      solved.assign(next.size(), 0);
       for (std::size_t k = 0; k < next.size(); ++k) {
+        GridMemo::Point* known = memo_.point(next[k]);
+        if (known != nullptr && known->potential_known) {
+          if (known->u < at.u) order.emplace_back(known->u, k);
+          continue;
+        }
         if (!grid_config(next[k], at.exact, configs[k])) continue;
+        solved[k] = 1;
         const double u = potential(next[k], configs[k]);
+        if (known != nullptr) {
+          known->potential_known = true;
+          known->u = u;
+        }
         if (u < at.u) order.emplace_back(u, k);
       }
       std::stable_sort(order.begin(), order.end(),
                        [](const auto& a, const auto& b) { return a.first < b.first; });
       bool moved = false;
       for (const auto& [u, k] : order) {
-        const Config& c = configs[k];
-        const CollisionResult r = check_collision(validity_.model, c);
-        if (!r.free) {
-          hits.add(r);
+        GridMemo::Point* known = memo_.point(next[k]);
+        if (known != nullptr && known->collision_known && !known->collision.free) {
+          hits.add(known->collision);
           continue;
         }
-        Step s = make_step(next[k], c);
-        if (!motion(at.coords.pairing).step_free(at.drawn, s.exact, scratch)) {
-          continue;
+        Config& c = configs[k];
+        if (solved[k] == 0 && !grid_config(next[k], at.exact, c)) continue;
+        if (known == nullptr || !known->collision_known) {
+          const CollisionResult r = collision_of(c, known);
+          if (!r.free) {
+            hits.add(r);
+            continue;
+          }
         }
-        branch.push_back(std::move(s));
+        if (!take_step(branch, next[k], k, c, scratch)) continue;
         ++down_steps;
         moved = true;
         break;
       }
       if (!moved) {
-        count_reach(at, hits);
+        count_reach(branch.back(), hits);
         return;
       }
     }
+  }
+
+  // check_collision of a grid point's configuration `c`, kept in `known` (when not null) with
+  // whether `c` is within the joints' limits.
+  CollisionResult collision_of(const Config& c, GridMemo::Point* known) const {
+    const CollisionResult r = check_collision(validity_.model, c);
+    if (known != nullptr) {
+      known->collision_known = true;
+      known->collision = r;
+      known->within_limits = within_joint_limits(scene_, c);
+    }
+    return r;
+  }
+
+  // The first step of `branch` whose motion from the step before it is not free (after testing
+  // the lazy walk's steps in order), or branch.size() when all are.
+  std::size_t first_blocked(std::vector<Step>& branch) {
+    std::vector<Config> scratch;
+    for (std::size_t i = 1; i < branch.size(); ++i) {
+      Step& s = branch[i];
+      if (!s.unchecked) continue;
+      const Step& at = branch[i - 1];
+      signed char* known = at.on_grid ? memo_.step(at.coords, s.from_index) : nullptr;
+      bool free = known != nullptr && *known >= 0 ? *known == 1 : false;
+      if (known == nullptr || *known < 0) {
+        free = motion(at.coords.pairing).step_free(at.drawn, s.exact, scratch);
+        if (known != nullptr) *known = free ? 1 : 0;
+      }
+      if (!free) return i;
+      s.unchecked = false;
+    }
+    return branch.size();
+  }
+
+  // The adjacent points of `c`: the memo's, else computed into `own`.
+  const std::vector<Chain3Coords>& neighbours(const Chain3Coords& c,
+                                              std::vector<Chain3Coords>& own) {
+    if (const std::vector<Chain3Coords>* known = memo_.neighbours(scene_, grid_, c)) return *known;
+    chain3_neighbours(scene_, grid_, c, own);
+    return own;
+  }
+
+  // The transfer step from branch.back() to its k-th adjacent point `to`, whose configuration `c`
+  // is free: appended when the motion is (the memo's verdict when the step is between grid
+  // points, else tested).
+  bool take_step(std::vector<Step>& branch, const Chain3Coords& to, std::size_t k, const Config& c,
+                 std::vector<Config>& scratch) {
+    const Step& at = branch.back();
+    signed char* known = at.on_grid ? memo_.step(at.coords, k) : nullptr;
+    if (known != nullptr && *known == 0) return false;
+    Step s = make_step(to, c);
+    s.on_grid = true;
+    if (known == nullptr || *known < 0) {
+      const bool free = motion(at.coords.pairing).step_free(at.drawn, s.exact, scratch);
+      if (known != nullptr) *known = free ? 1 : 0;
+      if (!free) return false;
+    }
+    branch.push_back(std::move(s));
+    return true;
   }
 
   // The bar moves from `at` (its last links' angles and elbows kept) that would lower the bar's
@@ -438,22 +587,40 @@ class Search {
   }
 
   // Random walk from branch.back(): `steps` tries, each to an adjacent point drawn at random,
-  // taken when free (Brownian motion on the grid, background 2.6).
-  void walk(std::vector<Step>& branch, int steps) {
+  // taken when free (Brownian motion on the grid, background 2.6). With `lazy`, a step's motion
+  // is not tested yet (its ends are): most escapes are lost and their walks thrown away, and
+  // first_blocked tests the motions of the branch that wins.
+  void walk(std::vector<Step>& branch, int steps, bool lazy = false) {
     ++random_walks;
-    std::vector<Chain3Coords> next;
+    std::vector<Chain3Coords> own;
     std::vector<Config> scratch;
     for (int t = 0; t < steps; ++t) {
       if (!context_.keep_going(progress(), "transfer search")) return;
+      memo_.bound();
       const Step& at = branch.back();
-      chain3_neighbours(scene_, grid_, at.coords, next);
+      const std::vector<Chain3Coords>& next = neighbours(at.coords, own);
       if (next.empty()) return;
       const auto k = static_cast<std::size_t>(rng_.below(next.size()));
+      GridMemo::Point* known = memo_.point(next[k]);
+      if (known != nullptr && known->collision_known &&
+          !(known->collision.free && known->within_limits)) {
+        continue;
+      }
       Config c;
-      if (!grid_config(next[k], at.exact, c) || !validity_.is_free(c)) continue;
-      Step s = make_step(next[k], c);
-      if (!motion(at.coords.pairing).step_free(at.drawn, s.exact, scratch)) continue;
-      branch.push_back(std::move(s));
+      if (!grid_config(next[k], at.exact, c)) continue;
+      if (known == nullptr || !known->collision_known) {
+        const CollisionResult r = collision_of(c, known);
+        if (!(r.free && within_joint_limits(scene_, c))) continue;
+      }
+      if (lazy) {
+        Step s = make_step(next[k], c);
+        s.on_grid = true;
+        s.unchecked = true;
+        s.from_index = k;
+        branch.push_back(std::move(s));
+        continue;
+      }
+      take_step(branch, next[k], k, c, scratch);
     }
   }
 
@@ -465,7 +632,7 @@ class Search {
 
   std::vector<std::int32_t> wavefront(const Vec2& source, const Segment* barrier) const {
     const WorkspaceGrid& g = potential_.grid;
-    std::vector<std::uint8_t> free = point_free_bitmap(scene_, g, 0.0);
+    std::vector<std::uint8_t> free = potential_.free_points;
     // the bar (held fixed during a transit) is an obstacle to the arms too
     rasterise(g, bar_segment(scene_.object, path_pose_), free, 0);
     if (barrier != nullptr) rasterise(g, *barrier, free, 0);
@@ -551,6 +718,30 @@ class Search {
       if (stopped()) return false;
     }
     return false;
+  }
+
+  // direct() from a minimum `m` towards the goals of a transit's `aim`, which are a function of m
+  // and of `which` (-1 for a swap, else the moving arm and the obstacle of a one-arm transit):
+  // the search comes back to the same minima many times, so the answer is kept (bounded).
+  bool direct_from(const Config& m, int which, const TransitAim& aim, std::vector<Config>& out) {
+    std::string key(reinterpret_cast<const char*>(&which), sizeof which);
+    const auto add = [&key](double v) { key.append(reinterpret_cast<const char*>(&v), sizeof v); };
+    add(m.object.x);
+    add(m.object.y);
+    add(m.object.theta);
+    for (const std::vector<double>& q : m.arms) {
+      for (const double v : q) add(v);
+    }
+    if (const auto it = direct_memo_.find(key); it != direct_memo_.end()) {
+      if (it->second.empty()) return false;
+      out = it->second;
+      return true;
+    }
+    if (direct_memo_.size() >= kDirectMemo) direct_memo_.clear();
+    const bool found = direct(aim, m, out);
+    if (stopped()) return false;  // an interrupted answer is not kept
+    direct_memo_.emplace(std::move(key), found ? out : std::vector<Config>{});
+    return found;
   }
 
   // Joins `from` to `to` with the arms of `aim` moving, the bar fixed.
@@ -671,7 +862,7 @@ class Search {
     }
     for (const Chain3Found& f : scan.found) aim.goals.push_back(f.config);
     long other = 0;
-    if (!direct(aim, m.exact, t.waypoints) &&
+    if (!direct_from(m.exact, -1, aim, t.waypoints) &&
         !plan_transit_rpp(aim, m.exact, to, t.waypoints, other)) {
       ++transit_failures;
       why_not = "a grasp swap's transit was not found";
@@ -790,7 +981,7 @@ class Search {
       return false;
     }
     long other = 0;
-    if (!direct(aim, m.exact, t.waypoints) &&
+    if (!direct_from(m.exact, static_cast<int>(arm) * 1024 + obstacle, aim, t.waypoints) &&
         !plan_transit_rpp(aim, m.exact, pairing, t.waypoints, other)) {
       ++transit_failures;
       if (other > 0) ++one_arm_blocked_by_other;
@@ -998,13 +1189,22 @@ class Search {
         Hits next_hits;
         const double draw = rng_.unit();
         if (draw < settings_.walk_probability) {
-          walk(branch, walk_length(settings_.walk_max_steps));
+          walk(branch, walk_length(settings_.walk_max_steps), true);
         } else if (!transit(branch, hits)) {
           if (stopped()) return false;
           continue;
         }
         descend(branch, next_hits);
         if (stopped()) return false;
+        if (branch.back().u < path.back().u) {
+          // the lazy walk's motions: a blocked one ends the branch, which descends again
+          if (const std::size_t b = first_blocked(branch); b < branch.size()) {
+            branch.resize(b);
+            next_hits = Hits{};
+            descend(branch, next_hits);
+            if (stopped()) return false;
+          }
+        }
         if (branch.back().u < path.back().u) {
           path.insert(path.end(), branch.begin() + 1, branch.end());
           hits = std::move(next_hits);
@@ -1036,6 +1236,10 @@ class Search {
   const Validity& validity_;
   PlanContext& context_;
   Random rng_;
+  GridMemo memo_;
+  // direct_from's answers (empty: none found)
+  static constexpr std::size_t kDirectMemo = 256;
+  std::unordered_map<std::string, std::vector<Config>> direct_memo_;
   Pose path_pose_{};  // the bar's pose during the transit being planned
   double u_start_ = 0.0;
 };
@@ -1133,6 +1337,7 @@ Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanCon
     potential.va = nf1(potential.grid, free, goal_ends.a);
     potential.vb = nf1(potential.grid, free, goal_ends.b);
     potential.unreached = static_cast<double>(nx) * ny + 1.0;
+    potential.free_points = point_free_bitmap(scene, potential.grid, 0.0);
     potential.rule = settings.arbitration;
     potential.epsilon = settings.arbitration_epsilon;
     const Pose& g = scene.goal.object;
@@ -1164,11 +1369,10 @@ Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanCon
       ++k;
     }
     if (chosen != nullptr) {
-      const std::vector<std::uint8_t> free = point_free_bitmap(scene, potential.grid, 0.0);
       for (std::size_t i = 0; i < 2; ++i) {
         const ArmPoints p = forward_kinematics(scene.arms[i], chosen->arms[i]);
-        potential.elbow[i] = nf1(potential.grid, free, p.p[1]);
-        potential.wrist[i] = nf1(potential.grid, free, p.p[2]);
+        potential.elbow[i] = nf1(potential.grid, potential.free_points, p.p[1]);
+        potential.wrist[i] = nf1(potential.grid, potential.free_points, p.p[2]);
       }
     }
   }
