@@ -40,6 +40,7 @@ export const searchCounts = Object.freeze([
   ['transit_failures', 'transits failed'],
   ['transit_no_goal', 'transits without a goal region'],
   ['transit_no_obstacle', 'one-arm transits without an obstacle'],
+  ['transit_fallbacks', 'transits of the other kind tried'],
 ]);
 export const searchTimes = Object.freeze([
   ['potential_ms', 'potential'], ['search_ms', 'search'], ['smoothing_ms', 'smoothing'],

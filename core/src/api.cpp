@@ -117,6 +117,7 @@ const std::initializer_list<std::string_view> kOptionKeys = {"planner",
                                                              "comfort_weight",
                                                              "arm_potential_weight",
                                                              "reach_votes_swap",
+                                                             "transit_fallback",
                                                              "progress_interval_s"};
 // In the order of the enum, so that read_choice's index casts to it.
 const std::initializer_list<std::string_view> kArbitrationNames = {"min_plus_max", "sum"};
@@ -357,6 +358,11 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
       out.planner3.reach_votes_swap = *b;
     }
   }
+  if (const auto* v = optional_member(root, "transit_fallback")) {
+    if (const auto b = json_util::read_boolean(*v, "transit_fallback", issues)) {
+      out.planner3.transit_fallback = *b;
+    }
+  }
   if (const auto* v = optional_member(root, "potential_grid")) {
     const auto x =
         json_util::read_integer(*v, "potential_grid", issues, kMinPotentialGrid, kMaxPotentialGrid);
@@ -563,6 +569,7 @@ std::string normalized_plan_options(std::string_view options_text) {
   out["comfort_weight"] = p3.comfort_weight;
   out["arm_potential_weight"] = p3.arm_potential_weight;
   out["reach_votes_swap"] = p3.reach_votes_swap;
+  out["transit_fallback"] = p3.transit_fallback;
   out["progress_interval_s"] = defaults.progress_interval_s;
   // the document's values as it wrote them: degrees converted twice might not come back exactly
   if (!options_text.empty()) {

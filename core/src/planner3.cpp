@@ -385,6 +385,7 @@ class Search {
   long transit_no_goal = 0;
   long transit_no_obstacle = 0;
   long one_arm_blocked_by_other = 0;
+  long transit_fallbacks = 0;
   long backtracks = 0;
   long down_steps = 0;
   std::string why_not;  // the last reason the search gave up on something, for the message
@@ -1005,11 +1006,15 @@ class Search {
     bool ok = false;
     const long obstacles = hits.obstacle[0] + hits.obstacle[1];
     const long swap_votes = hits.inter_arm + (settings_.reach_votes_swap ? hits.reach : 0);
-    if (swap_votes > obstacles) {
-      ok = swap_transit(m, t, end);
-    } else {
-      const std::size_t arm = hits.obstacle[1] > hits.obstacle[0] ? 1 : 0;
-      ok = one_arm_transit(m, arm, hits.which[arm], t, end);
+    const std::size_t arm = hits.obstacle[1] > hits.obstacle[0] ? 1 : 0;
+    const bool swap = swap_votes > obstacles;
+    const long aimless = transit_no_goal + transit_no_obstacle;
+    ok = swap ? swap_transit(m, t, end) : one_arm_transit(m, arm, hits.which[arm], t, end);
+    if (!ok && settings_.transit_fallback && !stopped() &&
+        transit_no_goal + transit_no_obstacle > aimless) {
+      // the chosen kind had nothing to aim at: the other kind
+      ++transit_fallbacks;
+      ok = swap ? one_arm_transit(m, arm, hits.which[arm], t, end) : swap_transit(m, t, end);
     }
     if (!ok) return false;
     // the transfer before it ends exactly at m, the one after it begins exactly at its end
@@ -1393,6 +1398,7 @@ Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanCon
   plan.stats["transit_no_goal"] = static_cast<double>(search.transit_no_goal);
   plan.stats["transit_no_obstacle"] = static_cast<double>(search.transit_no_obstacle);
   plan.stats["one_arm_blocked_by_other"] = static_cast<double>(search.one_arm_blocked_by_other);
+  plan.stats["transit_fallbacks"] = static_cast<double>(search.transit_fallbacks);
   plan.stats["backtracks"] = static_cast<double>(search.backtracks);
   plan.stats["down_steps"] = static_cast<double>(search.down_steps);
   if (search.stopped()) return run.stopped(began ? "transfer search" : "start transit");

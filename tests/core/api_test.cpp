@@ -330,11 +330,12 @@ TEST_CASE("plan options set planner 3's keys, and the keys it shares with planne
     "cgrasp_cells_per_turn": 90, "closeness_increments": 2.5, "glue_increments": 0.5,
     "transit_step_deg": 6, "arbitration": "min_plus_max", "arbitration_epsilon": 0.25,
     "transit_shortcuts": false, "comfort_weight": 0, "arm_potential_weight": 1.5,
-    "reach_votes_swap": false})");
+    "reach_votes_swap": false, "transit_fallback": false})");
   CHECK(options.planner == 3);
   CHECK(options.planner3.comfort_weight == 0.0);
   CHECK(options.planner3.arm_potential_weight == 1.5);
   CHECK_FALSE(options.planner3.reach_votes_swap);
+  CHECK_FALSE(options.planner3.transit_fallback);
   const Planner3Settings& p3 = options.planner3;
   CHECK(p3.walk_probability == 0.5);
   CHECK(p3.escape_attempts == 7);
@@ -476,6 +477,7 @@ TEST_CASE("bad plan options are refused with the options path and the value writ
       {R"({"comfort_weight": -1})", "options.comfort_weight"},
       {R"({"arm_potential_weight": 101})", "options.arm_potential_weight"},
       {R"({"reach_votes_swap": 1})", "options.reach_votes_swap"},
+      {R"({"transit_fallback": "yes"})", "options.transit_fallback"},
       {R"({"potential_grid": 1025})", "options.potential_grid: must be from 8 to 1024 (got 1025)"},
       {R"({"seed": -1})", "options.seed: must be an unsigned 64-bit integer (got -1)"},
       {R"({"time_limit_s": 0})", "options.time_limit_s: must be > 0 (got 0)"},

@@ -323,6 +323,7 @@ TEST_CASE("normalized plan options name every key and read back to the same opti
                                         "comfort_weight",
                                         "arm_potential_weight",
                                         "reach_votes_swap",
+                                        "transit_fallback",
                                         "progress_interval_s"};
   const std::string defaults = api::normalized_plan_options("");
   CHECK(keys_of(defaults) == all);

@@ -31,10 +31,11 @@ Plan run(const Scene& scene, std::uint64_t seed = 1, const Planner3Settings& set
   return plan_planner3(scene, settings, context);
 }
 
-// Seed 3: a seed whose plan has the paper's whole sequence (of seeds 1 to 20, 3, 5, 11 and 18
-// have it; the others that solve swap the grasps without the one-arm transit)
+// Seed 39: a seed whose plan has the paper's whole sequence, and solves in about a second (of
+// seeds 21 to 40, 22, 26, 34, 38 and 39 have it; most others swap the grasps without the one-arm
+// transit, their right arm already beyond the block when the bar passes it)
 const Plan& figure1_plan() {
-  static const Plan plan = run(load("scenes/figure-1.json"), 3);
+  static const Plan plan = run(load("scenes/figure-1.json"), 39);
   return plan;
 }
 
@@ -84,11 +85,26 @@ TEST_CASE("planner 3 solves figure-1 as the paper's Figure 1: a one-arm transit,
   CHECK(plan.stats.at("transits_one_arm") >= 1.0);
   CHECK(plan.stats.at("transits_two_arm") >= 1.0);
   CHECK(plan.stats.at("regrasps") >= 2.0);
-  for (const char* key :
-       {"time_ms", "potential_ms", "search_ms", "smoothing_ms", "check_ms", "minima",
-        "escapes_tried", "escapes_won", "random_walks", "transit_attempts", "transit_failures",
-        "transit_no_goal", "transit_no_obstacle", "one_arm_blocked_by_other", "backtracks",
-        "down_steps", "smoothing_gain", "transits_one_arm", "transits_two_arm"}) {
+  for (const char* key : {"time_ms",
+                          "potential_ms",
+                          "search_ms",
+                          "smoothing_ms",
+                          "check_ms",
+                          "minima",
+                          "escapes_tried",
+                          "escapes_won",
+                          "random_walks",
+                          "transit_attempts",
+                          "transit_failures",
+                          "transit_no_goal",
+                          "transit_no_obstacle",
+                          "transit_fallbacks",
+                          "one_arm_blocked_by_other",
+                          "backtracks",
+                          "down_steps",
+                          "smoothing_gain",
+                          "transits_one_arm",
+                          "transits_two_arm"}) {
     INFO(key);
     CHECK(plan.stats.count(key) == 1);
   }
@@ -96,6 +112,20 @@ TEST_CASE("planner 3 solves figure-1 as the paper's Figure 1: a one-arm transit,
   CHECK(plan.stats.at("escapes_won") >= 1.0);
   CHECK(plan.stats.at("smoothing_gain") > 0.0);
   CHECK(plan.stats.at("smoothing_gain") < 1.0);
+}
+
+TEST_CASE("planner 3 tries the other kind of transit only with transit_fallback", "[planner3]") {
+  // figure-1 meets minima where the kind the statistics choose has nothing to aim at
+  CHECK(figure1_plan().stats.at("transit_fallbacks") >= 1.0);
+  const Scene scene = load("scenes/figure-1.json");
+  Planner3Settings paper;
+  paper.transit_fallback = false;
+  paper.max_minima = 200;
+  const Plan plan = run(scene, 39, paper);
+  // transits with nothing to aim at were met, and not followed by the other kind
+  CHECK(plan.stats.at("transit_no_goal") + plan.stats.at("transit_no_obstacle") >= 1.0);
+  CHECK(plan.stats.at("transit_fallbacks") == 0.0);
+  if (plan.status == PlanStatus::Solved) require_accepted(scene, plan);
 }
 
 TEST_CASE("planner 3 solves figure-5", "[planner3]") {
@@ -182,8 +212,8 @@ TEST_CASE("planner 3 gives the same plan for the same seed, natively and in wasm
   CHECK(plan_digest(again) == plan_digest(figure5_plan()));
   // Golden: a change to the grid, the potentials, the random draws or the trigonometry that
   // changes the plan shows here, in both builds.
-  CHECK(plan_digest(figure5_plan()) == "4815bd395bacd1f0");
-  CHECK(plan_digest(figure1_plan()) == "86176986ab051de3");
+  CHECK(plan_digest(figure5_plan()) == "a879c51e51bb78bb");
+  CHECK(plan_digest(figure1_plan()) == "b157d58b4e0aec12");
   // another seed draws other walks; the plan is still accepted
   const Plan other = run(scene, 7);
   require_accepted(scene, other);

@@ -224,7 +224,7 @@ test('readPlanOptions gives every key normalized, or the options reader\'s messa
     'glue_increments', 'max_jump_points', 'jump_max_expansions', 'successor_order',
     'walk_probability', 'escape_attempts', 'walk_max_steps', 'max_minima', 'transit_walk_max_steps',
     'transit_max_motions', 'transit_goals_tried', 'smoothing_trials', 'potential_grid',
-    'comfort_weight', 'arm_potential_weight', 'reach_votes_swap',
+    'comfort_weight', 'arm_potential_weight', 'reach_votes_swap', 'transit_fallback',
     'progress_interval_s']);
   assert.deepEqual(normalized.grid, [64, 64, 60]);
   assert.equal(normalized.seed, 42);

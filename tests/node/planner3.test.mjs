@@ -17,7 +17,7 @@ const untimed = (text) => text.replace(/("[A-Za-z0-9_]*_ms"):(-?[0-9][0-9.eE+-]*
 // Planner 3's own keys, and those it shares with other planners (docs/api.md).
 const planner3Keys = ['walk_probability', 'escape_attempts', 'walk_max_steps', 'max_minima',
   'transit_walk_max_steps', 'transit_max_motions', 'transit_goals_tried', 'smoothing_trials',
-  'potential_grid', 'comfort_weight', 'arm_potential_weight', 'reach_votes_swap',
+  'potential_grid', 'comfort_weight', 'arm_potential_weight', 'reach_votes_swap', 'transit_fallback',
   'cgrasp_cells_per_turn', 'closeness_increments', 'glue_increments',
   'arbitration', 'arbitration_epsilon', 'transit_step_deg', 'transit_shortcuts', 'seed',
   'time_limit_s'];
@@ -80,17 +80,17 @@ describe('Planner 3 in wasm', () => {
       });
   }
 
-  test('figure-1 with seed 3: the plan document is the native CLI\'s, byte for byte but timings',
+  test('figure-1 with seed 6: the plan document is the native CLI\'s, byte for byte but timings',
     { skip: needsCli, timeout: 600_000 }, (t) => {
-      const wasm = api.plan(readRepoFile('scenes/figure-1.json'), { planner: 3, seed: 3 });
-      const cli = runCli(['plan', 'scenes/figure-1.json', '--planner', '3', '--seed', '3',
+      const wasm = api.plan(readRepoFile('scenes/figure-1.json'), { planner: 3, seed: 6 });
+      const cli = runCli(['plan', 'scenes/figure-1.json', '--planner', '3', '--seed', '6',
         '--json', '-o', '-']);
       // 0 solved, 1 any other status; 2 would be a refused input
       assert.ok(cli.status === 0 || cli.status === 1, `exit ${cli.status}: ${cli.stderr}`);
       assert.ok(cli.stdout.endsWith('\n'), 'the CLI ends its document with a newline');
       const native = cli.stdout.slice(0, -1);
       assert.equal(JSON.parse(native).planner, 'planner3');
-      assert.equal(JSON.parse(native).seed, 3);
+      assert.equal(JSON.parse(native).seed, 6);
       assert.equal(cli.status, JSON.parse(native).status === 'solved' ? 0 : 1);
       // Where a run stops at its time limit depends on the machine, so two timeouts differ.
       const statuses = [JSON.parse(wasm).status, JSON.parse(native).status];
@@ -100,7 +100,7 @@ describe('Planner 3 in wasm', () => {
       }
       assert.equal(untimed(wasm), untimed(native));
       assert.equal(api.planDigest(wasm), api.planDigest(native));
-      // seed 3 solves in about a second natively: a plan with transits to compare
+      // seed 6 solves in about a second natively: a plan with transits to compare
       assert.equal(statuses[1], 'solved');
     });
 });

@@ -11,7 +11,7 @@ import { readRepoFile } from './support.mjs';
 const planner3Stats = {
   time_ms: 1234.5, regrasps: 2, minima: 12345, escapes_tried: 40, escapes_won: 9,
   random_walks: 31, transits_one_arm: 1, transits_two_arm: 2, transit_attempts: 11,
-  transit_failures: 8, transit_no_goal: 3, transit_no_obstacle: 4, backtracks: 5, down_steps: 6789,
+  transit_failures: 8, transit_no_goal: 3, transit_no_obstacle: 4, transit_fallbacks: 7, backtracks: 5, down_steps: 6789,
   smoothing_gain: 0.4567, potential_ms: 12.4, search_ms: 980.6, smoothing_ms: 40, check_ms: 7.5,
 };
 
@@ -29,6 +29,7 @@ test('planner 3\'s search figures name every stat of planner3.h, in words, with 
     'transits failed': '8',
     'transits without a goal region': '3',
     'one-arm transits without an obstacle': '4',
+    'transits of the other kind tried': '7',
     'joint travel removed by smoothing': '45.7 %',
     'time: potential': '12 ms',
     'time: search': '981 ms',

@@ -47,6 +47,12 @@ struct Planner3Settings {
   // (then a minimum met without any collision gets a one-arm transit with no obstacle to go
   // around, and the attempt fails).
   bool reach_votes_swap = true;
+  // The paper's rule picks one kind of transit per minimum. When that kind has nothing to aim at
+  // (its goal region's scan is empty, or a one-arm transit has no obstacle hit to go around), true
+  // tries the other kind at once, in the same attempt; false is the paper's rule alone, whose
+  // attempt then fails (on figure-1 most transit attempts ended so, at the two minima that need a
+  // swap or a one-arm transit the statistics did not choose).
+  bool transit_fallback = true;
   // The paper's empirical choice between the two sorts of escape.
   double walk_probability = 0.8;
   // What the paper leaves open (RPP's two key knobs, background 2.6-2.7):
@@ -73,7 +79,8 @@ struct Planner3Settings {
 /// Stats besides time_ms and regrasps: minima, escapes_tried, escapes_won, random_walks,
 /// transits_one_arm, transits_two_arm (found and kept on the path), transit_attempts,
 /// transit_failures, transit_no_goal (scans that found the goal region empty),
-/// transit_no_obstacle (one-arm transits with no obstacle hit to go around), backtracks,
+/// transit_no_obstacle (one-arm transits with no obstacle hit to go around), transit_fallbacks
+/// (attempts that tried the other kind, transit_fallback), backtracks,
 /// down_steps, smoothing_gain (fraction of the path's joint travel removed), and the phase times
 /// potential_ms, search_ms, smoothing_ms, check_ms.
 Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanContext& context);
