@@ -530,17 +530,29 @@ class Search {
     for (std::size_t i = 1; i < branch.size(); ++i) {
       Step& s = branch[i];
       if (!s.unchecked) continue;
-      const Step& at = branch[i - 1];
-      signed char* known = at.on_grid ? memo_.step(at.coords, s.from_index) : nullptr;
-      bool free = known != nullptr && *known >= 0 ? *known == 1 : false;
-      if (known == nullptr || *known < 0) {
-        free = motion(at.coords.pairing).step_free(at.drawn, s.exact, scratch);
-        if (known != nullptr) *known = free ? 1 : 0;
-      }
-      if (!free) return i;
+      if (!step_is_free(branch[i - 1], s.from_index, s.exact, scratch)) return i;
       s.unchecked = false;
     }
     return branch.size();
+  }
+
+  // Whether the transfer step from `at` to its k-th adjacent point, whose configuration is `to`,
+  // is free: the memo's verdict when `at` is a grid point's own configuration, else tested (and
+  // kept when it is).
+  bool step_is_free(const Step& at, std::size_t k, const Config& to, std::vector<Config>& scratch) {
+    signed char* known = at.on_grid ? memo_.step(at.coords, k) : nullptr;
+    if (known != nullptr && *known >= 0) return *known == 1;
+    const bool free = motion(at.coords.pairing).step_free(at.drawn, to, scratch);
+    if (known != nullptr) *known = free ? 1 : 0;
+    return free;
+  }
+
+  // The step to `to`, the k-th adjacent point of the step before it, at its configuration `c`.
+  Step grid_step(const Chain3Coords& to, std::size_t k, const Config& c) const {
+    Step s = make_step(to, c);
+    s.on_grid = true;
+    s.from_index = k;
+    return s;
   }
 
   // The adjacent points of `c`: the memo's, else computed into `own`.
@@ -552,21 +564,11 @@ class Search {
   }
 
   // The transfer step from branch.back() to its k-th adjacent point `to`, whose configuration `c`
-  // is free: appended when the motion is (the memo's verdict when the step is between grid
-  // points, else tested).
+  // is free: appended when the motion is.
   bool take_step(std::vector<Step>& branch, const Chain3Coords& to, std::size_t k, const Config& c,
                  std::vector<Config>& scratch) {
-    const Step& at = branch.back();
-    signed char* known = at.on_grid ? memo_.step(at.coords, k) : nullptr;
-    if (known != nullptr && *known == 0) return false;
-    Step s = make_step(to, c);
-    s.on_grid = true;
-    if (known == nullptr || *known < 0) {
-      const bool free = motion(at.coords.pairing).step_free(at.drawn, s.exact, scratch);
-      if (known != nullptr) *known = free ? 1 : 0;
-      if (!free) return false;
-    }
-    branch.push_back(std::move(s));
+    if (!step_is_free(branch.back(), k, c, scratch)) return false;
+    branch.push_back(grid_step(to, k, c));
     return true;
   }
 
@@ -614,10 +616,8 @@ class Search {
         if (!(r.free && within_joint_limits(scene_, c))) continue;
       }
       if (lazy) {
-        Step s = make_step(next[k], c);
-        s.on_grid = true;
+        Step s = grid_step(next[k], k, c);
         s.unchecked = true;
-        s.from_index = k;
         branch.push_back(std::move(s));
         continue;
       }
