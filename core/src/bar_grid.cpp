@@ -258,8 +258,8 @@ BarGrid build_bar_grid(const Scene& scene, const BarGridSpec& spec,
   BarGrid g;
   g.spec = spec;
   g.origin = ws.lo;
-  g.dx = (ws.hi.x() - ws.lo.x()) / spec.nx;
-  g.dy = (ws.hi.y() - ws.lo.y()) / spec.ny;
+  g.dx = spec.cell_m > 0.0 ? spec.cell_m : (ws.hi.x() - ws.lo.x()) / spec.nx;
+  g.dy = spec.cell_m > 0.0 ? spec.cell_m : (ws.hi.y() - ws.lo.y()) / spec.ny;
   g.dtheta = kTwoPi / spec.ntheta;
   const int nx = spec.nx;
   const int ny = spec.ny;

@@ -340,3 +340,20 @@ TEST_CASE("a margin blocks the cells within it of an obstacle", "[bar_grid]") {
   }
   CHECK(grown_free < plain_free);
 }
+
+TEST_CASE("square cells of a given size stop short of the workspace and agree with the exact test",
+          "[bar_grid]") {
+  const Scene s = bundled("figure-1");
+  BarGridSpec spec{50, 40, 24, 0.0};
+  spec.cell_m = 0.17;  // 8.5 x 6.8 m of figure-1's 10 x 8
+  const BarGrid g = build_bar_grid(s, spec);
+  CHECK(g.dx == 0.17);
+  CHECK(g.dy == 0.17);
+  CHECK_THAT(g.pose(49, 39, 0).x, WithinAbs(0.17 * 49.5, 1e-12));
+  CHECK_THAT(g.pose(49, 39, 0).y, WithinAbs(0.17 * 39.5, 1e-12));
+  long free_cells = 0;
+  long tested = 0;
+  CHECK(disagreements(s, g, 1, free_cells, tested) == 0);
+  CHECK(free_cells > tested / 10);
+  CHECK(free_cells < tested - tested / 10);
+}

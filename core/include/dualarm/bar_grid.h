@@ -15,6 +15,9 @@ struct BarGridSpec {
   int ny = 128;
   int ntheta = 120;       // theta wraps: cell k has theta = k * 2 pi / ntheta
   double margin_m = 0.0;  // m, added to the bar's radius for the occupancy (a safety margin)
+  // m; > 0: square cells of this size from the workspace's min (nx, ny of them, which may stop
+  // short of its max), for a grid that must agree with another one; 0 divides the workspace
+  double cell_m = 0.0;
 };
 
 /// Cell (i, j, k): pose x = min.x + (i + 0.5) dx, y = min.y + (j + 0.5) dy, theta = k dtheta.
