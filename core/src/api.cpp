@@ -91,6 +91,7 @@ const std::initializer_list<std::string_view> kOptionKeys = {"planner",
                                                              "allow_regrasps",
                                                              "arbitration",
                                                              "arbitration_epsilon",
+                                                             "bar_potential",
                                                              "closeness_cells",
                                                              "transit_step_deg",
                                                              "bar_margin_m",
@@ -121,6 +122,7 @@ const std::initializer_list<std::string_view> kOptionKeys = {"planner",
                                                              "progress_interval_s"};
 // In the order of the enum, so that read_choice's index casts to it.
 const std::initializer_list<std::string_view> kArbitrationNames = {"min_plus_max", "sum"};
+const std::initializer_list<std::string_view> kBarPotentialNames = {"control_points", "cobj_nf1"};
 const std::initializer_list<std::string_view> kPlacementNames = {"run_ends", "roomiest"};
 const std::initializer_list<std::string_view> kSuccessorNames = {"goal_then_size", "index"};
 
@@ -215,6 +217,11 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
     if (const auto k = json_util::read_choice(*v, "arbitration", issues, kArbitrationNames)) {
       out.planner1.arbitration = static_cast<Arbitration>(*k);
       out.planner3.arbitration = static_cast<Arbitration>(*k);
+    }
+  }
+  if (const auto* v = optional_member(root, "bar_potential")) {
+    if (const auto k = json_util::read_choice(*v, "bar_potential", issues, kBarPotentialNames)) {
+      out.planner3.bar_potential = static_cast<Planner3Settings::BarPotentialKind>(*k);
     }
   }
   if (const auto* v = optional_member(root, "arbitration_epsilon")) {
@@ -539,6 +546,9 @@ std::string normalized_plan_options(std::string_view options_text) {
   const Arbitration arbitration = third ? p3.arbitration : p.arbitration;
   out["arbitration"] = arbitration == Arbitration::Sum ? "sum" : "min_plus_max";
   out["arbitration_epsilon"] = third ? p3.arbitration_epsilon : p.arbitration_epsilon;
+  out["bar_potential"] = p3.bar_potential == Planner3Settings::BarPotentialKind::CobjNf1
+                             ? "cobj_nf1"
+                             : "control_points";
   out["closeness_cells"] = p.closeness_cells;
   out["transit_step_deg"] = (third ? p3.transit_step_rad : p.transit_step_rad) * 180.0 / kPi;
   out["bar_margin_m"] = p.bar_margin_m;

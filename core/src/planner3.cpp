@@ -1,5 +1,6 @@
 #include "dualarm/planner3.h"
 
+#include "dualarm/bar_grid.h"
 #include "dualarm/collision.h"
 #include "dualarm/detmath.h"
 #include "dualarm/geometry.h"
@@ -31,10 +32,17 @@ using detail::kMaxRefineDepth;
 constexpr double kTieWeight = 1e-3;
 // Expansions of the grid search that joins a transit's end to its goal configuration.
 constexpr long kJoinExpansions = 3'000;
+// Expansions of each one-arm grid search of a transit made in turn (Search::in_turn).
+constexpr long kInTurnExpansions = 1'000;
 // Expansions of the grid search after the straight motions of a direct transit.
 constexpr long kDirectExpansions = 300;
 // The wavefront's value at which a transit's effectors count as arrived.
 constexpr double kArrivedCells = 2.0;
+// cobj_nf1's value where the bar cannot go: beyond any path's steps
+constexpr std::uint16_t kUnreachedSteps = 0xFFFF;
+// The most points of the closed chain's (ix, iy, itheta) grid that bar_potential CobjNf1 takes
+// (2 bytes each, and a byte for the bar's grid): 64 M.
+constexpr std::int64_t kMaxCobjPoints = std::int64_t{1} << 26;
 
 std::optional<std::string> bad_settings(const Planner3Settings& s) {
   if (!(s.walk_probability >= 0.0 && s.walk_probability <= 1.0)) {
@@ -182,6 +190,9 @@ struct BarPotential {
   std::array<std::vector<std::int32_t>, 2> elbow;
   std::array<std::vector<std::int32_t>, 2> wrist;
   std::vector<std::uint8_t> free_points;  // the grid's cells free of obstacles (radius 0)
+  // bar_potential CobjNf1: NF1 over the closed chain's (ix, iy, itheta) points, in steps
+  // (kUnreachedSteps where the bar is blocked or cut off), else empty
+  std::vector<std::uint16_t> cobj;
 
   double value(const std::vector<std::int32_t>& v, const Vec2& at) const {
     return nf1_value(grid, v, at, unreached);
@@ -409,6 +420,14 @@ class Search {
   }
 
   double bar_potential(const Chain3Coords& c) const {
+    if (!potential_.cobj.empty()) {
+      const auto k = (static_cast<std::size_t>(c.itheta) * static_cast<std::size_t>(grid_.ny) +
+                      static_cast<std::size_t>(c.iy)) *
+                         static_cast<std::size_t>(grid_.nx) +
+                     static_cast<std::size_t>(c.ix);
+      // twice the steps: the scale of the two ends' sum, which the other terms' weights assume
+      return 2.0 * potential_.cobj[k];
+    }
     const double x = grid_.origin.x() + (c.ix + 0.5) * grid_.step_m;
     const double y = grid_.origin.y() + (c.iy + 0.5) * grid_.step_m;
     double s = 0.0;
@@ -687,18 +706,52 @@ class Search {
     return in_goal_sector(aim, out) && validity_.is_free(out);
   }
 
-  // The transit_goals_tried goals of `aim` nearest `c` by joint travel, nearest first.
-  std::vector<std::size_t> nearest_goals(const TransitAim& aim, const Config& c) const {
+  // The `tries` goals of `aim` nearest `c` by joint travel (transit_goals_tried when 0), nearest
+  // first.
+  std::vector<std::size_t> nearest_goals(const TransitAim& aim, const Config& c,
+                                         std::size_t tries = 0) const {
     std::vector<std::pair<double, std::size_t>> near;
     for (std::size_t k = 0; k < aim.goals.size(); ++k) {
       near.emplace_back(joint_travel(unwrapped_near(aim.goals[k], c, scene_), c), k);
     }
     std::stable_sort(near.begin(), near.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
-    const auto tries = static_cast<std::size_t>(settings_.transit_goals_tried);
+    if (tries == 0) tries = static_cast<std::size_t>(settings_.transit_goals_tried);
     std::vector<std::size_t> out;
     for (std::size_t t = 0; t < near.size() && t < tries; ++t) out.push_back(near[t].second);
     return out;
+  }
+
+  // With transit_shortcuts, a transit from `from` to one of the goals of `aim` (both arms moving)
+  // made of two one-arm transits, each a grid search over its arm's 3 joints: one arm goes to the
+  // goal's joints, then the other, or the other way round, to the nearest goals first. Far
+  // cheaper than a search over the 6 joints together, and enough for the start's grasp, where the
+  // arms begin apart (the paper plans every transit by RPP).
+  bool in_turn(const TransitAim& aim, const Config& from, std::vector<Config>& out) {
+    if (!settings_.transit_shortcuts) return false;
+    TransitSettings ts =
+        detail::transit_settings(settings_.transit_step_rad, kInTurnExpansions, true);
+    const std::size_t tries = 4 * static_cast<std::size_t>(settings_.transit_goals_tried);
+    for (const std::size_t k : nearest_goals(aim, from, tries)) {
+      const Config to = unwrapped_near(aim.goals[k], from, scene_);
+      for (const std::size_t first : {std::size_t{0}, std::size_t{1}}) {
+        Config mid = from;
+        mid.arms[first] = to.arms[first];
+        if (!validity_.is_free(mid)) continue;
+        ts.moving = {first == 0, first == 1};
+        const TransitResult a = plan_transit(validity_, from, mid, ts, context_);
+        if (stopped()) return false;
+        if (!a.found) continue;
+        ts.moving = {first == 1, first == 0};
+        const TransitResult b = plan_transit(validity_, a.waypoints.back(), to, ts, context_);
+        if (stopped()) return false;
+        if (!b.found) continue;
+        out = a.waypoints;
+        out.insert(out.end(), b.waypoints.begin() + 1, b.waypoints.end());
+        return true;
+      }
+    }
+    return false;
   }
 
   // With transit_shortcuts, the straight motions (and a short grid search) of plan_transit from
@@ -706,8 +759,11 @@ class Search {
   // often suffice (the paper plans every transit by RPP).
   bool direct(const TransitAim& aim, const Config& from, std::vector<Config>& out) {
     if (!settings_.transit_shortcuts) return false;
+    // a swap's arms must pass each other, which a short search over their 6 joints does not find
+    // (figure-1: not once in 162 swaps over 20 seeds): its straight motions alone
+    const bool swap = aim.moving[0] && aim.moving[1];
     TransitSettings ts =
-        detail::transit_settings(settings_.transit_step_rad, kDirectExpansions, true);
+        detail::transit_settings(settings_.transit_step_rad, swap ? 0 : kDirectExpansions, true);
     ts.moving = aim.moving;
     for (const std::size_t k : nearest_goals(aim, from)) {
       const Config to = unwrapped_near(aim.goals[k], from, scene_);
@@ -769,6 +825,7 @@ class Search {
     const int start_cuts = barrier_cuts(aim, from);
     const double step = settings_.transit_step_rad;
     std::vector<Config> cand;
+    std::vector<std::pair<Config, Config>> blocked;  // motions that verify found blocked
     auto neighbours = [&](const Config& c) {
       cand.clear();
       for (std::size_t i = 0; i < 2; ++i) {
@@ -793,7 +850,26 @@ class Search {
         }
         return false;
       }
-      return barrier_cuts(aim, n) == start_cuts && validity_.is_motion_free(out.back(), n);
+      if (barrier_cuts(aim, n) != start_cuts) return false;
+      for (const auto& [a, b] : blocked) {
+        if (a.arms == out.back().arms && b.arms == n.arms) return false;  // the bar is fixed
+      }
+      return true;
+    };
+    // Whether the motions of `out` are free, tested in order from the first not yet tested: a
+    // blocked one is kept in `blocked`, and `out` ends before it. Most transits fail, and their
+    // motions are never tested: only those of one that arrives (its configurations are, by take).
+    std::size_t verified = 1;
+    auto verify = [&] {
+      for (; verified < out.size(); ++verified) {
+        if (!validity_.is_interior_free(out[verified - 1], out[verified])) {
+          blocked.emplace_back(out[verified - 1], out[verified]);
+          out.resize(verified);
+          u = aim_value(aim, out.back(), pts);
+          return false;
+        }
+      }
+      return true;
     };
     for (;;) {
       if (!context_.keep_going(progress(), "transit search")) return false;
@@ -820,6 +896,7 @@ class Search {
         if (!moved) break;
       }
       if (u <= kArrivedCells * (aim.moving[0] + aim.moving[1])) {
+        if (!verify()) continue;
         Config g;
         if (!aim.exact_goal && goal_near(aim, out.back(), pairing, g) &&
             join(aim, out.back(), g, out)) {
@@ -1138,7 +1215,7 @@ class Search {
       for (const Chain3Found& f : scan.found) aim.goals.push_back(f.config);
       std::vector<Config> w;
       long other = 0;
-      bool found = direct(aim, s, w) || plan_transit_rpp(aim, s, p, w, other);
+      bool found = in_turn(aim, s, w) || direct(aim, s, w) || plan_transit_rpp(aim, s, p, w, other);
       // then goals spread over the whole cross-section, each with a longer grid search
       TransitSettings ts =
           detail::transit_settings(settings_.transit_step_rad, kJoinExpansions, true);
@@ -1295,6 +1372,42 @@ bool transfer_waypoints(const ChainMotion& m, const std::vector<Config>& pts,
   return m.append(pts.back(), out, 0, false);
 }
 
+// NF1 over the bar's configuration grid: breadth-first steps from the goal's point through the
+// points where the bar is free, each of x, y and theta (which wraps) one step either way, front
+// by front; kUnreachedSteps where the bar is blocked or cut off from the goal.
+std::vector<std::uint16_t> cobj_nf1(const BarGrid& bars, const std::array<int, 3>& goal) {
+  const int nx = bars.spec.nx;
+  const int ny = bars.spec.ny;
+  const int nt = bars.spec.ntheta;
+  std::vector<std::uint16_t> d(bars.free.size(), kUnreachedSteps);
+  using Cell = std::array<std::int16_t, 3>;  // kMaxCobjPoints keeps each axis within 16 bits
+  std::vector<Cell> front;
+  std::vector<Cell> next;
+  std::uint16_t steps = 0;
+  const auto visit = [&](int i, int j, int k) {
+    const auto u = static_cast<std::size_t>(bars.index(i, j, k));
+    if (d[u] != kUnreachedSteps || bars.free[u] == 0) return;
+    d[u] = steps;
+    next.push_back(
+        {static_cast<std::int16_t>(i), static_cast<std::int16_t>(j), static_cast<std::int16_t>(k)});
+  };
+  visit(goal[0], goal[1], goal[2]);
+  while (!next.empty() && steps + 1 < kUnreachedSteps) {
+    front.swap(next);
+    next.clear();
+    ++steps;
+    for (const auto& [i, j, k] : front) {
+      if (i > 0) visit(i - 1, j, k);
+      if (i + 1 < nx) visit(i + 1, j, k);
+      if (j > 0) visit(i, j - 1, k);
+      if (j + 1 < ny) visit(i, j + 1, k);
+      visit(i, j, k > 0 ? k - 1 : nt - 1);
+      visit(i, j, k + 1 < nt ? k + 1 : 0);
+    }
+  }
+  return d;
+}
+
 }  // namespace
 
 Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanContext& context) {
@@ -1336,11 +1449,13 @@ Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanCon
     const int ny =
         std::max(4, static_cast<int>(std::lround(settings.potential_grid * size.y() / longer)));
     potential.grid = make_workspace_grid(scene, nx, ny);
-    const std::vector<std::uint8_t> free =
-        point_free_bitmap(scene, potential.grid, scene.object.radius);
-    const Segment goal_ends = bar_segment(scene.object, scene.goal.object);
-    potential.va = nf1(potential.grid, free, goal_ends.a);
-    potential.vb = nf1(potential.grid, free, goal_ends.b);
+    if (settings.bar_potential == Planner3Settings::BarPotentialKind::ControlPoints) {
+      const std::vector<std::uint8_t> free =
+          point_free_bitmap(scene, potential.grid, scene.object.radius);
+      const Segment goal_ends = bar_segment(scene.object, scene.goal.object);
+      potential.va = nf1(potential.grid, free, goal_ends.a);
+      potential.vb = nf1(potential.grid, free, goal_ends.b);
+    }
     potential.unreached = static_cast<double>(nx) * ny + 1.0;
     potential.free_points = point_free_bitmap(scene, potential.grid, 0.0);
     potential.rule = settings.arbitration;
@@ -1353,6 +1468,26 @@ Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanCon
                    grid.ny - 1),
         (static_cast<int>(std::lround(wrap_angle(g.theta) / grid.step_rad)) % grid.n + grid.n) %
             grid.n};
+  }
+  if (settings.bar_potential == Planner3Settings::BarPotentialKind::CobjNf1) {
+    const std::int64_t points = std::int64_t{grid.nx} * grid.ny * grid.n;
+    if (points > kMaxCobjPoints) {
+      return run.finish(PlanStatus::Failed,
+                        "planner 3: bar_potential cobj_nf1 needs the bar's grid of " +
+                            std::to_string(points) + " points, more than " +
+                            std::to_string(kMaxCobjPoints) +
+                            "; choose bar_potential control_points, or fewer "
+                            "cgrasp_cells_per_turn");
+    }
+    BarGridSpec spec;
+    spec.nx = grid.nx;
+    spec.ny = grid.ny;
+    spec.ntheta = grid.n;
+    spec.cell_m = grid.step_m;
+    const BarGrid bars =
+        build_bar_grid(scene, spec, [&] { return context.keep_going(0.0, "potential"); });
+    if (bars.stopped) return run.stopped("potential");
+    potential.cobj = cobj_nf1(bars, potential.goal);
   }
   if (settings.arm_potential_weight > 0.0) {
     // the arms' targets: the free grasp of the goal pose (either pairing) with the most

@@ -189,7 +189,7 @@ describe('Planner 3 in the page', () => {
         assert.equal(cli.status, nativePlan.status === 'solved' ? 0 : 1, cli.stderr);
         assert.equal(nativePlan.planner, 'planner3');
         assert.equal(nativePlan.seed, 6);
-        assert.equal(nativePlan.status, 'solved', 'figure-1 seed 6 solves natively in about a second');
+        assert.equal(nativePlan.status, 'solved', 'figure-1 seed 6 solves natively in about 0.2 s');
         const [browser, native] = planDigests([planText, nativeText]);
         assert.match(native, /^[0-9a-f]{16}$/);
         if (plan.status === 'timeout' || nativePlan.status === 'timeout') {

@@ -330,8 +330,13 @@ TEST_CASE("plan options set planner 3's keys, and the keys it shares with planne
     "cgrasp_cells_per_turn": 90, "closeness_increments": 2.5, "glue_increments": 0.5,
     "transit_step_deg": 6, "arbitration": "min_plus_max", "arbitration_epsilon": 0.25,
     "transit_shortcuts": false, "comfort_weight": 0, "arm_potential_weight": 1.5,
-    "reach_votes_swap": false, "transit_fallback": false})");
+    "reach_votes_swap": false, "transit_fallback": false, "bar_potential": "control_points"})");
   CHECK(options.planner == 3);
+  CHECK(options.planner3.bar_potential == Planner3Settings::BarPotentialKind::ControlPoints);
+  CHECK(api::read_plan_options(R"({"bar_potential": "cobj_nf1"})").planner3.bar_potential ==
+        Planner3Settings::BarPotentialKind::CobjNf1);
+  CHECK(api::read_plan_options("{}").planner3.bar_potential ==
+        Planner3Settings::BarPotentialKind::CobjNf1);
   CHECK(options.planner3.comfort_weight == 0.0);
   CHECK(options.planner3.arm_potential_weight == 1.5);
   CHECK_FALSE(options.planner3.reach_votes_swap);
@@ -478,6 +483,8 @@ TEST_CASE("bad plan options are refused with the options path and the value writ
       {R"({"arm_potential_weight": 101})", "options.arm_potential_weight"},
       {R"({"reach_votes_swap": 1})", "options.reach_votes_swap"},
       {R"({"transit_fallback": "yes"})", "options.transit_fallback"},
+      {R"({"bar_potential": "nf2"})", "options.bar_potential"},
+      {R"({"bar_potential": 1})", "options.bar_potential"},
       {R"({"potential_grid": 1025})", "options.potential_grid: must be from 8 to 1024 (got 1025)"},
       {R"({"seed": -1})", "options.seed: must be an unsigned 64-bit integer (got -1)"},
       {R"({"time_limit_s": 0})", "options.time_limit_s: must be > 0 (got 0)"},

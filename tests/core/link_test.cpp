@@ -297,6 +297,7 @@ TEST_CASE("normalized plan options name every key and read back to the same opti
                                         "allow_regrasps",
                                         "arbitration",
                                         "arbitration_epsilon",
+                                        "bar_potential",
                                         "closeness_cells",
                                         "transit_step_deg",
                                         "bar_margin_m",

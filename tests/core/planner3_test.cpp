@@ -31,11 +31,11 @@ Plan run(const Scene& scene, std::uint64_t seed = 1, const Planner3Settings& set
   return plan_planner3(scene, settings, context);
 }
 
-// Seed 39: a seed whose plan has the paper's whole sequence, and solves in about a second (of
-// seeds 21 to 40, 22, 26, 34, 38 and 39 have it; most others swap the grasps without the one-arm
-// transit, their right arm already beyond the block when the bar passes it)
+// Seed 33: its plan is the paper's sequence exactly (one one-arm transit of the right arm, then
+// one swap), solved in about 0.1 s natively. Of seeds 1 to 40, 27 have a one-arm transit of the
+// right arm before the swap (some two or more), and the others swap without one.
 const Plan& figure1_plan() {
-  static const Plan plan = run(load("scenes/figure-1.json"), 39);
+  static const Plan plan = run(load("scenes/figure-1.json"), 33);
   return plan;
 }
 
@@ -121,7 +121,7 @@ TEST_CASE("planner 3 tries the other kind of transit only with transit_fallback"
   Planner3Settings paper;
   paper.transit_fallback = false;
   paper.max_minima = 200;
-  const Plan plan = run(scene, 39, paper);
+  const Plan plan = run(scene, 33, paper);
   // transits with nothing to aim at were met, and not followed by the other kind
   CHECK(plan.stats.at("transit_no_goal") + plan.stats.at("transit_no_obstacle") >= 1.0);
   CHECK(plan.stats.at("transit_fallbacks") == 0.0);
@@ -133,6 +133,28 @@ TEST_CASE("planner 3 solves figure-5", "[planner3]") {
   const Plan& plan = figure5_plan();
   require_accepted(scene, plan);
   CHECK(count_kind(plan, SegmentKind::Transfer) >= 1);
+}
+
+TEST_CASE("planner 3 solves figure-5 with the paper's potential of the bar's two ends too",
+          "[planner3]") {
+  const Scene scene = load("scenes/figure-5.json");
+  Planner3Settings paper;
+  paper.bar_potential = Planner3Settings::BarPotentialKind::ControlPoints;
+  const Plan plan = run(scene, 1, paper);
+  require_accepted(scene, plan);
+  CHECK(plan_digest(plan) != plan_digest(figure5_plan()));
+}
+
+TEST_CASE("planner 3 refuses a bar grid too large for the potential over it, naming the way out",
+          "[planner3]") {
+  Scene scene = load("scenes/figure-5.json");
+  // 400 m square at the automatic 0.08 m step: about 2.9 G points of (x, y, theta)
+  scene.workspace.hi = scene.workspace.lo + Vec2{400.0, 400.0};
+  const Plan plan = run(scene);
+  CHECK(plan.status == PlanStatus::Failed);
+  CHECK_THAT(plan.message, Catch::Contains("bar_potential cobj_nf1 needs the bar's grid of"));
+  CHECK_THAT(plan.message, Catch::Contains("choose bar_potential control_points"));
+  CHECK(plan.segments.empty());
 }
 
 TEST_CASE("planner 3 solves at least 9 of 10 seeds of each figure within the default time limit",
@@ -212,8 +234,8 @@ TEST_CASE("planner 3 gives the same plan for the same seed, natively and in wasm
   CHECK(plan_digest(again) == plan_digest(figure5_plan()));
   // Golden: a change to the grid, the potentials, the random draws or the trigonometry that
   // changes the plan shows here, in both builds.
-  CHECK(plan_digest(figure5_plan()) == "a879c51e51bb78bb");
-  CHECK(plan_digest(figure1_plan()) == "b157d58b4e0aec12");
+  CHECK(plan_digest(figure5_plan()) == "b8f8462c4353cb1c");
+  CHECK(plan_digest(figure1_plan()) == "a4833e946ff632f8");
   // another seed draws other walks; the plan is still accepted
   const Plan other = run(scene, 7);
   require_accepted(scene, other);

@@ -218,7 +218,8 @@ test('a link whose scene is not JSON comes back with the scene reader\'s message
 test('readPlanOptions gives every key normalized, or the options reader\'s message', () => {
   const normalized = JSON.parse(api.readPlanOptions('{"grid":[64,64,60],"seed":42}'));
   assert.deepEqual(Object.keys(normalized), ['planner', 'grid', 'time_limit_s', 'seed',
-    'allow_regrasps', 'arbitration', 'arbitration_epsilon', 'closeness_cells', 'transit_step_deg',
+    'allow_regrasps', 'arbitration', 'arbitration_epsilon', 'bar_potential', 'closeness_cells',
+    'transit_step_deg',
     'bar_margin_m', 'arm_clearance_m', 'closeness_max_turn_deg', 'regrasp_placement',
     'transit_retries', 'transit_shortcuts', 'cgrasp_cells_per_turn', 'closeness_increments',
     'glue_increments', 'max_jump_points', 'jump_max_expansions', 'successor_order',

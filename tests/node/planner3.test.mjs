@@ -19,7 +19,7 @@ const planner3Keys = ['walk_probability', 'escape_attempts', 'walk_max_steps', '
   'transit_walk_max_steps', 'transit_max_motions', 'transit_goals_tried', 'smoothing_trials',
   'potential_grid', 'comfort_weight', 'arm_potential_weight', 'reach_votes_swap', 'transit_fallback',
   'cgrasp_cells_per_turn', 'closeness_increments', 'glue_increments',
-  'arbitration', 'arbitration_epsilon', 'transit_step_deg', 'transit_shortcuts', 'seed',
+  'arbitration', 'arbitration_epsilon', 'bar_potential', 'transit_step_deg', 'transit_shortcuts', 'seed',
   'time_limit_s'];
 
 /** The CLI's plan of `scene` with `options` written to an --options file: {status, text, stderr}. */
@@ -100,7 +100,7 @@ describe('Planner 3 in wasm', () => {
       }
       assert.equal(untimed(wasm), untimed(native));
       assert.equal(api.planDigest(wasm), api.planDigest(native));
-      // seed 6 solves in about a second natively: a plan with transits to compare
+      // seed 6 solves in about 0.2 s natively: a plan with a one-arm transit and a swap to compare
       assert.equal(statuses[1], 'solved');
     });
 });

@@ -1,8 +1,9 @@
 #pragma once
 /// Planner 3 of Koga and Latombe (section 6): arms in the bar's plane, two redundant 3-link arms,
 /// joint stops allowed. Randomized potential field planning (RPP, Barraquand and Latombe) on the
-/// implicit grid of the closed chain (chain3.h): down motions along a workspace potential of the
-/// bar's two ends to a local minimum; at a minimum a bounded number of escape attempts, each a
+/// implicit grid of the closed chain (chain3.h): down motions along a potential of the bar (by
+/// default NF1 over its own configurations; the paper's workspace potential of its two ends is
+/// bar_potential ControlPoints) to a local minimum; at a minimum a bounded number of escape attempts, each a
 /// random walk (probability 0.8) or a transit path (0.2) followed by a down motion, won when the
 /// new minimum is lower; random backtracking onto the current path when all fail. The transit's
 /// kind comes from the collisions met during the down motion: inter-arm collisions predominating
@@ -22,13 +23,22 @@ namespace dualarm {
 
 struct Planner3Settings {
   Chain3Settings chain{};  // the closed chain's grid (paper: 3 degrees)
-  // The bar's potential: NF1 of each end over a workspace grid, arbitrated as in Planner 1.
+  // The workspace grid of the NF1 potentials (the bar's ends with ControlPoints, the arms'
+  // control points, the transits' wavefronts).
   int potential_grid = 128;  // cells along the workspace's longer side (Planner 1's 128)
   // Sum, not Planner 1's min + epsilon max: with one end leading the bar turns across its way,
   // which two arms holding both its ends seldom follow (figure-5: 4 of 4 seeds solved in about
   // 0.1 s with the sum, none in 6 s with min + 0.1 max).
   Arbitration arbitration = Arbitration::Sum;
   double arbitration_epsilon = 0.1;
+  // The bar's potential: ControlPoints is the paper's kind (background 2.4), the NF1 of each of
+  // its two ends over the workspace, arbitrated; it has minima of the bar's own, where one end
+  // draws it under an obstacle the other must go around. CobjNf1 is NF1 over the bar's own
+  // configurations on the closed chain's (x, y, theta) grid, with no minimum of the bar's own: the
+  // minima left are the arms', which the transits are for (figure-1, seeds 1 to 20: a median of
+  // 87 minima against 808).
+  enum class BarPotentialKind { ControlPoints, CobjNf1 };
+  BarPotentialKind bar_potential = BarPotentialKind::CobjNf1;
   // Weight of the arms' joint-range term added to the bar's potential: 0 is the bar's potential
   // alone, which is flat along the arms' redundancy, so that down motions never use it and stop at
   // a joint stop within a few steps; the term, the sum over limited joints of ((q - middle) /
@@ -63,11 +73,12 @@ struct Planner3Settings {
   double transit_step_rad = 3.0 * kPi / 180.0;  // joint grid increment (paper: 3 degrees)
   int transit_walk_max_steps = 30;              // duration bound of a transit's random walks
   long transit_max_motions = 1'500;             // motions tested per transit before it fails
-  int transit_goals_tried = 6;
-  // Before a transit's RPP, straight motions to its nearest goals (TransitSettings::shortcuts):
-  // a few motion checks that often suffice. Off, every transit is the paper's RPP.
-  bool transit_shortcuts =
-      true;  // scanned goal configurations a transit tries to join, nearest first
+  int transit_goals_tried =
+      6;  // scanned goal configurations a transit tries to join, nearest first
+  // Before a transit's RPP, straight motions to its nearest goals (TransitSettings::shortcuts),
+  // and for the start's grasp the arms in turn: a few motion checks or small searches that often
+  // suffice. Off, every transit is the paper's RPP.
+  bool transit_shortcuts = true;
   // Smoothing (paper: all subpaths, after the search): random shortcuts per subpath.
   int smoothing_trials = 120;
 };
