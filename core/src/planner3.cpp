@@ -662,11 +662,16 @@ class Search {
   double aim_value(const TransitAim& aim, const Config& c, std::array<ArmPoints, 2>& pts) const {
     double u = 0.0;
     for (std::size_t i = 0; i < 2; ++i) {
-      if (!aim.moving[i]) continue;
-      forward_kinematics(scene_.arms[i], c.arms[i], pts[i]);
-      u += nf1_value(potential_.grid, aim.wave[i], pts[i].effector(), potential_.unreached);
+      if (aim.moving[i]) u += arm_aim(aim, i, c.arms[i], pts[i]);
     }
     return u;
+  }
+
+  // Moving arm i's share of aim_value, with joints q.
+  double arm_aim(const TransitAim& aim, std::size_t i, const std::vector<double>& q,
+                 ArmPoints& pts) const {
+    forward_kinematics(scene_.arms[i], q, pts);
+    return nf1_value(potential_.grid, aim.wave[i], pts.effector(), potential_.unreached);
   }
 
   // The links of the barrier's arm that cut the barrier: a motion that does not pass through it
@@ -822,24 +827,37 @@ class Search {
     std::array<ArmPoints, 2> pts;
     double u = aim_value(aim, from, pts);
     long motions = 0;
+    std::vector<std::pair<double, std::size_t>> order;
     const int start_cuts = barrier_cuts(aim, from);
     const double step = settings_.transit_step_rad;
-    std::vector<Config> cand;
-    std::vector<std::pair<Config, Config>> blocked;  // motions that verify found blocked
+    // The moves to adjacent points of the joint grid (one joint of a moving arm by one step)
+    // within the stops, from `c` into `cand`; the moves are tried without copying `c`.
+    struct Move {
+      std::size_t arm;
+      std::size_t joint;
+      double delta;
+    };
+    std::vector<Move> cand;
+    std::vector<double> q;
     auto neighbours = [&](const Config& c) {
       cand.clear();
       for (std::size_t i = 0; i < 2; ++i) {
         if (!aim.moving[i]) continue;
         for (std::size_t j = 0; j < 3; ++j) {
           for (const double d : {-step, step}) {
-            Config n = c;
-            n.arms[i][j] += d;
-            if (!joints_within_limits(scene_.arms[i], n.arms[i])) continue;
-            cand.push_back(std::move(n));
+            q = c.arms[i];
+            q[j] += d;
+            if (joints_within_limits(scene_.arms[i], q)) cand.push_back({i, j, d});
           }
         }
       }
     };
+    auto moved = [](const Config& c, const Move& m) {
+      Config n = c;
+      n.arms[m.arm][m.joint] += m.delta;
+      return n;
+    };
+    std::vector<std::pair<Config, Config>> blocked;  // motions that verify found blocked
     auto take = [&](const Config& n) {
       ++motions;
       const CollisionResult r = check_collision(validity_.model, n);
@@ -877,23 +895,34 @@ class Search {
       // down motion
       for (;;) {
         if (motions >= settings_.transit_max_motions) break;
-        neighbours(out.back());
-        std::vector<std::pair<double, std::size_t>> order;
+        const Config& at = out.back();
+        neighbours(at);
+        // each arm's share of the potential at `at`: a move changes one arm's
+        std::array<double, 2> share{0.0, 0.0};
+        for (std::size_t i = 0; i < 2; ++i) {
+          if (aim.moving[i]) share[i] = arm_aim(aim, i, at.arms[i], pts[i]);
+        }
+        order.clear();
         for (std::size_t k = 0; k < cand.size(); ++k) {
-          const double v = aim_value(aim, cand[k], pts);
+          const Move& m = cand[k];
+          q = at.arms[m.arm];
+          q[m.joint] += m.delta;
+          const double mine = arm_aim(aim, m.arm, q, pts[m.arm]);
+          const double v = m.arm == 0 ? mine + share[1] : share[0] + mine;
           if (v < u) order.emplace_back(v, k);
         }
         std::stable_sort(order.begin(), order.end(),
                          [](const auto& a, const auto& b) { return a.first < b.first; });
-        bool moved = false;
+        bool went = false;
         for (const auto& [v, k] : order) {
-          if (!take(cand[k])) continue;
-          out.push_back(cand[k]);
+          Config n = moved(out.back(), cand[k]);
+          if (!take(n)) continue;
+          out.push_back(std::move(n));
           u = v;
-          moved = true;
+          went = true;
           break;
         }
-        if (!moved) break;
+        if (!went) break;
       }
       if (u <= kArrivedCells * (aim.moving[0] + aim.moving[1])) {
         if (!verify()) continue;
@@ -915,8 +944,9 @@ class Search {
         neighbours(out.back());
         if (cand.empty()) break;
         const auto k = static_cast<std::size_t>(rng_.below(cand.size()));
-        if (!take(cand[k])) continue;
-        out.push_back(cand[k]);
+        Config n = moved(out.back(), cand[k]);
+        if (!take(n)) continue;
+        out.push_back(std::move(n));
       }
       u = aim_value(aim, out.back(), pts);
     }
