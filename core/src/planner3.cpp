@@ -36,6 +36,9 @@ constexpr long kJoinExpansions = 3'000;
 constexpr long kInTurnExpansions = 1'000;
 // Expansions of the grid search after the straight motions of a direct transit.
 constexpr long kDirectExpansions = 300;
+// Rounds of lazy descents of an escape that would win (Search::run), before the last, tested
+// as it goes.
+constexpr int kLazyRounds = 8;
 // The wavefront's value at which a transit's effectors count as arrived.
 constexpr double kArrivedCells = 2.0;
 // cobj_nf1's value where the bar cannot go: beyond any path's steps
@@ -471,7 +474,7 @@ class Search {
 
   // Down motion from branch.back(): to the lowest free adjacent point while one is lower. The
   // collisions of the points it explores are counted into `hits`.
-  void descend(std::vector<Step>& branch, Hits& hits) {
+  void descend(std::vector<Step>& branch, Hits& hits, bool lazy = false) {
     std::vector<Chain3Coords> own;
     std::vector<std::pair<double, std::size_t>> order;
     std::vector<Config> scratch;
@@ -518,7 +521,16 @@ class Search {
             continue;
           }
         }
-        if (!take_step(branch, next[k], k, c, scratch)) continue;
+        if (lazy && at.on_grid) {
+          // the memo's verdict when known; else the motion is left untested (see walk)
+          const signed char* verdict = memo_.step(at.coords, k);
+          if (verdict != nullptr && *verdict == 0) continue;
+          Step s = grid_step(next[k], k, c);
+          s.unchecked = verdict == nullptr || *verdict < 0;
+          branch.push_back(std::move(s));
+        } else if (!take_step(branch, next[k], k, c, scratch)) {
+          continue;
+        }
         ++down_steps;
         moved = true;
         break;
@@ -1306,16 +1318,18 @@ class Search {
           if (stopped()) return false;
           continue;
         }
-        descend(branch, next_hits);
+        descend(branch, next_hits, true);
         if (stopped()) return false;
-        if (branch.back().u < path.back().u) {
-          // the lazy walk's motions: a blocked one ends the branch, which descends again
-          if (const std::size_t b = first_blocked(branch); b < branch.size()) {
-            branch.resize(b);
-            next_hits = Hits{};
-            descend(branch, next_hits);
-            if (stopped()) return false;
-          }
+        // The lazy walk's and descent's motions, once the escape would win: a blocked one ends the
+        // branch, which descends again (the memo keeps the verdict, so the descent goes another
+        // way); the last round tests every motion as it goes.
+        for (int round = 1; branch.back().u < path.back().u; ++round) {
+          const std::size_t b = first_blocked(branch);
+          if (b == branch.size()) break;
+          branch.resize(b);
+          next_hits = Hits{};
+          descend(branch, next_hits, round < kLazyRounds);
+          if (stopped()) return false;
         }
         if (branch.back().u < path.back().u) {
           path.insert(path.end(), branch.begin() + 1, branch.end());
