@@ -44,8 +44,9 @@ constexpr double kArrivedCells = 2.0;
 // cobj_nf1's value where the bar cannot go: beyond any path's steps
 constexpr std::uint16_t kUnreachedSteps = 0xFFFF;
 // The most points of the closed chain's (ix, iy, itheta) grid that bar_potential CobjNf1 takes
-// (2 bytes each, and a byte for the bar's grid): 64 M.
-constexpr std::int64_t kMaxCobjPoints = std::int64_t{1} << 26;
+// (2 bytes each, and a byte for the bar's grid): 32 M, about 100 MB, well within the wasm
+// module's 1 GB; figure-1's grid has 1.45 M.
+constexpr std::int64_t kMaxCobjPoints = std::int64_t{1} << 25;
 
 std::optional<std::string> bad_settings(const Planner3Settings& s) {
   if (!(s.walk_probability >= 0.0 && s.walk_probability <= 1.0)) {
@@ -1424,7 +1425,9 @@ std::vector<std::uint16_t> cobj_nf1(const BarGrid& bars, const std::array<int, 3
   const int ny = bars.spec.ny;
   const int nt = bars.spec.ntheta;
   std::vector<std::uint16_t> d(bars.free.size(), kUnreachedSteps);
-  using Cell = std::array<std::int16_t, 3>;  // kMaxCobjPoints keeps each axis within 16 bits
+  // chain3's finest step (1e-4 of the workspace's diagonal) keeps nx and ny within 10^4, and
+  // cells_per_turn is at most 200: 16 bits hold each axis
+  using Cell = std::array<std::int16_t, 3>;
   std::vector<Cell> front;
   std::vector<Cell> next;
   std::uint16_t steps = 0;
@@ -1518,8 +1521,9 @@ Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanCon
     if (points > kMaxCobjPoints) {
       return run.finish(PlanStatus::Failed,
                         "planner 3: bar_potential cobj_nf1 needs the bar's grid of " +
-                            std::to_string(points) + " points, more than " +
-                            std::to_string(kMaxCobjPoints) +
+                            std::to_string(grid.nx) + " x " + std::to_string(grid.ny) + " x " +
+                            std::to_string(grid.n) + " = " + std::to_string(points) +
+                            " points, and takes at most " + std::to_string(kMaxCobjPoints) +
                             "; choose bar_potential control_points, or fewer "
                             "cgrasp_cells_per_turn");
     }

@@ -148,11 +148,12 @@ TEST_CASE("planner 3 solves figure-5 with the paper's potential of the bar's two
 TEST_CASE("planner 3 refuses a bar grid too large for the potential over it, naming the way out",
           "[planner3]") {
   Scene scene = load("scenes/figure-5.json");
-  // 400 m square at the automatic 0.08 m step: about 2.9 G points of (x, y, theta)
+  // 400 m square at the automatic 0.081 m step: about 2.9 G points of (x, y, theta)
   scene.workspace.hi = scene.workspace.lo + Vec2{400.0, 400.0};
   const Plan plan = run(scene);
   CHECK(plan.status == PlanStatus::Failed);
-  CHECK_THAT(plan.message, Catch::Contains("bar_potential cobj_nf1 needs the bar's grid of"));
+  CHECK_THAT(plan.message, Catch::Contains("bar_potential cobj_nf1 needs the bar's grid of 4928 x "
+                                           "4928 x 120 = 2914222080 points"));
   CHECK_THAT(plan.message, Catch::Contains("choose bar_potential control_points"));
   CHECK(plan.segments.empty());
 }
