@@ -3,15 +3,16 @@
 /// joint stops allowed. Randomized potential field planning (RPP, Barraquand and Latombe) on the
 /// implicit grid of the closed chain (chain3.h): down motions along a potential of the bar (by
 /// default NF1 over its own configurations; the paper's workspace potential of its two ends is
-/// bar_potential ControlPoints) to a local minimum; at a minimum a bounded number of escape attempts, each a
-/// random walk (probability 0.8) or a transit path (0.2) followed by a down motion, won when the
-/// new minimum is lower; random backtracking onto the current path when all fail. The transit's
-/// kind comes from the collisions met during the down motion: inter-arm collisions predominating
-/// give a two-arm transit that swaps the grasps, otherwise a one-arm transit of the arm that hit
-/// obstacles most, around one of the obstacles it hit, with an artificial barrier from its grasp
-/// point to that obstacle. Each transit is itself planned by RPP in the moving arms' joint grid,
-/// drawn by wavefront potentials of the effectors, once a cross-section scan of C_grasp has shown
-/// that its goal region is not empty. Every subpath is smoothed; the plan is checked.
+/// bar_potential ControlPoints) to a local minimum; at a minimum a bounded number of escape
+/// attempts, each a random walk (probability 0.8) or a transit path (0.2) followed by a down
+/// motion, won when the new minimum is lower; random backtracking onto the current path when all
+/// fail. The transit's kind comes from the collisions met during the down motion: inter-arm
+/// collisions predominating give a two-arm transit that swaps the grasps, otherwise a one-arm
+/// transit of the arm that hit obstacles most, around one of the obstacles it hit, with an
+/// artificial barrier from its grasp point to that obstacle. Each transit is itself planned by RPP
+/// in the moving arms' joint grid, drawn by wavefront potentials of the effectors, once a
+/// cross-section scan of C_grasp has shown that its goal region is not empty. Every subpath is
+/// smoothed; the plan is checked.
 
 #include "dualarm/chain3.h"
 #include "dualarm/plan.h"
