@@ -1,6 +1,6 @@
 // Planner 3 in the page: listed in words, its selection shows the seed, the time limit and its own
 // settings (read by the core) in place of the other planners'; picking a 3-link scene selects it;
-// on figure-1 with seed 6 the page plans as the native CLI does, and the outcome's table shows the
+// on figure-1 with seed 33 the page plans as the native CLI does, and the outcome's table shows the
 // search's stats that the plan carries. Whether figure-1 is solved is not asserted here: that is
 // Planner 3's own test.
 
@@ -147,16 +147,16 @@ describe('Planner 3 in the page', () => {
         () => document.getElementById('planner-select').value === '3');
     });
 
-  session.test('planner 3 on figure-1 with seed 6 plans as the native CLI does; its stats in a table',
+  session.test('planner 3 on figure-1 with seed 33 plans as the native CLI does; its stats in a table',
     async ({ open, shot }) => {
       const page = await open();
       await showScene(page, 'figure-1.json');
       await waitUntil(page, 'planner 3 for figure-1',
         () => document.getElementById('planner-select').value === '3');
-      await setInput(page, 'seed-input', '6');
+      await setInput(page, 'seed-input', '33');
       await setInput(page, 'time-limit-input', String(timeLimitS));
       const settings = await settingsOf(page);
-      assert.deepEqual(settings, { ...planner3Defaults, seed: 6, time_limit_s: timeLimitS });
+      assert.deepEqual(settings, { ...planner3Defaults, seed: 33, time_limit_s: timeLimitS });
 
       const started = Date.now();
       await page.locator('#plan-button').click();
@@ -170,9 +170,9 @@ describe('Planner 3 in the page', () => {
       const sceneText = await page.evaluate(() => window.dualarmPage.sceneText());
       const plan = JSON.parse(planText);
       assert.equal(plan.planner, 'planner3');
-      assert.equal(plan.seed, 6);
+      assert.equal(plan.seed, 33);
       assert.match(outcome, new RegExp(`^${plan.status} in `));
-      console.log(`# figure-1, Planner 3 seed 6 in the page: ${plan.status} after ` +
+      console.log(`# figure-1, Planner 3 seed 33 in the page: ${plan.status} after ` +
         `${seconds.toFixed(2)} s, planner's time ${(plan.stats.time_ms / 1000).toFixed(2)} s`);
 
       // The native CLI, given the page's scene and settings, gives the same document.
@@ -188,8 +188,8 @@ describe('Planner 3 in the page', () => {
         const nativePlan = JSON.parse(nativeText);
         assert.equal(cli.status, nativePlan.status === 'solved' ? 0 : 1, cli.stderr);
         assert.equal(nativePlan.planner, 'planner3');
-        assert.equal(nativePlan.seed, 6);
-        assert.equal(nativePlan.status, 'solved', 'figure-1 seed 6 solves natively in about 0.2 s');
+        assert.equal(nativePlan.seed, 33);
+        assert.equal(nativePlan.status, 'solved', 'figure-1 seed 33 solves natively in about 0.1 s');
         const [browser, native] = planDigests([planText, nativeText]);
         assert.match(native, /^[0-9a-f]{16}$/);
         if (plan.status === 'timeout' || nativePlan.status === 'timeout') {

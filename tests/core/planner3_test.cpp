@@ -32,8 +32,8 @@ Plan run(const Scene& scene, std::uint64_t seed = 1, const Planner3Settings& set
 }
 
 // Seed 33: its plan is the paper's sequence exactly (one one-arm transit of the right arm, then
-// one swap), solved in about 0.1 s natively. Of seeds 1 to 40, 28 have a one-arm transit of the
-// right arm before the swap (some two or more), and the others swap without one.
+// one swap), solved in about 0.1 s natively. Of seeds 1 to 40, 33 have a one-arm transit of the
+// right arm before the swap (some two or three), and the others swap without one.
 const Plan& figure1_plan() {
   static const Plan plan = run(load("scenes/figure-1.json"), 33);
   return plan;
@@ -235,8 +235,8 @@ TEST_CASE("planner 3 gives the same plan for the same seed, natively and in wasm
   CHECK(plan_digest(again) == plan_digest(figure5_plan()));
   // Golden: a change to the grid, the potentials, the random draws or the trigonometry that
   // changes the plan shows here, in both builds.
-  CHECK(plan_digest(figure5_plan()) == "b8f8462c4353cb1c");
-  CHECK(plan_digest(figure1_plan()) == "133c940541c8ed48");
+  CHECK(plan_digest(figure5_plan()) == "075db84d099a5ddb");
+  CHECK(plan_digest(figure1_plan()) == "ec26abf8b789b11f");
   // another seed draws other walks; the plan is still accepted
   const Plan other = run(scene, 7);
   require_accepted(scene, other);

@@ -80,17 +80,17 @@ describe('Planner 3 in wasm', () => {
       });
   }
 
-  test('figure-1 with seed 6: the plan document is the native CLI\'s, byte for byte but timings',
+  test('figure-1 with seed 33: the plan document is the native CLI\'s, byte for byte but timings',
     { skip: needsCli, timeout: 600_000 }, (t) => {
-      const wasm = api.plan(readRepoFile('scenes/figure-1.json'), { planner: 3, seed: 6 });
-      const cli = runCli(['plan', 'scenes/figure-1.json', '--planner', '3', '--seed', '6',
+      const wasm = api.plan(readRepoFile('scenes/figure-1.json'), { planner: 3, seed: 33 });
+      const cli = runCli(['plan', 'scenes/figure-1.json', '--planner', '3', '--seed', '33',
         '--json', '-o', '-']);
       // 0 solved, 1 any other status; 2 would be a refused input
       assert.ok(cli.status === 0 || cli.status === 1, `exit ${cli.status}: ${cli.stderr}`);
       assert.ok(cli.stdout.endsWith('\n'), 'the CLI ends its document with a newline');
       const native = cli.stdout.slice(0, -1);
       assert.equal(JSON.parse(native).planner, 'planner3');
-      assert.equal(JSON.parse(native).seed, 6);
+      assert.equal(JSON.parse(native).seed, 33);
       assert.equal(cli.status, JSON.parse(native).status === 'solved' ? 0 : 1);
       // Where a run stops at its time limit depends on the machine, so two timeouts differ.
       const statuses = [JSON.parse(wasm).status, JSON.parse(native).status];
@@ -100,7 +100,7 @@ describe('Planner 3 in wasm', () => {
       }
       assert.equal(untimed(wasm), untimed(native));
       assert.equal(api.planDigest(wasm), api.planDigest(native));
-      // seed 6 solves in about 0.2 s natively: a plan with a one-arm transit and a swap to compare
+      // seed 33 solves in about 0.1 s natively: a plan with a one-arm transit and a swap to compare
       assert.equal(statuses[1], 'solved');
     });
 });

@@ -23,7 +23,11 @@
 namespace dualarm {
 
 struct Planner3Settings {
-  Chain3Settings chain{};  // the closed chain's grid (paper: 3 degrees)
+  // The closed chain's grid (paper: 3 degrees), each joint turning by up to 4 increments between
+  // adjacent points, not chain3's 3: more steps are allowed where a joint swings fast (figure-1,
+  // seeds 1 to 40 and 41 to 80: medians of 111 and 129 ms against 129 and 172; figure-5 105
+  // against 110 ms, native, two runs at a time).
+  Chain3Settings chain{.closeness_increments = 4.0};
   // The workspace grid of the NF1 potentials (the bar's ends with ControlPoints, the arms'
   // control points, the transits' wavefronts).
   int potential_grid = 128;  // cells along the workspace's longer side (Planner 1's 128)
