@@ -41,7 +41,7 @@ struct Planner3Settings {
   // draws it under an obstacle the other must go around. CobjNf1 is NF1 over the bar's own
   // configurations on the closed chain's (x, y, theta) grid, with no minimum of the bar's own: the
   // minima left are the arms', which the transits are for (figure-1, seeds 1 to 20: a median of
-  // 87 minima against 808).
+  // 36 minima against 926).
   enum class BarPotentialKind { ControlPoints, CobjNf1 };
   BarPotentialKind bar_potential = BarPotentialKind::CobjNf1;
   // Weight of the arms' joint-range term added to the bar's potential: 0 is the bar's potential
