@@ -777,11 +777,12 @@ class Search {
   // often suffice (the paper plans every transit by RPP).
   bool direct(const TransitAim& aim, const Config& from, std::vector<Config>& out) {
     if (!settings_.transit_shortcuts) return false;
-    // a swap's arms must pass each other, which a short search over their 6 joints does not find
-    // (figure-1: not once in 162 swaps over 20 seeds): its straight motions alone
-    const bool swap = aim.moving[0] && aim.moving[1];
+    // Both arms moving (a swap, or the start's grasp once in_turn has failed): straight motions
+    // alone. A swap's arms must pass each other, which a short search over their 6 joints does
+    // not find (figure-1: not once in 162 swaps over 20 seeds).
+    const bool both = aim.moving[0] && aim.moving[1];
     TransitSettings ts =
-        detail::transit_settings(settings_.transit_step_rad, swap ? 0 : kDirectExpansions, true);
+        detail::transit_settings(settings_.transit_step_rad, both ? 0 : kDirectExpansions, true);
     ts.moving = aim.moving;
     for (const std::size_t k : nearest_goals(aim, from)) {
       const Config to = unwrapped_near(aim.goals[k], from, scene_);
