@@ -43,6 +43,8 @@ constexpr int kLazyRounds = 8;
 constexpr double kArrivedCells = 2.0;
 // cobj_nf1's value where the bar cannot go: beyond any path's steps
 constexpr std::uint16_t kUnreachedSteps = 0xFFFF;
+// cobj_nf1's mark, while it runs, of a free point not yet reached
+constexpr std::uint16_t kOpenSteps = 0xFFFE;
 // The most points of the closed chain's (ix, iy, itheta) grid that bar_potential CobjNf1 takes
 // (2 bytes each, and a byte for the bar's grid): 32 M, about 100 MB, well within the wasm
 // module's 1 GB; figure-1's grid has 1.45 M.
@@ -180,6 +182,24 @@ struct ChainMotion {
   }
 };
 
+// bar_potential CobjNf1: NF1 over the closed chain's (ix, iy, itheta) points, in steps
+// (kUnreachedSteps where the bar is blocked or cut off), with a blocked border around each slice.
+struct CobjField {
+  int nx = 0;
+  int ny = 0;
+  int nt = 0;
+  std::vector<std::uint16_t> d;
+
+  bool empty() const { return d.empty(); }
+  std::size_t index(int ix, int iy, int itheta) const {
+    const auto px = static_cast<std::size_t>(nx) + 2;
+    const auto py = static_cast<std::size_t>(ny) + 2;
+    return (static_cast<std::size_t>(itheta) * py + static_cast<std::size_t>(iy) + 1) * px +
+           static_cast<std::size_t>(ix) + 1;
+  }
+  std::uint16_t steps(int ix, int iy, int itheta) const { return d[index(ix, iy, itheta)]; }
+};
+
 // The bar's potential: NF1 of its two ends towards their goal positions, arbitrated.
 struct BarPotential {
   WorkspaceGrid grid{};
@@ -194,9 +214,8 @@ struct BarPotential {
   std::array<std::vector<std::int32_t>, 2> elbow;
   std::array<std::vector<std::int32_t>, 2> wrist;
   std::vector<std::uint8_t> free_points;  // the grid's cells free of obstacles (radius 0)
-  // bar_potential CobjNf1: NF1 over the closed chain's (ix, iy, itheta) points, in steps
-  // (kUnreachedSteps where the bar is blocked or cut off), else empty
-  std::vector<std::uint16_t> cobj;
+  // bar_potential CobjNf1, else empty
+  CobjField cobj;
 
   double value(const std::vector<std::int32_t>& v, const Vec2& at) const {
     return nf1_value(grid, v, at, unreached);
@@ -425,12 +444,8 @@ class Search {
 
   double bar_potential(const Chain3Coords& c) const {
     if (!potential_.cobj.empty()) {
-      const auto k = (static_cast<std::size_t>(c.itheta) * static_cast<std::size_t>(grid_.ny) +
-                      static_cast<std::size_t>(c.iy)) *
-                         static_cast<std::size_t>(grid_.nx) +
-                     static_cast<std::size_t>(c.ix);
       // twice the steps: the scale of the two ends' sum, which the other terms' weights assume
-      return 2.0 * potential_.cobj[k];
+      return 2.0 * potential_.cobj.steps(c.ix, c.iy, c.itheta);
     }
     const double x = grid_.origin.x() + (c.ix + 0.5) * grid_.step_m;
     const double y = grid_.origin.y() + (c.iy + 0.5) * grid_.step_m;
@@ -1421,39 +1436,50 @@ bool transfer_waypoints(const ChainMotion& m, const std::vector<Config>& pts,
 // NF1 over the bar's configuration grid: breadth-first steps from the goal's point through the
 // points where the bar is free, each of x, y and theta (which wraps) one step either way, front
 // by front; kUnreachedSteps where the bar is blocked or cut off from the goal.
-std::vector<std::uint16_t> cobj_nf1(const BarGrid& bars, const std::array<int, 3>& goal) {
-  const int nx = bars.spec.nx;
-  const int ny = bars.spec.ny;
-  const int nt = bars.spec.ntheta;
-  std::vector<std::uint16_t> d(bars.free.size(), kUnreachedSteps);
-  // chain3's finest step (1e-4 of the workspace's diagonal) keeps nx and ny within 10^4, and
-  // cells_per_turn is at most 200: 16 bits hold each axis
-  using Cell = std::array<std::int16_t, 3>;
-  std::vector<Cell> front;
-  std::vector<Cell> next;
+CobjField cobj_nf1(const BarGrid& bars, const std::array<int, 3>& goal) {
+  CobjField f;
+  f.nx = bars.spec.nx;
+  f.ny = bars.spec.ny;
+  f.nt = bars.spec.ntheta;
+  const std::size_t px = static_cast<std::size_t>(f.nx) + 2;
+  const std::size_t slice = px * (static_cast<std::size_t>(f.ny) + 2);
+  // the border rows and columns are blocked: x and y steps need no bounds test
+  f.d.assign(slice * static_cast<std::size_t>(f.nt), kUnreachedSteps);
+  for (int k = 0; k < f.nt; ++k) {
+    for (int j = 0; j < f.ny; ++j) {
+      const std::uint8_t* in = bars.free.data() + bars.index(0, j, k);
+      std::uint16_t* out = f.d.data() + f.index(0, j, k);
+      for (int i = 0; i < f.nx; ++i) out[i] = in[i] != 0 ? kOpenSteps : kUnreachedSteps;
+    }
+  }
+  // kMaxCobjPoints keeps every index within 32 bits
+  const auto last = static_cast<std::uint32_t>(slice * static_cast<std::size_t>(f.nt - 1));
+  const auto up = static_cast<std::uint32_t>(slice);
+  const auto row = static_cast<std::uint32_t>(px);
+  std::vector<std::uint32_t> front;
+  std::vector<std::uint32_t> next;
   std::uint16_t steps = 0;
-  const auto visit = [&](int i, int j, int k) {
-    const auto u = static_cast<std::size_t>(bars.index(i, j, k));
-    if (d[u] != kUnreachedSteps || bars.free[u] == 0) return;
-    d[u] = steps;
-    next.push_back(
-        {static_cast<std::int16_t>(i), static_cast<std::int16_t>(j), static_cast<std::int16_t>(k)});
+  const auto visit = [&](std::uint32_t u) {
+    if (f.d[u] != kOpenSteps) return;
+    f.d[u] = steps;
+    next.push_back(u);
   };
-  visit(goal[0], goal[1], goal[2]);
-  while (!next.empty() && steps + 1 < kUnreachedSteps) {
+  visit(static_cast<std::uint32_t>(f.index(goal[0], goal[1], goal[2])));
+  while (!next.empty() && steps + 1 < kOpenSteps) {
     front.swap(next);
     next.clear();
     ++steps;
-    for (const auto& [i, j, k] : front) {
-      if (i > 0) visit(i - 1, j, k);
-      if (i + 1 < nx) visit(i + 1, j, k);
-      if (j > 0) visit(i, j - 1, k);
-      if (j + 1 < ny) visit(i, j + 1, k);
-      visit(i, j, k > 0 ? k - 1 : nt - 1);
-      visit(i, j, k + 1 < nt ? k + 1 : 0);
+    for (const std::uint32_t u : front) {
+      visit(u - 1);
+      visit(u + 1);
+      visit(u - row);
+      visit(u + row);
+      visit(u >= up ? u - up : u + last);
+      visit(u < last ? u + up : u - last);
     }
   }
-  return d;
+  std::replace(f.d.begin(), f.d.end(), kOpenSteps, kUnreachedSteps);
+  return f;
 }
 
 }  // namespace
