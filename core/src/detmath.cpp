@@ -93,20 +93,14 @@ void sincos(double x, double& s, double& c) {
   const double r = ((x - k * kPio2Hi) - k * kPio2Mid) - k * kPio2Lo;
   const double sr = sin_kernel(r);
   const double cr = cos_kernel(r);
-  const double quadrant = k - 4.0 * std::floor(k * 0.25);  // k mod 4
-  if (quadrant == 0.0) {
-    s = sr;
-    c = cr;
-  } else if (quadrant == 1.0) {
-    s = cr;
-    c = -sr;
-  } else if (quadrant == 2.0) {
-    s = -sr;
-    c = -cr;
-  } else {
-    s = -cr;
-    c = sr;
-  }
+  // the quadrant k mod 4 by its two low bits, selected without branches (angles fall in every
+  // quadrant, so branches are mispredicted): odd quadrants swap, 2 and 3 negate the sine, 1 and 2
+  // the cosine
+  const auto q = static_cast<unsigned>(static_cast<long long>(k) & 3);
+  const double s0 = (q & 1U) != 0 ? cr : sr;
+  const double c0 = (q & 1U) != 0 ? sr : cr;
+  s = (q & 2U) != 0 ? -s0 : s0;
+  c = ((q + 1U) & 2U) != 0 ? -c0 : c0;
 }
 
 double sin(double x) {
