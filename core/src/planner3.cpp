@@ -1395,31 +1395,54 @@ double travel(const std::vector<Config>& w) {
   return d;
 }
 
-// Random shortcuts of a transit: a straight motion between two of its waypoints replaces those
-// between when free.
-void smooth_transit(const Validity& validity, std::vector<Config>& w, int trials, Random& rng) {
+// The shortcuts (i, j) refused since the path last changed. A shortcut's test depends only on its
+// two ends, so a pair drawn again is refused without testing it again: the same plan, without
+// testing, say, a three-point path's one shortcut once per trial.
+class RefusedShortcuts {
+ public:
+  bool has(std::size_t i, std::size_t j) const {
+    return std::find(pairs_.begin(), pairs_.end(), std::pair{i, j}) != pairs_.end();
+  }
+  void add(std::size_t i, std::size_t j) { pairs_.emplace_back(i, j); }
+  void clear() { pairs_.clear(); }
+
+ private:
+  std::vector<std::pair<std::size_t, std::size_t>> pairs_;
+};
+
+// Random shortcuts of a path: `free(i, j)` replaces the points between i and j by the shortcut
+// when it is possible.
+template <typename Free>
+void smooth_path(std::vector<Config>& w, int trials, Random& rng, const Free& free) {
+  RefusedShortcuts refused;
   for (int t = 0; t < trials && w.size() > 2; ++t) {
     const auto i = static_cast<std::size_t>(rng.below(w.size() - 2));
     const auto j = i + 2 + static_cast<std::size_t>(rng.below(w.size() - i - 2));
-    if (validity.is_motion_free(w[i], w[j])) {
-      w.erase(w.begin() + static_cast<std::ptrdiff_t>(i) + 1,
-              w.begin() + static_cast<std::ptrdiff_t>(j));
+    if (refused.has(i, j)) continue;
+    if (!free(i, j)) {
+      refused.add(i, j);
+      continue;
     }
+    w.erase(w.begin() + static_cast<std::ptrdiff_t>(i) + 1,
+            w.begin() + static_cast<std::ptrdiff_t>(j));
+    refused.clear();
   }
+}
+
+// Random shortcuts of a transit: a straight motion between two of its waypoints replaces those
+// between when free.
+void smooth_transit(const Validity& validity, std::vector<Config>& w, int trials, Random& rng) {
+  smooth_path(w, trials, rng,
+              [&](std::size_t i, std::size_t j) { return validity.is_motion_free(w[i], w[j]); });
 }
 
 // Random shortcuts of a transfer's points (exact configurations of one pairing): the closed
 // chain's motion between two of them replaces the points between when it is possible.
 void smooth_transfer(const ChainMotion& m, std::vector<Config>& pts, int trials, Random& rng) {
   std::vector<Config> scratch;
-  for (int t = 0; t < trials && pts.size() > 2; ++t) {
-    const auto i = static_cast<std::size_t>(rng.below(pts.size() - 2));
-    const auto j = i + 2 + static_cast<std::size_t>(rng.below(pts.size() - i - 2));
-    if (m.step_free(m.drawn_back(pts[i]), pts[j], scratch)) {
-      pts.erase(pts.begin() + static_cast<std::ptrdiff_t>(i) + 1,
-                pts.begin() + static_cast<std::ptrdiff_t>(j));
-    }
-  }
+  smooth_path(pts, trials, rng, [&](std::size_t i, std::size_t j) {
+    return m.step_free(m.drawn_back(pts[i]), pts[j], scratch);
+  });
 }
 
 // The transfer's waypoints through `pts` (exact, one pairing): exact at both ends, drawn back
