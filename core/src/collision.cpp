@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <string>
 
@@ -48,6 +49,13 @@ bool hits_polygon(const Capsule& c, std::span<const Vec2> polygon) {
     if (segment_segment_distance(c.s, e) <= c.r) return true;
   }
   return false;
+}
+
+// m, the gap between two boxes along the axis that separates them most, 0 when they overlap: a
+// lower bound on the distance between any points of the two.
+double box_gap(const Aabb& a, const Aabb& b) {
+  return std::max(
+      {0.0, a.lo.x() - b.hi.x(), b.lo.x() - a.hi.x(), a.lo.y() - b.hi.y(), b.lo.y() - a.hi.y()});
 }
 
 bool hits_capsule(const Capsule& a, const Capsule& b) {
@@ -228,6 +236,48 @@ bool arm_clear_of_scene(const CollisionModel& model, int arm, const ArmPoints& p
     if (outside_wall(link, scene.workspace) || first_obstacle_hit(model, link) >= 0) return false;
   }
   return true;
+}
+
+double arm_scene_clearance(const CollisionModel& model, int arm, const ArmPoints& points,
+                           const Segment& bar_axis) {
+  assert(model.scene != nullptr);
+  const Scene& scene = *model.scene;
+  const Aabb& ws = scene.workspace;
+  const double r = scene.arms[static_cast<std::size_t>(arm)].radius;
+  const Capsule bar = make_capsule(bar_axis, scene.object.radius);
+  const std::vector<Obstacle>& obstacles = scene.obstacles;
+  double best = std::numeric_limits<double>::infinity();
+  // a capsule's distance to a segment less the radii, or the gap of their boxes (a lower bound)
+  // when that cannot lower `best`; the same distance and sum of radii as hits_capsule
+  const auto against = [&best](const Capsule& c, const Segment& e, const Aabb& e_box,
+                               double radii) {
+    if (box_gap(c.box, e_box) >= best) return;
+    best = std::min(best, segment_segment_distance(c.s, e) - radii);
+  };
+  for (int k = 0; k < points.n; ++k) {
+    const Capsule link = make_capsule(points.link(k), r);
+    // the wall: outside_wall's differences, positive inside
+    for (const Vec2& p : {link.s.a, link.s.b}) {
+      best = std::min({best, (p.x() - r) - ws.lo.x(), ws.hi.x() - (p.x() + r),
+                       (p.y() - r) - ws.lo.y(), ws.hi.y() - (p.y() + r)});
+    }
+    // the obstacles: hits_polygon's tests
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      if (box_gap(link.box, model.obstacle_boxes[i]) >= best) continue;
+      const std::vector<Vec2>& poly = obstacles[i].polygon;
+      if (point_in_polygon(link.s.a, poly)) {  // at distance 0
+        best = std::min(best, -r);
+        continue;
+      }
+      for (std::size_t e = 0; e < poly.size(); ++e) {
+        const Segment edge{poly[e], poly[(e + 1) % poly.size()]};
+        against(link, edge, segment_box(edge, 0.0), r);
+      }
+    }
+    Capsule part;
+    if (bar_facing_part(model, arm, points, k, part)) against(part, bar.s, bar.box, part.r + bar.r);
+  }
+  return best;
 }
 
 CollisionResult check_bar_collision(const CollisionModel& model, const Pose& object,

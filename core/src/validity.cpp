@@ -83,23 +83,51 @@ bool fixed_bar(const Config& a, const Config& b) {
   return a.object.x == b.object.x && a.object.y == b.object.y && a.object.theta == b.object.theta;
 }
 
-// The sampling's verdict on samples k0 < k < k1 of n (k0 and k1 free, with clearances c0 and c1)
-// for arms above and a fixed bar, where only the arms can meet. The clearance changes at most by
-// the arms' travel, `travel` over the whole motion, so when c0 + c1 exceeds the travel between
-// the two samples every sample between is free; otherwise the middle sample is tested (exactly,
-// by check_collision, when its clearance does not already show it free) and both halves recurse.
-// Far fewer samples than the density, and the same verdict.
-bool bisect_free(const Validity& v, const Config& a, const Config& b, long n, double travel,
-                 long k0, double c0, long k1, double c1, Sample& s) {
+// Clearances of one sample, m: each arm's links against the wall, the obstacles and the bar
+// (layer "same"; +inf above, where they cannot meet), then the two arms' links against each
+// other. Each falls at most by the travel of the arms it involves.
+using Clearances = std::array<double, 3>;
+
+Clearances sample_clearances(const Validity& v, const std::array<ArmPoints, 2>& points,
+                             const Segment& bar_axis) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const bool same = v.scene->arms_layer == ArmsLayer::Same;
+  return {same ? arm_scene_clearance(v.model, 0, points[0], bar_axis) : inf,
+          same ? arm_scene_clearance(v.model, 1, points[1], bar_axis) : inf,
+          points_clearance(*v.scene, points)};
+}
+
+Clearances config_clearances(const Validity& v, const Config& c) {
+  std::array<ArmPoints, 2> p;
+  for (std::size_t i = 0; i < 2; ++i) forward_kinematics(v.scene->arms[i], c.arms[i], p[i]);
+  return sample_clearances(v, p, bar_segment(v.scene->object, c.object));
+}
+
+// The sampling's verdict on samples k0 < k < k1 of n (k0 and k1 with clearances c0 and c1) for
+// a fixed bar, free at every sample. A clearance changes at most by its arms' travel, `travel`
+// over the whole motion, so when each c0 + c1 exceeds its travel between the two samples every
+// sample between is free; otherwise the middle sample is tested (exactly, by check_collision,
+// when its clearances do not already show it free) and both halves recurse. Far fewer samples
+// than the density, and the same verdict.
+bool bisect_free(const Validity& v, const Config& a, const Config& b, long n,
+                 const Clearances& travel, const Segment& bar_axis, long k0, const Clearances& c0,
+                 long k1, const Clearances& c1, Sample& s) {
   if (k1 - k0 <= 1) return true;
-  const double between = travel * static_cast<double>(k1 - k0) / static_cast<double>(n);
-  if (c0 + c1 - between > 2.0 * kCertifyMargin) return true;
+  const double part = static_cast<double>(k1 - k0) / static_cast<double>(n);
+  bool proven = true;
+  for (std::size_t g = 0; g < 3; ++g) {
+    proven = proven && c0[g] + c1[g] - travel[g] * part > 2.0 * kCertifyMargin;
+  }
+  if (proven) return true;
   const long km = k0 + (k1 - k0) / 2;
   if (!take_sample(v, a, b, static_cast<double>(km) / static_cast<double>(n), s)) return false;
-  const double cm = points_clearance(*v.scene, s.points);
-  if (!(cm > 0.0) && !check_collision(v.model, s.points, s.object).free) return false;
-  return bisect_free(v, a, b, n, travel, k0, c0, km, cm, s) &&
-         bisect_free(v, a, b, n, travel, km, cm, k1, c1, s);
+  const Clearances cm = sample_clearances(v, s.points, bar_axis);
+  if (!(std::min({cm[0], cm[1], cm[2]}) > 0.0) &&
+      !check_collision(v.model, s.points, s.object).free) {
+    return false;
+  }
+  return bisect_free(v, a, b, n, travel, bar_axis, k0, c0, km, cm, s) &&
+         bisect_free(v, a, b, n, travel, bar_axis, km, cm, k1, c1, s);
 }
 
 // Samples k = 1 .. n-1 of n, coarse to fine: every k is h * odd for one power of two h, so the
@@ -172,12 +200,16 @@ bool Validity::is_motion_free(const Config& a, const Config& b) const {
 
 bool Validity::is_interior_free(const Config& a, const Config& b) const {
   const long n = motion_steps(*scene, a, b, sampling);
-  if (scene->arms_layer == ArmsLayer::Above && fixed_bar(a, b)) {
-    const double travel = arm_travel(scene->arms[0], a.arms[0], b.arms[0]) +
-                          arm_travel(scene->arms[1], a.arms[1], b.arms[1]);
+  // the bisection skips samples between ends within the stops, which are within them too
+  if (fixed_bar(a, b) && within_joint_limits(*scene, a) && within_joint_limits(*scene, b)) {
+    if (n < 2) return true;
+    // the bar's pairs with the wall and the obstacles: the same at every sample
+    if (!check_bar_collision(model, a.object).free) return false;
+    const double t0 = arm_travel(scene->arms[0], a.arms[0], b.arms[0]);
+    const double t1 = arm_travel(scene->arms[1], a.arms[1], b.arms[1]);
     Sample s;
-    return bisect_free(*this, a, b, n, travel, 0, arms_clearance(*scene, a), n,
-                       arms_clearance(*scene, b), s);
+    return bisect_free(*this, a, b, n, {t0, t1, t0 + t1}, bar_segment(scene->object, a.object), 0,
+                       config_clearances(*this, a), n, config_clearances(*this, b), s);
   }
   return interior_free(*this, a, b, n);
 }

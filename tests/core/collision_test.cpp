@@ -2,10 +2,13 @@
 
 #include "dualarm/collision.h"
 
+#include "dualarm/kinematics.h"
+
 #include <catch2/catch.hpp>
 
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <initializer_list>
 #include <new>
@@ -421,6 +424,48 @@ TEST_CASE("bodies and collisions are described with names, or numbers from 1", "
   CHECK(describe_collision(scene, {false, link(0, 1), obstacle(0)}) ==
         "arm 'left' link 2 and obstacle 'block'");
   CHECK(describe_collision(scene, {}) == "no collision");
+}
+
+TEST_CASE("an arm's clearance of the scene is its least distance to the wall, obstacles and bar",
+          "[collision]") {
+  const Scene scene = make_scene();
+  const CollisionModel model = make_collision_model(scene);
+  const Segment parked_bar = bar_segment(scene.object, kBarParked);
+  // parked along y = 1 with radius 0.25: 0.75 m from the floor and from the left wall
+  CHECK_THAT(arm_scene_clearance(model, 0, kLeftParked, parked_bar),
+             Catch::Matchers::WithinAbs(0.75, 1e-12));
+  // link 2 ends 0.5 m below the block (radius 0.25): 0.25 m
+  CHECK_THAT(arm_scene_clearance(model, 0, chain({{1, 1}, {5, 1}, {5, 3.5}}), parked_bar),
+             Catch::Matchers::WithinAbs(0.25, 1e-12));
+  // a link inside the block: its radius below zero
+  CHECK(arm_scene_clearance(model, 0, chain({{1, 1}, {4.5, 4.5}, {5, 5}}), parked_bar) <= 0.0);
+
+  // random arms and bars: positive exactly when check_collision's pairs of the arm are free, and
+  // it falls at most by how far the links move
+  const Arm& arm = scene.arms[1];
+  std::uint64_t state = 3;
+  const auto uniform = [&state](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  int clear = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const std::vector<double> p = {uniform(-kPi, kPi), uniform(-kPi, kPi)};
+    const std::vector<double> q = {p[0] + uniform(-0.05, 0.05), p[1] + uniform(-0.05, 0.05)};
+    const Segment bar =
+        bar_segment(scene.object, {uniform(3, 9), uniform(1, 5), uniform(-kPi, kPi)});
+    const ArmPoints pp = forward_kinematics(arm, p);
+    const double c = arm_scene_clearance(model, 1, pp, bar);
+    INFO("trial " << trial << ", clearance " << c);
+    CHECK((c > 0.0) == (arm_clear_of_scene(model, 1, pp) && arm_clear_of_bar(model, 1, pp, bar)));
+    const double travel = arm.links[0] * std::abs(q[0] - p[0]) +
+                          arm.links[1] * (std::abs(q[0] - p[0]) + std::abs(q[1] - p[1]));
+    CHECK(std::abs(arm_scene_clearance(model, 1, forward_kinematics(arm, q), bar) - c) <=
+          travel + 1e-12);
+    if (c > 0.0) ++clear;
+  }
+  CHECK(clear > 200);
+  CHECK(clear < 1800);
 }
 
 TEST_CASE("collision queries allocate nothing", "[collision]") {

@@ -215,6 +215,57 @@ TEST_CASE("the seam and the path checker give the same verdict on every motion",
   CHECK(refused > 10);
 }
 
+// Arms in the bar's layer with thick links, a block between them and the bar within their reach:
+// transits graze all three.
+constexpr const char* kSameThickScene = R"({
+  "format": "dualarm-scene/1",
+  "name": "validity-same-thick",
+  "workspace": {"min": [0, 0], "max": [10, 8]},
+  "arms_layer": "same",
+  "obstacles": [{"name": "block", "polygon": [[4.6, 2.5], [5.4, 2.5], [5.4, 3.5], [4.6, 3.5]]}],
+  "arms": [
+    {"name": "left", "base": [3, 1], "links": [2, 1.5, 1], "radius": 0.12},
+    {"name": "right", "base": [7, 1], "links": [2, 1.5, 1], "radius": 0.08,
+     "joint_limits": [null, [-2.5, 2.5], null]}
+  ],
+  "object": {"length": 2, "radius": 0.05},
+  "start": {"object": [5, 5.2, 0.3], "arms": [[1.5, 0.0, 0.0], [1.6, 0.0, 0.0]]},
+  "goal": {"object": [5, 5.2, 0.3], "arms": [[1.5, 0.0, 0.0], [1.6, 0.0, 0.0]]}
+})";
+
+TEST_CASE(
+    "in the bar's layer, with the bar fixed, motions between free ends get the checker's "
+    "verdict",
+    "[validity]") {
+  const Scene scene = parse_scene(kSameThickScene);
+  const Validity v(scene);
+  SplitMix rng{23};
+  int accepted = 0;
+  int refused = 0;
+  for (int trial = 0; trial < 40000 && (accepted < 200 || refused < 100); ++trial) {
+    Config a = scene.start;
+    for (auto& arm : a.arms) {
+      for (double& q : arm) q = rng.uniform(-kPi, kPi);
+    }
+    if (!v.is_free(a)) continue;
+    // one arm or both, far or near
+    const double reach = rng.uniform(0.05, 2.5);
+    const bool both = rng.uniform(0.0, 1.0) < 0.5;
+    Config b = a;
+    for (std::size_t i = 0; i < (both ? 2U : 1U); ++i) {
+      for (double& q : b.arms[i]) q += rng.uniform(-reach, reach);
+    }
+    if (!v.is_free(b)) continue;
+    const bool seam = v.is_motion_free(a, b);
+    INFO("trial " << trial);
+    CHECK(seam == checker_accepts(scene, a, b));
+    (seam ? accepted : refused) += 1;
+  }
+  // free ends with blocked motions between them, and long free motions: both occur
+  CHECK(accepted >= 200);
+  CHECK(refused >= 100);
+}
+
 TEST_CASE("with the bar fixed, the arms' probe agrees with is_free and measures their clearance",
           "[validity]") {
   const Scene scene = parse_scene(kAboveScene);

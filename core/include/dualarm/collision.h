@@ -63,6 +63,12 @@ bool arm_clear_of_scene(const CollisionModel& model, int arm, const ArmPoints& p
 /// bar in check_collision (layer "same", the gripping tip exempt as there).
 bool arm_clear_of_bar(const CollisionModel& model, int arm, const ArmPoints& points,
                       const Segment& bar_axis);
+/// m, the least distance, less the radii, from arm `arm`'s links at `points` to the wall (signed:
+/// negative outside), the obstacles (0 inside) and the bar on `bar_axis` (layer "same", the
+/// gripping tip exempt): those pairs of check_collision are free exactly where it is > 0, and it
+/// changes at most by the links' travel. Far pairs are skipped by their boxes, never the nearest.
+double arm_scene_clearance(const CollisionModel& model, int arm, const ArmPoints& points,
+                           const Segment& bar_axis);
 /// Whether the two arms' links are clear of each other: the last pairs of check_collision. With
 /// the bar's pairs, each arm's arm_clear_of_scene and arm_clear_of_bar, they are all its pairs in
 /// layer "same": a cross-section scan tests each arm once and each pair of arms only here.

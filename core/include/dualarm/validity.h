@@ -41,8 +41,11 @@ struct Validity {
   bool is_free(const Config& c) const;
   /// Whether every sample of a -> b at motion_steps density (both ends included), taken at
   /// t = k / n by std::lerp as the path checker takes them, is free: a motion accepted here is
-  /// accepted there. Proven without samples when proves_motion_free can; otherwise sampled
-  /// coarse to fine (n/2 first), which finds a collision early. Nothing is allocated.
+  /// accepted there. With the bar fixed, by bisection: a stretch between two samples is free
+  /// when their clearances (each arm's to the scene, the arms' to each other) exceed the arms'
+  /// travel over it, else its middle sample is tested; otherwise every sample is tested, coarse
+  /// to fine (n/2 first), which finds a collision early. The same verdict either way. Nothing is
+  /// allocated.
   bool is_motion_free(const Config& a, const Config& b) const;
   /// The same without the two ends, for callers that have just tested them.
   bool is_interior_free(const Config& a, const Config& b) const;
