@@ -12,6 +12,7 @@ add_library(dualarm_core STATIC
   src/geometry.cpp
   src/json_util.cpp
   src/kinematics.cpp
+  src/large_buffer.cpp
   src/link.cpp
   src/plan.cpp
   src/plan_context.cpp

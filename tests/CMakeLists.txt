@@ -10,6 +10,7 @@ set(DUALARM_TEST_SOURCES
   core/collision_test.cpp
   core/geometry_test.cpp
   core/kinematics_test.cpp
+  core/large_buffer_test.cpp
   core/link_test.cpp
   core/plan_io_test.cpp
   core/planner1_test.cpp

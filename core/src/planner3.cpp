@@ -5,6 +5,7 @@
 #include "dualarm/detmath.h"
 #include "dualarm/geometry.h"
 #include "dualarm/kinematics.h"
+#include "dualarm/large_buffer.h"
 #include "dualarm/random.h"
 #include "dualarm/transit.h"
 #include "dualarm/validity.h"
@@ -188,7 +189,7 @@ struct CobjField {
   int nx = 0;
   int ny = 0;
   int nt = 0;
-  std::vector<std::uint16_t> d;
+  LargeBuffer<std::uint16_t> d;
 
   bool empty() const { return d.empty(); }
   std::size_t index(int ix, int iy, int itheta) const {

@@ -2,6 +2,7 @@
 /// The bar's configuration space C_obj as a regular grid nx x ny x ntheta, with the collision
 /// status of the bar (against obstacles and walls) at every cell.
 
+#include "dualarm/large_buffer.h"
 #include "dualarm/scene.h"
 
 #include <cstdint>
@@ -27,7 +28,7 @@ struct BarGrid {
   double dx = 0.0;                 // m
   double dy = 0.0;                 // m
   double dtheta = 0.0;             // rad
-  std::vector<std::uint8_t> free;  // 1 where the bar (radius + margin) is free, index() order
+  LargeBuffer<std::uint8_t> free;  // 1 where the bar (radius + margin) is free, index() order
   long exact_checks = 0;           // cells settled by the exact test (the rest by the intervals)
   bool stopped = false;            // keep_going said stop: later slices are left occupied
 
