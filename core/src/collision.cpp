@@ -63,6 +63,35 @@ bool hits_capsule(const Capsule& a, const Capsule& b) {
   return segment_segment_distance(a.s, b.s) <= a.r + b.r;
 }
 
+// The least of `best` and the capsule's distances, less its radius, to the wall (signed: the
+// differences outside_wall compares, negative outside) and to the obstacles (0 inside): the
+// quantities of outside_wall and hits_polygon. Obstacles and edges whose boxes lie `best` or
+// more away are skipped, as they cannot lower it.
+double scene_clearance(const CollisionModel& model, const Capsule& c, double best) {
+  const Aabb& ws = model.scene->workspace;
+  const double r = c.r;
+  for (const Vec2& p : {c.s.a, c.s.b}) {
+    best = std::min({best, (p.x() - r) - ws.lo.x(), ws.hi.x() - (p.x() + r),
+                     (p.y() - r) - ws.lo.y(), ws.hi.y() - (p.y() + r)});
+  }
+  const std::vector<Obstacle>& obstacles = model.scene->obstacles;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    if (box_gap(c.box, model.obstacle_boxes[i]) >= best) continue;
+    const std::vector<Vec2>& poly = obstacles[i].polygon;
+    if (point_in_polygon(c.s.a, poly)) {  // at distance 0
+      best = std::min(best, -r);
+      continue;
+    }
+    const std::size_t n = poly.size();
+    for (std::size_t e = 0; e < n; ++e) {
+      const Segment edge{poly[e], poly[(e + 1) % n]};
+      if (box_gap(c.box, segment_box(edge, 0.0)) >= best) continue;
+      best = std::min(best, segment_segment_distance(c.s, edge) - r);
+    }
+  }
+  return best;
+}
+
 // The index of the first obstacle the capsule touches, or -1.
 int first_obstacle_hit(const CollisionModel& model, const Capsule& c) {
   if (!boxes_overlap(c.box, model.obstacles_box)) return -1;
@@ -239,45 +268,41 @@ bool arm_clear_of_scene(const CollisionModel& model, int arm, const ArmPoints& p
 }
 
 double arm_scene_clearance(const CollisionModel& model, int arm, const ArmPoints& points,
-                           const Segment& bar_axis) {
+                           const Segment& bar_axis, bool last_link_and_bar) {
   assert(model.scene != nullptr);
   const Scene& scene = *model.scene;
-  const Aabb& ws = scene.workspace;
   const double r = scene.arms[static_cast<std::size_t>(arm)].radius;
   const Capsule bar = make_capsule(bar_axis, scene.object.radius);
-  const std::vector<Obstacle>& obstacles = scene.obstacles;
   double best = std::numeric_limits<double>::infinity();
-  // a capsule's distance to a segment less the radii, or the gap of their boxes (a lower bound)
-  // when that cannot lower `best`; the same distance and sum of radii as hits_capsule
-  const auto against = [&best](const Capsule& c, const Segment& e, const Aabb& e_box,
-                               double radii) {
-    if (box_gap(c.box, e_box) >= best) return;
-    best = std::min(best, segment_segment_distance(c.s, e) - radii);
-  };
   for (int k = 0; k < points.n; ++k) {
-    const Capsule link = make_capsule(points.link(k), r);
-    // the wall: outside_wall's differences, positive inside
-    for (const Vec2& p : {link.s.a, link.s.b}) {
-      best = std::min({best, (p.x() - r) - ws.lo.x(), ws.hi.x() - (p.x() + r),
-                       (p.y() - r) - ws.lo.y(), ws.hi.y() - (p.y() + r)});
-    }
-    // the obstacles: hits_polygon's tests
-    for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      if (box_gap(link.box, model.obstacle_boxes[i]) >= best) continue;
-      const std::vector<Vec2>& poly = obstacles[i].polygon;
-      if (point_in_polygon(link.s.a, poly)) {  // at distance 0
-        best = std::min(best, -r);
-        continue;
-      }
-      for (std::size_t e = 0; e < poly.size(); ++e) {
-        const Segment edge{poly[e], poly[(e + 1) % poly.size()]};
-        against(link, edge, segment_box(edge, 0.0), r);
-      }
-    }
+    best = scene_clearance(model, make_capsule(points.link(k), r), best);
+    if (k == points.n - 1 && !last_link_and_bar) break;
     Capsule part;
-    if (bar_facing_part(model, arm, points, k, part)) against(part, bar.s, bar.box, part.r + bar.r);
+    if (bar_facing_part(model, arm, points, k, part) && box_gap(part.box, bar.box) < best) {
+      best = std::min(best, segment_segment_distance(part.s, bar.s) - (part.r + bar.r));
+    }
   }
   return best;
+}
+
+double bar_scene_clearance(const CollisionModel& model, const Segment& bar_axis) {
+  assert(model.scene != nullptr);
+  return scene_clearance(model, make_capsule(bar_axis, model.scene->object.radius),
+                         std::numeric_limits<double>::infinity());
+}
+
+bool last_links_clear_of_bar(const CollisionModel& model, const std::array<ArmPoints, 2>& arms,
+                             const Segment& bar_axis) {
+  assert(model.scene != nullptr);
+  const Capsule bar = make_capsule(bar_axis, model.scene->object.radius);
+  for (int i = 0; i < 2; ++i) {
+    const ArmPoints& points = arms[static_cast<std::size_t>(i)];
+    Capsule part;
+    if (bar_facing_part(model, i, points, points.n - 1, part) && hits_capsule(part, bar)) {
+      return false;
+    }
+  }
+  return true;
 }
 
 CollisionResult check_bar_collision(const CollisionModel& model, const Pose& object,

@@ -83,67 +83,92 @@ bool fixed_bar(const Config& a, const Config& b) {
   return a.object.x == b.object.x && a.object.y == b.object.y && a.object.theta == b.object.theta;
 }
 
-// Clearances of one sample, m: each arm's links against the wall, the obstacles and the bar
-// (layer "same"; +inf above, where they cannot meet), then the two arms' links against each
-// other. Each falls at most by the travel of the arms it involves.
-using Clearances = std::array<double, 3>;
-
-Clearances sample_clearances(const Validity& v, const std::array<ArmPoints, 2>& points,
-                             const Segment& bar_axis) {
-  const double inf = std::numeric_limits<double>::infinity();
-  const bool same = v.scene->arms_layer == ArmsLayer::Same;
-  return {same ? arm_scene_clearance(v.model, 0, points[0], bar_axis) : inf,
-          same ? arm_scene_clearance(v.model, 1, points[1], bar_axis) : inf,
-          points_clearance(*v.scene, points)};
-}
-
-Clearances config_clearances(const Validity& v, const Config& c) {
-  std::array<ArmPoints, 2> p;
-  for (std::size_t i = 0; i < 2; ++i) forward_kinematics(v.scene->arms[i], c.arms[i], p[i]);
-  return sample_clearances(v, p, bar_segment(v.scene->object, c.object));
-}
-
-// The sampling's verdict on samples k0 < k < k1 of n (k0 and k1 with clearances c0 and c1) for
-// a fixed bar, free at every sample. A clearance changes at most by its arms' travel, `travel`
-// over the whole motion, so when each c0 + c1 exceeds its travel between the two samples every
-// sample between is free; otherwise the middle sample is tested (exactly, by check_collision,
-// when its clearances do not already show it free) and both halves recurse. Far fewer samples
-// than the density, and the same verdict.
-bool bisect_free(const Validity& v, const Config& a, const Config& b, long n,
-                 const Clearances& travel, const Segment& bar_axis, long k0, const Clearances& c0,
-                 long k1, const Clearances& c1, Sample& s) {
-  if (k1 - k0 <= 1) return true;
-  const double part = static_cast<double>(k1 - k0) / static_cast<double>(n);
-  bool proven = true;
-  for (std::size_t g = 0; g < 3; ++g) {
-    proven = proven && c0[g] + c1[g] - travel[g] * part > 2.0 * kCertifyMargin;
-  }
-  if (proven) return true;
-  const long km = k0 + (k1 - k0) / 2;
-  if (!take_sample(v, a, b, static_cast<double>(km) / static_cast<double>(n), s)) return false;
-  const Clearances cm = sample_clearances(v, s.points, bar_axis);
-  if (!(std::min({cm[0], cm[1], cm[2]}) > 0.0) &&
-      !check_collision(v.model, s.points, s.object).free) {
-    return false;
-  }
-  return bisect_free(v, a, b, n, travel, bar_axis, k0, c0, km, cm, s) &&
-         bisect_free(v, a, b, n, travel, bar_axis, km, cm, k1, c1, s);
-}
-
-// Samples k = 1 .. n-1 of n, coarse to fine: every k is h * odd for one power of two h, so the
-// levels h = 2^m, ..., 2, 1 visit each once, the middle first.
-bool interior_free(const Validity& v, const Config& a, const Config& b, long n) {
-  Sample s;
+// Samples k = 1 .. n-1 of n, coarse to fine, until `free(t)` says no: every k is h * odd for one
+// power of two h, so the levels h = 2^m, ..., 2, 1 visit each once, the middle first.
+template <typename Free>
+bool coarse_to_fine(long n, const Free& free) {
   long top = 1;
   while (top < n) top *= 2;
   for (long h = top; h >= 1; h /= 2) {
     for (long k = h; k < n; k += 2 * h) {
-      const double t = static_cast<double>(k) / static_cast<double>(n);
-      if (!sample_free(v, a, b, t, s)) return false;
+      if (!free(static_cast<double>(k) / static_cast<double>(n))) return false;
     }
   }
   return true;
 }
+
+bool interior_free(const Validity& v, const Config& a, const Config& b, long n) {
+  Sample s;
+  return coarse_to_fine(n, [&](double t) { return sample_free(v, a, b, t, s); });
+}
+
+// Bound on the travel of any point of the bar from pose a to b, as in motion_steps: its
+// translation plus its turn times its reach. sqrt rather than std::hypot, whose rounding differs
+// between libms (native and wasm).
+double bar_travel(const Scene& scene, const Pose& a, const Pose& b) {
+  const Bar& bar = scene.object;
+  const double reach =
+      std::max({0.5 * bar.length, bar.grasp_points[0].norm(), bar.grasp_points[1].norm()});
+  const double dx = b.x - a.x;
+  const double dy = b.y - a.y;
+  return std::sqrt(dx * dx + dy * dy) + std::abs(b.theta - a.theta) * reach;
+}
+
+// Clearances of one sample, m, each falling at most by the travel of the bodies it involves:
+// [0], [1] each arm's links against the wall, the obstacles and the bar (layer "same"; +inf
+// above, where they cannot meet), without its last link's pair with the bar when the bar moves
+// (a grip: tested at every sample instead); [2] the arms against each other; [3] the bar against
+// the wall and the obstacles when it moves (+inf when fixed: tested once).
+using Clearances = std::array<double, 4>;
+
+// Bisection of a motion's samples by their clearances (see Validity::is_interior_free).
+struct Bisection {
+  const Validity& v;
+  const Config& a;
+  const Config& b;
+  long n;
+  bool bar_moves;
+  Clearances travel;  // m, over the whole motion, per clearance
+  Sample s{};
+
+  Clearances clearances(const std::array<ArmPoints, 2>& points, const Pose& object) const {
+    const double inf = std::numeric_limits<double>::infinity();
+    const Segment bar = bar_segment(v.scene->object, object);
+    const bool same = v.scene->arms_layer == ArmsLayer::Same;
+    return {same ? arm_scene_clearance(v.model, 0, points[0], bar, !bar_moves) : inf,
+            same ? arm_scene_clearance(v.model, 1, points[1], bar, !bar_moves) : inf,
+            points_clearance(*v.scene, points),
+            bar_moves ? bar_scene_clearance(v.model, bar) : inf};
+  }
+
+  Clearances at_end(const Config& c) const {
+    std::array<ArmPoints, 2> p;
+    for (std::size_t i = 0; i < 2; ++i) forward_kinematics(v.scene->arms[i], c.arms[i], p[i]);
+    return clearances(p, c.object);
+  }
+
+  // The sampling's verdict on samples k0 < k < k1 (clearances c0 and c1), but for the grips of a
+  // moving bar: when each c0 + c1 exceeds its travel between the two samples, every sample
+  // between is free of those pairs; otherwise the middle sample is tested (exactly, by
+  // check_collision, when its clearances do not already show it free) and both halves recurse.
+  bool free(long k0, const Clearances& c0, long k1, const Clearances& c1) {
+    if (k1 - k0 <= 1) return true;
+    const double part = static_cast<double>(k1 - k0) / static_cast<double>(n);
+    bool proven = true;
+    for (std::size_t g = 0; g < c0.size(); ++g) {
+      proven = proven && c0[g] + c1[g] - travel[g] * part > 2.0 * kCertifyMargin;
+    }
+    if (proven) return true;
+    const long km = k0 + (k1 - k0) / 2;
+    if (!take_sample(v, a, b, static_cast<double>(km) / static_cast<double>(n), s)) return false;
+    const Clearances cm = clearances(s.points, s.object);
+    if (!(*std::min_element(cm.begin(), cm.end()) > 0.0) &&
+        !check_collision(v.model, s.points, s.object).free) {
+      return false;
+    }
+    return free(k0, c0, km, cm) && free(km, cm, k1, c1);
+  }
+};
 
 }  // namespace
 
@@ -163,15 +188,7 @@ double motion_steps_unbounded(const Scene& scene, const Config& a, const Config&
     }
     travel = std::max(travel, arm_travel);
   }
-  const Bar& bar = scene.object;
-  const double bar_reach =
-      std::max({0.5 * bar.length, bar.grasp_points[0].norm(), bar.grasp_points[1].norm()});
-  // sqrt rather than std::hypot, whose rounding differs between libms (native and wasm)
-  const double dx = b.object.x - a.object.x;
-  const double dy = b.object.y - a.object.y;
-  const double bar_travel =
-      std::sqrt(dx * dx + dy * dy) + std::abs(b.object.theta - a.object.theta) * bar_reach;
-  travel = std::max(travel, bar_travel);
+  travel = std::max(travel, bar_travel(scene, a.object, b.object));
   // point travel <= sum_m l_m |dphi_m|, |dphi_m| <= sum_{j<=m} |dq_j|; bar: |dxy| + |dth| * reach
   const double travel_step = sampling.travel_step_fraction * scene.diagonal();
   return std::max(1.0, std::ceil(std::max(joint / sampling.joint_step_rad, travel / travel_step)));
@@ -200,18 +217,26 @@ bool Validity::is_motion_free(const Config& a, const Config& b) const {
 
 bool Validity::is_interior_free(const Config& a, const Config& b) const {
   const long n = motion_steps(*scene, a, b, sampling);
+  if (n < 2) return true;
   // the bisection skips samples between ends within the stops, which are within them too
-  if (fixed_bar(a, b) && within_joint_limits(*scene, a) && within_joint_limits(*scene, b)) {
-    if (n < 2) return true;
-    // the bar's pairs with the wall and the obstacles: the same at every sample
-    if (!check_bar_collision(model, a.object).free) return false;
-    const double t0 = arm_travel(scene->arms[0], a.arms[0], b.arms[0]);
-    const double t1 = arm_travel(scene->arms[1], a.arms[1], b.arms[1]);
-    Sample s;
-    return bisect_free(*this, a, b, n, {t0, t1, t0 + t1}, bar_segment(scene->object, a.object), 0,
-                       config_clearances(*this, a), n, config_clearances(*this, b), s);
+  if (!within_joint_limits(*scene, a) || !within_joint_limits(*scene, b)) {
+    return interior_free(*this, a, b, n);
   }
-  return interior_free(*this, a, b, n);
+  const bool bar_moves = !fixed_bar(a, b);
+  // a fixed bar's pairs with the wall and the obstacles are the same at every sample
+  if (!bar_moves && !check_bar_collision(model, a.object).free) return false;
+  const double t0 = arm_travel(scene->arms[0], a.arms[0], b.arms[0]);
+  const double t1 = arm_travel(scene->arms[1], a.arms[1], b.arms[1]);
+  const double tb = bar_travel(*scene, a.object, b.object);
+  Bisection bisection{*this, a, b, n, bar_moves, {t0 + tb, t1 + tb, t0 + t1, tb}};
+  if (!bisection.free(0, bisection.at_end(a), n, bisection.at_end(b))) return false;
+  if (!bar_moves || scene->arms_layer != ArmsLayer::Same) return true;
+  // the grips, at every sample
+  Sample s;
+  return coarse_to_fine(n, [&](double t) {
+    return take_sample(*this, a, b, t, s) &&
+           last_links_clear_of_bar(model, s.points, bar_segment(scene->object, s.object));
+  });
 }
 
 ArmsProbe Validity::probe_arms(const Config& c) const {

@@ -4,6 +4,7 @@
 #include "dualarm/validity.h"
 
 #include "dualarm/check.h"
+#include "dualarm/kinematics.h"
 #include "dualarm/scene_io.h"
 
 #include <catch2/catch.hpp>
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dualarm {
@@ -264,6 +266,142 @@ TEST_CASE(
   // free ends with blocked motions between them, and long free motions: both occur
   CHECK(accepted >= 200);
   CHECK(refused >= 100);
+}
+
+// The sampling itself, as the spec defines it: every sample k / n of a -> b, std::lerp per value,
+// within the stops and free of collision.
+bool sampled_free(const Validity& v, const Config& a, const Config& b) {
+  const long n = motion_steps(*v.scene, a, b);
+  for (long k = 1; k < n; ++k) {
+    const double t = static_cast<double>(k) / static_cast<double>(n);
+    Config c = a;
+    for (std::size_t i = 0; i < 2; ++i) {
+      for (std::size_t j = 0; j < c.arms[i].size(); ++j) {
+        c.arms[i][j] = std::lerp(a.arms[i][j], b.arms[i][j], t);
+      }
+    }
+    c.object = {std::lerp(a.object.x, b.object.x, t), std::lerp(a.object.y, b.object.y, t),
+                std::lerp(a.object.theta, b.object.theta, t)};
+    if (!v.is_free(c)) return false;
+  }
+  return true;
+}
+
+// Both arms of kSameThickScene gripping the bar at `pose` (arm i's last link at phi[i], its
+// effector `gap` short of grasp point i along it, elbows `elbow`), or false.
+bool grip(const Scene& scene, const Pose& pose, const std::array<double, 2>& phi, double gap,
+          int elbow, Config& out) {
+  out.object = pose;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Vec2 g = grasp_point(scene.object, pose, static_cast<int>(i)) -
+                   gap * Vec2{std::cos(phi[i]), std::sin(phi[i])};
+    const Ik3Result ik = ik_3link(scene.arms[i], g, phi[i]);
+    if (ik.count == 0) return false;
+    const auto& q = ik.solutions[ik.count == 2 && elbow < 0 ? 1 : 0];
+    out.arms[i] = {q[0], q[1], q[2]};
+  }
+  return true;
+}
+
+TEST_CASE("with the bar moving, motions get the sampling's verdict, the grips' included",
+          "[validity]") {
+  const Scene scene = parse_scene(kSameThickScene);
+  const Validity v(scene);
+  SplitMix rng{41};
+  int accepted = 0;
+  int refused = 0;
+  int gripped_accepted = 0;
+  int gripped_refused = 0;
+  for (int trial = 0; trial < 40000 && (accepted < 150 || refused < 150 || gripped_accepted < 50 ||
+                                        gripped_refused < 50);
+       ++trial) {
+    const bool gripping = trial % 2 == 0;
+    Config a = scene.start;
+    Config b = scene.start;
+    const Pose p{rng.uniform(3.5, 6.5), rng.uniform(3.8, 5.5), rng.uniform(-0.6, 0.6)};
+    const double reach = rng.uniform(0.001, 0.2);
+    const Pose q{p.x + rng.uniform(-reach, reach), p.y + rng.uniform(-reach, reach),
+                 p.theta + rng.uniform(-reach, reach)};
+    if (gripping) {
+      // a transfer's step: both ends gripped, the straight motion between them strays a little
+      const std::array<double, 2> phi{rng.uniform(0.3, 2.8), rng.uniform(0.3, 2.8)};
+      const std::array<double, 2> phi_b{phi[0] + rng.uniform(-reach, reach),
+                                        phi[1] + rng.uniform(-reach, reach)};
+      const double gap = rng.uniform(0.0, 0.004);
+      const int elbow = rng.uniform(0.0, 1.0) < 0.5 ? 1 : -1;
+      if (!grip(scene, p, phi, gap, elbow, a) || !grip(scene, q, phi_b, gap, elbow, b)) continue;
+      for (std::size_t i = 0; i < 2; ++i) {
+        for (std::size_t j = 0; j < 3; ++j)
+          b.arms[i][j] = nearest_equivalent(b.arms[i][j], a.arms[i][j]);
+      }
+    } else {
+      for (auto& arm : a.arms) {
+        for (double& x : arm) x = rng.uniform(-kPi, kPi);
+      }
+      b = a;
+      for (auto& arm : b.arms) {
+        for (double& x : arm) x += rng.uniform(-2.0 * reach, 2.0 * reach);
+      }
+      // the bar too, across the block's top at times
+      a.object = {p.x, p.y - 0.8, p.theta};
+      b.object = {p.x + 4.0 * (q.x - p.x), p.y - 0.8 + 4.0 * (q.y - p.y),
+                  p.theta + 4.0 * (q.theta - p.theta)};
+    }
+    if (!v.is_free(a) || !v.is_free(b)) continue;
+    const bool seam = v.is_motion_free(a, b);
+    INFO("trial " << trial);
+    CHECK(seam == sampled_free(v, a, b));
+    (seam ? accepted : refused) += 1;
+    if (gripping) (seam ? gripped_accepted : gripped_refused) += 1;
+  }
+  CHECK(accepted >= 150);
+  CHECK(refused >= 150);
+  // gripped: the straight motion strays from the grasp by less than the gap, or by more
+  CHECK(gripped_accepted >= 50);
+  CHECK(gripped_refused >= 50);
+}
+
+TEST_CASE(
+    "a bar that sweeps past the block or a link gets the sampling's verdict on both sides "
+    "of contact",
+    "[validity]") {
+  // kSameThickScene's block, small arms at the sides, out of the bar's way unless it dips
+  Scene scene = parse_scene(kSameThickScene);
+  scene.arms[0].base = {1.0, 0.5};
+  scene.arms[1].base = {9.0, 0.5};
+  for (Arm& arm : scene.arms) arm.links = {0.5, 0.5, 0.3};
+  const Validity v(scene);
+  Config arms = scene.start;
+  arms.arms = {std::vector<double>{kPi / 2.0, 0.0, 0.0},
+               // link 1 up to (9, 1), link 2 right to (9.5, 1), link 3 down
+               std::vector<double>{kPi / 2.0, -kPi / 2.0, -kPi / 2.0}};
+  int accepted = 0;
+  int refused = 0;
+  for (int k = 0; k <= 40; ++k) {
+    const double gap = 0.0005 * (k - 20);
+    // over the block's top (y = 3.5) from left of it to right of it, the bar's radius 0.05
+    Config a = arms;
+    Config b = arms;
+    a.object = {2.5, 3.55 + gap, 0.0};
+    b.object = {7.5, 3.55 + gap, 0.0};
+    // upright, its lower end over the right arm's link 2 (radius 0.08, at y = 1) while the arm
+    // stands still
+    Config c = arms;
+    Config d = arms;
+    c.object = {8.6, 2.13 + gap, kPi / 2.0};
+    d.object = {9.8, 2.13 + gap, kPi / 2.0};
+    INFO("gap " << gap);
+    for (const auto& [from, to] : {std::pair{a, b}, std::pair{c, d}}) {
+      REQUIRE(v.is_free(from));
+      REQUIRE(v.is_free(to));
+      const bool seam = v.is_motion_free(from, to);
+      CHECK(seam == sampled_free(v, from, to));
+      if (std::abs(gap) > 1e-4) CHECK(seam == (gap > 0.0));
+      (seam ? accepted : refused) += 1;
+    }
+  }
+  CHECK(accepted > 0);
+  CHECK(refused > 0);
 }
 
 TEST_CASE("with the bar fixed, the arms' probe agrees with is_free and measures their clearance",

@@ -41,11 +41,12 @@ struct Validity {
   bool is_free(const Config& c) const;
   /// Whether every sample of a -> b at motion_steps density (both ends included), taken at
   /// t = k / n by std::lerp as the path checker takes them, is free: a motion accepted here is
-  /// accepted there. With the bar fixed, by bisection: a stretch between two samples is free
-  /// when their clearances (each arm's to the scene, the arms' to each other) exceed the arms'
-  /// travel over it, else its middle sample is tested; otherwise every sample is tested, coarse
-  /// to fine (n/2 first), which finds a collision early. The same verdict either way. Nothing is
-  /// allocated.
+  /// accepted there. By bisection: a stretch between two samples is free when their clearances
+  /// (each arm's to the scene and the bar, the arms' to each other, the bar's to the scene)
+  /// exceed the travel of the bodies over it, else its middle sample is tested. When the bar
+  /// moves, the last links' pairs with it (the grips, always in contact) are tested at every
+  /// sample instead, coarse to fine (n/2 first); so is every pair when an end is past a stop.
+  /// The same verdict as testing every sample. Nothing is allocated.
   bool is_motion_free(const Config& a, const Config& b) const;
   /// The same without the two ends, for callers that have just tested them.
   bool is_interior_free(const Config& a, const Config& b) const;
