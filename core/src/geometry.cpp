@@ -57,15 +57,25 @@ double cross(const Vec2& a, const Vec2& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 
-double point_segment_distance(const Vec2& p, const Segment& s) {
+namespace {
+
+// The square of point_segment_distance: the root is taken once, of the least square, which is
+// the least root (the root rounds correctly, so it keeps the order).
+double point_segment_distance_squared(const Vec2& p, const Segment& s) {
   const Vec2 d = s.b - s.a;
   const double len2 = d.squaredNorm();
-  if (len2 == 0.0) return (p - s.a).norm();
+  if (len2 == 0.0) return (p - s.a).squaredNorm();
   const double t = std::clamp((p - s.a).dot(d) / len2, 0.0, 1.0);
   // The clamped ends are the exact end points, so touching an end gives exactly 0.
-  if (t == 0.0) return (p - s.a).norm();
-  if (t == 1.0) return (p - s.b).norm();
-  return (p - (s.a + t * d)).norm();
+  if (t == 0.0) return (p - s.a).squaredNorm();
+  if (t == 1.0) return (p - s.b).squaredNorm();
+  return (p - (s.a + t * d)).squaredNorm();
+}
+
+}  // namespace
+
+double point_segment_distance(const Vec2& p, const Segment& s) {
+  return std::sqrt(point_segment_distance_squared(p, s));
 }
 
 bool segments_intersect(const Segment& s, const Segment& t) {
@@ -86,8 +96,9 @@ bool segments_intersect(const Segment& s, const Segment& t) {
 double segment_segment_distance(const Segment& s, const Segment& t) {
   if (segments_intersect(s, t)) return 0.0;
   // Disjoint segments in the plane are nearest at an end point of one of them.
-  return std::min({point_segment_distance(s.a, t), point_segment_distance(s.b, t),
-                   point_segment_distance(t.a, s), point_segment_distance(t.b, s)});
+  return std::sqrt(
+      std::min({point_segment_distance_squared(s.a, t), point_segment_distance_squared(s.b, t),
+                point_segment_distance_squared(t.a, s), point_segment_distance_squared(t.b, s)}));
 }
 
 bool point_in_polygon(const Vec2& p, std::span<const Vec2> polygon) {
