@@ -85,6 +85,70 @@ struct SplitMix {
   }
 };
 
+// Arms in the bar's layer with thick links, a block between them and the bar within their reach:
+// transits graze all three.
+constexpr const char* kSameThickScene = R"({
+  "format": "dualarm-scene/1",
+  "name": "validity-same-thick",
+  "workspace": {"min": [0, 0], "max": [10, 8]},
+  "arms_layer": "same",
+  "obstacles": [{"name": "block", "polygon": [[4.6, 2.5], [5.4, 2.5], [5.4, 3.5], [4.6, 3.5]]}],
+  "arms": [
+    {"name": "left", "base": [3, 1], "links": [2, 1.5, 1], "radius": 0.12},
+    {"name": "right", "base": [7, 1], "links": [2, 1.5, 1], "radius": 0.08,
+     "joint_limits": [null, [-2.5, 2.5], null]}
+  ],
+  "object": {"length": 2, "radius": 0.05},
+  "start": {"object": [5, 5.2, 0.3], "arms": [[1.5, 0.0, 0.0], [1.6, 0.0, 0.0]]},
+  "goal": {"object": [5, 5.2, 0.3], "arms": [[1.5, 0.0, 0.0], [1.6, 0.0, 0.0]]}
+})";
+
+// The sampling itself, as the spec defines it: every sample k / n of a -> b, std::lerp per value,
+// within the stops and free of collision.
+bool sampled_free(const Validity& v, const Config& a, const Config& b) {
+  const long n = motion_steps(*v.scene, a, b);
+  for (long k = 1; k < n; ++k) {
+    const double t = static_cast<double>(k) / static_cast<double>(n);
+    Config c = a;
+    for (std::size_t i = 0; i < 2; ++i) {
+      for (std::size_t j = 0; j < c.arms[i].size(); ++j) {
+        c.arms[i][j] = std::lerp(a.arms[i][j], b.arms[i][j], t);
+      }
+    }
+    c.object = {std::lerp(a.object.x, b.object.x, t), std::lerp(a.object.y, b.object.y, t),
+                std::lerp(a.object.theta, b.object.theta, t)};
+    if (!v.is_free(c)) return false;
+  }
+  return true;
+}
+
+// One motion of a sweep across contact, `gap` from it: free ends, the seam's verdict equal to the
+// reference's, and free exactly for a positive gap away from contact. Returns the verdict.
+bool graze(const Validity& v, const Config& from, const Config& to, double gap, bool reference) {
+  REQUIRE(v.is_free(from));
+  REQUIRE(v.is_free(to));
+  const bool seam = v.is_motion_free(from, to);
+  CHECK(seam == reference);
+  if (std::abs(gap) > 1e-4) CHECK(seam == (gap > 0.0));
+  return seam;
+}
+
+// Both arms of kSameThickScene gripping the bar at `pose` (arm i's last link at phi[i], its
+// effector `gap` short of grasp point i along it, elbows `elbow`), or false.
+bool grip(const Scene& scene, const Pose& pose, const std::array<double, 2>& phi, double gap,
+          int elbow, Config& out) {
+  out.object = pose;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Vec2 g = grasp_point(scene.object, pose, static_cast<int>(i)) -
+                   gap * Vec2{std::cos(phi[i]), std::sin(phi[i])};
+    const Ik3Result ik = ik_3link(scene.arms[i], g, phi[i]);
+    if (ik.count == 0) return false;
+    const auto& q = ik.solutions[ik.count == 2 && elbow < 0 ? 1 : 0];
+    out.arms[i] = {q[0], q[1], q[2]};
+  }
+  return true;
+}
+
 }  // namespace
 
 TEST_CASE("a motion that does not move needs one step", "[validity]") {
@@ -217,24 +281,6 @@ TEST_CASE("the seam and the path checker give the same verdict on every motion",
   CHECK(refused > 10);
 }
 
-// Arms in the bar's layer with thick links, a block between them and the bar within their reach:
-// transits graze all three.
-constexpr const char* kSameThickScene = R"({
-  "format": "dualarm-scene/1",
-  "name": "validity-same-thick",
-  "workspace": {"min": [0, 0], "max": [10, 8]},
-  "arms_layer": "same",
-  "obstacles": [{"name": "block", "polygon": [[4.6, 2.5], [5.4, 2.5], [5.4, 3.5], [4.6, 3.5]]}],
-  "arms": [
-    {"name": "left", "base": [3, 1], "links": [2, 1.5, 1], "radius": 0.12},
-    {"name": "right", "base": [7, 1], "links": [2, 1.5, 1], "radius": 0.08,
-     "joint_limits": [null, [-2.5, 2.5], null]}
-  ],
-  "object": {"length": 2, "radius": 0.05},
-  "start": {"object": [5, 5.2, 0.3], "arms": [[1.5, 0.0, 0.0], [1.6, 0.0, 0.0]]},
-  "goal": {"object": [5, 5.2, 0.3], "arms": [[1.5, 0.0, 0.0], [1.6, 0.0, 0.0]]}
-})";
-
 TEST_CASE(
     "in the bar's layer, with the bar fixed, motions between free ends get the checker's "
     "verdict",
@@ -266,41 +312,6 @@ TEST_CASE(
   // free ends with blocked motions between them, and long free motions: both occur
   CHECK(accepted >= 200);
   CHECK(refused >= 100);
-}
-
-// The sampling itself, as the spec defines it: every sample k / n of a -> b, std::lerp per value,
-// within the stops and free of collision.
-bool sampled_free(const Validity& v, const Config& a, const Config& b) {
-  const long n = motion_steps(*v.scene, a, b);
-  for (long k = 1; k < n; ++k) {
-    const double t = static_cast<double>(k) / static_cast<double>(n);
-    Config c = a;
-    for (std::size_t i = 0; i < 2; ++i) {
-      for (std::size_t j = 0; j < c.arms[i].size(); ++j) {
-        c.arms[i][j] = std::lerp(a.arms[i][j], b.arms[i][j], t);
-      }
-    }
-    c.object = {std::lerp(a.object.x, b.object.x, t), std::lerp(a.object.y, b.object.y, t),
-                std::lerp(a.object.theta, b.object.theta, t)};
-    if (!v.is_free(c)) return false;
-  }
-  return true;
-}
-
-// Both arms of kSameThickScene gripping the bar at `pose` (arm i's last link at phi[i], its
-// effector `gap` short of grasp point i along it, elbows `elbow`), or false.
-bool grip(const Scene& scene, const Pose& pose, const std::array<double, 2>& phi, double gap,
-          int elbow, Config& out) {
-  out.object = pose;
-  for (std::size_t i = 0; i < 2; ++i) {
-    const Vec2 g = grasp_point(scene.object, pose, static_cast<int>(i)) -
-                   gap * Vec2{std::cos(phi[i]), std::sin(phi[i])};
-    const Ik3Result ik = ik_3link(scene.arms[i], g, phi[i]);
-    if (ik.count == 0) return false;
-    const auto& q = ik.solutions[ik.count == 2 && elbow < 0 ? 1 : 0];
-    out.arms[i] = {q[0], q[1], q[2]};
-  }
-  return true;
 }
 
 TEST_CASE("with the bar moving, motions get the sampling's verdict, the grips' included",
@@ -392,11 +403,7 @@ TEST_CASE(
     d.object = {9.8, 2.13 + gap, kPi / 2.0};
     INFO("gap " << gap);
     for (const auto& [from, to] : {std::pair{a, b}, std::pair{c, d}}) {
-      REQUIRE(v.is_free(from));
-      REQUIRE(v.is_free(to));
-      const bool seam = v.is_motion_free(from, to);
-      CHECK(seam == sampled_free(v, from, to));
-      if (std::abs(gap) > 1e-4) CHECK(seam == (gap > 0.0));
+      const bool seam = graze(v, from, to, gap, sampled_free(v, from, to));
       (seam ? accepted : refused) += 1;
     }
   }
@@ -488,11 +495,7 @@ TEST_CASE("motions that graze the other arm get the checker's verdict on both si
     const Config a = arms_at(scene, {q1, -0.5 - q1}, {kPi / 2.0, 0.0});
     const Config b = arms_at(scene, {q1, 0.5 - q1}, {kPi / 2.0, 0.0});
     INFO("gap " << gap);
-    REQUIRE(v.is_free(a));
-    REQUIRE(v.is_free(b));
-    const bool seam = v.is_motion_free(a, b);
-    CHECK(seam == checker_accepts(scene, a, b));
-    if (std::abs(gap) > 1e-4) CHECK(seam == (gap > 0.0));
+    const bool seam = graze(v, a, b, gap, checker_accepts(scene, a, b));
     (seam ? accepted : refused) += 1;
   }
   CHECK(accepted > 0);
