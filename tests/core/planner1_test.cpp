@@ -24,6 +24,7 @@ namespace dualarm {
 namespace {
 
 using test::read_repo_file;
+using test::require_accepted;
 
 // The small test scenes, and the bundled ones in scenes/ by their path.
 Scene test_scene(const std::string& name) {
@@ -35,10 +36,6 @@ Scene test_scene(const std::string& name) {
 Plan run(const Scene& scene, const Planner1Settings& settings = {}) {
   PlanContext context(7, 60.0);
   return plan_planner1(scene, settings, context);
-}
-
-std::string first_violation(const CheckReport& r) {
-  return r.violations.empty() ? std::string() : r.violations.front().message;
 }
 
 int transfers(const Plan& p) {
@@ -54,15 +51,6 @@ std::vector<std::array<int, 2>> transfer_pairings(const Plan& p) {
     if (s.kind == SegmentKind::Transfer) out.push_back(s.pairing);
   }
   return out;
-}
-
-// Every solved plan must pass the checker; the planner ran it, this runs it again.
-void require_accepted(const Scene& scene, const Plan& plan) {
-  INFO(plan.message);
-  REQUIRE(plan.status == PlanStatus::Solved);
-  const CheckReport report = check_plan(scene, plan);
-  INFO(first_violation(report));
-  REQUIRE(report.valid);
 }
 
 }  // namespace

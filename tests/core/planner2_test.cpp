@@ -24,10 +24,12 @@
 namespace dualarm {
 namespace {
 
+using test::count_kind;
 using test::read_repo_file;
+using test::require_accepted;
 
 Scene load(const std::string& path) {
-  return parse_scene(read_repo_file(path));
+  return test::load_scene(path);
 }
 
 Plan run(const Scene& scene, const Planner2Settings& settings = {}, std::uint64_t seed = 1) {
@@ -39,19 +41,6 @@ Plan run(const Scene& scene, const Planner2Settings& settings = {}, std::uint64_
 const Plan& figure4_plan() {
   static const Plan plan = run(load("scenes/figure-4.json"));
   return plan;
-}
-
-void require_accepted(const Scene& scene, const Plan& plan) {
-  INFO(plan.message);
-  REQUIRE(plan.status == PlanStatus::Solved);
-  const CheckReport report = check_plan(scene, plan);
-  INFO((report.violations.empty() ? std::string() : report.violations.front().message));
-  REQUIRE(report.valid);
-}
-
-int count_kind(const Plan& p, SegmentKind kind) {
-  return static_cast<int>(std::count_if(p.segments.begin(), p.segments.end(),
-                                        [&](const PlanSegment& s) { return s.kind == kind; }));
 }
 
 // The components of C_grasp that hold a free grasp of the bar at `pose`, as (pairing, id).
@@ -241,21 +230,10 @@ TEST_CASE("planner 2 stops with timeout or cancelled, in the grid and in the gra
     CHECK_THAT(plan.message, Catch::StartsWith("the time limit of "));
     CHECK(plan.segments.empty());
   }
-  for (const std::string phase : {"cgrasp grid", "cgrasp components", "jump points", "graph search",
-                                  "transfer search", "check"}) {
-    INFO(phase);
-    bool seen = false;
-    PlanContext context(1, 120.0, [&](double, std::string_view now) {
-      seen = seen || now == phase;
-      return !seen;
-    });
-    context.report_interval_s = 0.0;
-    const Plan plan = plan_planner2(scene, {}, context);
-    CHECK(seen);
-    CHECK(plan.status == PlanStatus::Cancelled);
-    CHECK_THAT(plan.message, Catch::StartsWith("cancelled during the "));
-    CHECK(plan.segments.empty());
-  }
+  test::check_cancels_in_each_phase(
+      {"cgrasp grid", "cgrasp components", "jump points", "graph search", "transfer search",
+       "check"},
+      [&](PlanContext& context) { return plan_planner2(scene, {}, context); });
 }
 
 TEST_CASE("planner 2 gives the same plan on every run, natively and in wasm", "[planner2]") {

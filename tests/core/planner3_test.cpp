@@ -20,10 +20,12 @@
 namespace dualarm {
 namespace {
 
+using test::count_kind;
 using test::read_repo_file;
+using test::require_accepted;
 
 Scene load(const std::string& path) {
-  return parse_scene(read_repo_file(path));
+  return test::load_scene(path);
 }
 
 Plan run(const Scene& scene, std::uint64_t seed = 1, const Planner3Settings& settings = {}) {
@@ -42,19 +44,6 @@ const Plan& figure1_plan() {
 const Plan& figure5_plan() {
   static const Plan plan = run(load("scenes/figure-5.json"));
   return plan;
-}
-
-void require_accepted(const Scene& scene, const Plan& plan) {
-  INFO(plan.message);
-  REQUIRE(plan.status == PlanStatus::Solved);
-  const CheckReport report = check_plan(scene, plan);
-  INFO((report.violations.empty() ? std::string() : report.violations.front().message));
-  REQUIRE(report.valid);
-}
-
-int count_kind(const Plan& p, SegmentKind kind) {
-  return static_cast<int>(std::count_if(p.segments.begin(), p.segments.end(),
-                                        [&](const PlanSegment& s) { return s.kind == kind; }));
 }
 
 }  // namespace
@@ -213,20 +202,9 @@ TEST_CASE("planner 3 stops with timeout or cancelled, in each of its phases", "[
     CHECK(plan.segments.empty());
   }
   // (figure-5's transits are straight motions: no "transit search" of RPP)
-  for (const std::string phase : {"potential", "transfer search", "smoothing", "check"}) {
-    INFO(phase);
-    bool seen = false;
-    PlanContext context(1, 120.0, [&](double, std::string_view now) {
-      seen = seen || now == phase;
-      return !seen;
-    });
-    context.report_interval_s = 0.0;
-    const Plan plan = plan_planner3(scene, {}, context);
-    CHECK(seen);
-    CHECK(plan.status == PlanStatus::Cancelled);
-    CHECK_THAT(plan.message, Catch::StartsWith("cancelled during the "));
-    CHECK(plan.segments.empty());
-  }
+  test::check_cancels_in_each_phase(
+      {"potential", "transfer search", "smoothing", "check"},
+      [&](PlanContext& context) { return plan_planner3(scene, {}, context); });
 }
 
 TEST_CASE("planner 3 gives the same plan for the same seed, natively and in wasm", "[planner3]") {

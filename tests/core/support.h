@@ -1,12 +1,21 @@
 #pragma once
-// What several unit test files need: the source tree's files, and a seeded generator.
+// What several unit test files need: the source tree's files and scenes, the checker's verdict
+// on a plan, the stop statuses of a planner, and a seeded generator.
+
+#include "dualarm/check.h"
+#include "dualarm/plan.h"
+#include "dualarm/plan_context.h"
+#include "dualarm/scene_io.h"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <string>
+#include <string_view>
 
 namespace dualarm::test {
 
@@ -20,6 +29,46 @@ inline std::string read_repo_file(const std::string& relative) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+/// A scene of the source tree, by its path from the root.
+inline Scene load_scene(const std::string& relative) {
+  return parse_scene(read_repo_file(relative));
+}
+
+/// A solved plan that the path checker accepts: the planner checked it, this checks it again.
+inline void require_accepted(const Scene& scene, const Plan& plan) {
+  INFO(plan.message);
+  REQUIRE(plan.status == PlanStatus::Solved);
+  const CheckReport report = check_plan(scene, plan);
+  INFO((report.violations.empty() ? std::string() : report.violations.front().message));
+  REQUIRE(report.valid);
+}
+
+inline int count_kind(const Plan& p, SegmentKind kind) {
+  return static_cast<int>(std::count_if(p.segments.begin(), p.segments.end(),
+                                        [&](const PlanSegment& s) { return s.kind == kind; }));
+}
+
+/// `plan(context)` cancelled by its progress callback as it enters each of `phases` in turn:
+/// each is reported, and the plan is Cancelled with no segments.
+template <typename PlanFn>
+void check_cancels_in_each_phase(std::initializer_list<std::string_view> phases,
+                                 const PlanFn& plan) {
+  for (const std::string_view phase : phases) {
+    INFO(phase);
+    bool seen = false;
+    PlanContext context(1, 120.0, [&](double, std::string_view now) {
+      seen = seen || now == phase;
+      return !seen;
+    });
+    context.report_interval_s = 0.0;
+    const Plan p = plan(context);
+    CHECK(seen);
+    CHECK(p.status == PlanStatus::Cancelled);
+    CHECK_THAT(p.message, Catch::StartsWith("cancelled during the "));
+    CHECK(p.segments.empty());
+  }
 }
 
 /// splitmix64: a small seeded generator so that the random cases are the same everywhere.

@@ -33,7 +33,7 @@ using test::read_repo_file;
 constexpr double kLimitTol = 1e-9;  // relative
 
 Scene load(const std::string& path) {
-  return parse_scene(read_repo_file(path));
+  return test::load_scene(path);
 }
 
 struct Case {
