@@ -150,27 +150,6 @@ constexpr std::int64_t kMaxSmoothingTrials = 100'000;    // random shortcuts per
 constexpr std::int64_t kMinPotentialGrid = 8;            // cells along the workspace's longer side
 constexpr std::int64_t kMaxPotentialGrid = 1024;         // as Planner 1's grid axes
 
-// A number read with `sign`, then held to `hi` (and to `lo` when it is given).
-std::optional<double> read_bounded(const json_util::Json& value, const std::string& path,
-                                   Issues& issues, Sign sign, std::optional<double> lo, double hi) {
-  const std::optional<double> x = json_util::read_number(value, path, issues, sign);
-  if (!x) return std::nullopt;
-  if ((lo && *x < *lo) || *x > hi) {
-    std::string rule = lo ? "must be from " : "must be at most ";
-    if (lo) {
-      rule += json_util::bound_text(*lo);
-      rule += " to ";
-    }
-    rule += json_util::bound_text(hi);
-    rule += " (got ";
-    rule += json_util::format_value(value);
-    rule += ")";
-    add_error(issues, path, std::move(rule));
-    return std::nullopt;
-  }
-  return x;
-}
-
 void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out) {
   using json_util::optional_member;
   if (!json_util::expect_object(root, "", issues)) return;
@@ -225,21 +204,21 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
     }
   }
   if (const auto* v = optional_member(root, "arbitration_epsilon")) {
-    const auto x = read_bounded(*v, "arbitration_epsilon", issues, Sign::NonNegative, std::nullopt,
-                                kMaxEpsilon);
+    const auto x = json_util::read_number_within(*v, "arbitration_epsilon", issues,
+                                                 Sign::NonNegative, std::nullopt, kMaxEpsilon);
     if (x) {
       out.planner1.arbitration_epsilon = *x;
       out.planner3.arbitration_epsilon = *x;
     }
   }
   if (const auto* v = optional_member(root, "closeness_cells")) {
-    const auto x = read_bounded(*v, "closeness_cells", issues, Sign::Positive, std::nullopt,
-                                kMaxClosenessCells);
+    const auto x = json_util::read_number_within(*v, "closeness_cells", issues, Sign::Positive,
+                                                 std::nullopt, kMaxClosenessCells);
     if (x) out.planner1.closeness_cells = *x;
   }
   if (const auto* v = optional_member(root, "transit_step_deg")) {
-    const auto x = read_bounded(*v, "transit_step_deg", issues, Sign::Any, kMinTransitStepDeg,
-                                kMaxTransitStepDeg);
+    const auto x = json_util::read_number_within(*v, "transit_step_deg", issues, Sign::Any,
+                                                 kMinTransitStepDeg, kMaxTransitStepDeg);
     if (x) {
       out.planner1.transit_step_rad = *x * kPi / 180.0;
       out.planner2.transit_step_rad = *x * kPi / 180.0;
@@ -248,18 +227,18 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
   }
   if (const auto* v = optional_member(root, "bar_margin_m")) {
     // negative asks for the default margin (half a grid step's travel)
-    const auto x =
-        read_bounded(*v, "bar_margin_m", issues, Sign::Any, std::nullopt, kMaxBarMarginM);
+    const auto x = json_util::read_number_within(*v, "bar_margin_m", issues, Sign::Any,
+                                                 std::nullopt, kMaxBarMarginM);
     if (x) out.planner1.bar_margin_m = *x;
   }
   if (const auto* v = optional_member(root, "arm_clearance_m")) {
-    const auto x = read_bounded(*v, "arm_clearance_m", issues, Sign::NonNegative, std::nullopt,
-                                kMaxArmClearanceM);
+    const auto x = json_util::read_number_within(*v, "arm_clearance_m", issues, Sign::NonNegative,
+                                                 std::nullopt, kMaxArmClearanceM);
     if (x) out.planner1.arm_clearance_m = *x;
   }
   if (const auto* v = optional_member(root, "closeness_max_turn_deg")) {
-    const auto x = read_bounded(*v, "closeness_max_turn_deg", issues, Sign::Positive, std::nullopt,
-                                kMaxTurnDeg);
+    const auto x = json_util::read_number_within(*v, "closeness_max_turn_deg", issues,
+                                                 Sign::Positive, std::nullopt, kMaxTurnDeg);
     if (x) out.planner1.closeness_max_turn_rad = *x * kPi / 180.0;
   }
   if (const auto* v = optional_member(root, "regrasp_placement")) {
@@ -288,16 +267,16 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
     }
   }
   if (const auto* v = optional_member(root, "closeness_increments")) {
-    const auto x = read_bounded(*v, "closeness_increments", issues, Sign::Positive, std::nullopt,
-                                kMaxIncrements);
+    const auto x = json_util::read_number_within(*v, "closeness_increments", issues, Sign::Positive,
+                                                 std::nullopt, kMaxIncrements);
     if (x) {
       out.planner2.cgrasp.closeness_increments = *x;
       out.planner3.chain.closeness_increments = *x;
     }
   }
   if (const auto* v = optional_member(root, "glue_increments")) {
-    const auto x = read_bounded(*v, "glue_increments", issues, Sign::NonNegative, std::nullopt,
-                                kMaxIncrements);
+    const auto x = json_util::read_number_within(*v, "glue_increments", issues, Sign::NonNegative,
+                                                 std::nullopt, kMaxIncrements);
     if (x) {
       out.planner2.cgrasp.glue_increments = *x;
       out.planner3.chain.glue_increments = *x;
@@ -318,7 +297,8 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
     }
   }
   if (const auto* v = optional_member(root, "walk_probability")) {
-    const auto x = read_bounded(*v, "walk_probability", issues, Sign::Any, 0.0, 1.0);
+    const auto x =
+        json_util::read_number_within(*v, "walk_probability", issues, Sign::Any, 0.0, 1.0);
     if (x) out.planner3.walk_probability = *x;
   }
   if (const auto* v = optional_member(root, "escape_attempts")) {
@@ -351,13 +331,13 @@ void read_options(const json_util::Json& root, Issues& issues, PlanOptions& out)
     if (x) out.planner3.smoothing_trials = static_cast<int>(*x);
   }
   if (const auto* v = optional_member(root, "comfort_weight")) {
-    const auto x = read_bounded(*v, "comfort_weight", issues, Sign::NonNegative, std::nullopt,
-                                kMaxPotentialWeight);
+    const auto x = json_util::read_number_within(*v, "comfort_weight", issues, Sign::NonNegative,
+                                                 std::nullopt, kMaxPotentialWeight);
     if (x) out.planner3.comfort_weight = *x;
   }
   if (const auto* v = optional_member(root, "arm_potential_weight")) {
-    const auto x = read_bounded(*v, "arm_potential_weight", issues, Sign::NonNegative, std::nullopt,
-                                kMaxPotentialWeight);
+    const auto x = json_util::read_number_within(
+        *v, "arm_potential_weight", issues, Sign::NonNegative, std::nullopt, kMaxPotentialWeight);
     if (x) out.planner3.arm_potential_weight = *x;
   }
   if (const auto* v = optional_member(root, "reach_votes_swap")) {

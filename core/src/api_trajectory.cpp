@@ -28,21 +28,6 @@ const std::initializer_list<std::string_view> kExportKeys = {"format", "rate_hz"
 // In the order of TrajectoryFormat, so that read_choice's index casts to it.
 const std::initializer_list<std::string_view> kFormatNames = {"json", "csv"};
 
-// A finite number in [lo, hi] (in (lo, hi] when `open_low`).
-std::optional<double> read_in(const json_util::Json& value, const std::string& path, Issues& issues,
-                              double lo, double hi, bool open_low) {
-  const std::optional<double> x = json_util::read_number(value, path, issues);
-  if (!x) return std::nullopt;
-  if ((open_low ? *x <= lo : *x < lo) || *x > hi) {
-    const std::string rule = open_low ? "must be > " + json_util::bound_text(lo) + " and at most "
-                                      : "must be from " + json_util::bound_text(lo) + " to ";
-    add_error(issues, path,
-              rule + json_util::bound_text(hi) + " (got " + json_util::format_value(value) + ")");
-    return std::nullopt;
-  }
-  return x;
-}
-
 void read_options(const json_util::Json& root, Issues& issues, ExportOptions& out) {
   using json_util::optional_member;
   if (!json_util::expect_object(root, "", issues)) return;
@@ -53,17 +38,20 @@ void read_options(const json_util::Json& root, Issues& issues, ExportOptions& ou
     }
   }
   if (const auto* v = optional_member(root, "rate_hz")) {
-    if (const auto x = read_in(*v, "rate_hz", issues, kMinRateHz, kMaxRateHz, false)) {
+    if (const auto x = json_util::read_number_within(*v, "rate_hz", issues, Sign::Any, kMinRateHz,
+                                                     kMaxRateHz)) {
       out.settings.rate_hz = *x;
     }
   }
   if (const auto* v = optional_member(root, "blend_deviation")) {
-    if (const auto x = read_in(*v, "blend_deviation", issues, 0.0, kMaxBlendDeviation, false)) {
+    if (const auto x = json_util::read_number_within(*v, "blend_deviation", issues, Sign::Any, 0.0,
+                                                     kMaxBlendDeviation)) {
       out.settings.blend_deviation = *x;
     }
   }
   if (const auto* v = optional_member(root, "limit_fraction")) {
-    if (const auto x = read_in(*v, "limit_fraction", issues, 0.0, 1.0, true)) {
+    if (const auto x = json_util::read_number_within(*v, "limit_fraction", issues, Sign::Any, 0.0,
+                                                     1.0, true)) {
       out.settings.limit_fraction = *x;
     }
   }

@@ -459,6 +459,25 @@ std::optional<double> read_number(const Json& value, const std::string& path, Is
   return x;
 }
 
+std::optional<double> read_number_within(const Json& value, const std::string& path, Issues& issues,
+                                         Sign sign, std::optional<double> lo, double hi,
+                                         bool open_low) {
+  const std::optional<double> x = read_number(value, path, issues, sign);
+  if (!x) return std::nullopt;
+  const bool below = lo && (open_low ? *x <= *lo : *x < *lo);
+  if (!below && *x <= hi) return x;
+  std::string rule;
+  if (!lo) {
+    rule = "must be at most ";
+  } else if (open_low) {
+    rule = "must be > " + bound_text(*lo) + " and at most ";
+  } else {
+    rule = "must be from " + bound_text(*lo) + " to ";
+  }
+  add_error(issues, path, rule + bound_text(hi) + " (got " + format_value(value) + ")");
+  return std::nullopt;
+}
+
 std::optional<std::int64_t> read_integer(const Json& value, const std::string& path, Issues& issues,
                                          std::int64_t lo, std::int64_t hi) {
   const std::string range = hi == lo + 1

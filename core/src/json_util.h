@@ -83,6 +83,12 @@ enum class Sign { Any, Positive, NonNegative };
 // "<what> must be > 0 (got -1)", with the value as the document wrote it.
 std::optional<double> read_number(const Json& value, const std::string& path, Issues& issues,
                                   Sign sign = Sign::Any, std::string_view what = {});
+// read_number's number held to at most `hi` and, when `lo` is given, to at least `lo` (more than
+// `lo` when `open_low`): "must be from 0 to 1 (got 2)", "must be > 0 and at most 1 (got 0)" or
+// "must be at most 5 (got 6)".
+std::optional<double> read_number_within(const Json& value, const std::string& path, Issues& issues,
+                                         Sign sign, std::optional<double> lo, double hi,
+                                         bool open_low = false);
 // An integer written without fraction or exponent, in [lo, hi].
 std::optional<std::int64_t> read_integer(const Json& value, const std::string& path, Issues& issues,
                                          std::int64_t lo, std::int64_t hi);
