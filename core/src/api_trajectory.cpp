@@ -95,27 +95,6 @@ void read_documents(std::string_view scene_text, std::string_view plan_text,
   }
 }
 
-// A plan that is not solved, or that the checker rejects, has no trajectory.
-void refuse_untimeable(const Scene& scene, const Plan& plan) {
-  if (plan.status != PlanStatus::Solved) {
-    std::string rule = "must be solved to be timed (got ";
-    rule += to_string(plan.status);
-    if (!plan.message.empty()) rule += ": " + plan.message;
-    rule += ")";
-    throw InputError({{"plan.status", std::move(rule)}});
-  }
-  CheckSettings settings;
-  settings.max_violations = 1;
-  const CheckReport report = check_plan(scene, plan, settings);
-  if (report.valid) return;
-  std::string rule = "rejected by the path checker";
-  if (!report.violations.empty()) {
-    const Violation& v = report.violations.front();
-    rule += " at " + violation_place(v, "the plan") + ": " + v.rule + ": " + v.message;
-  }
-  throw InputError({{"plan", std::move(rule)}});
-}
-
 // time_plan's "settings" are the options here.
 Trajectory timed(const Scene& scene, const Plan& plan, const TrajectorySettings& settings) {
   try {
@@ -131,7 +110,6 @@ Trajectory timed(const Scene& scene, const Plan& plan, const TrajectorySettings&
 
 // A read plan refused or timed.
 TimedPlan time_documents(Documents docs, const TrajectorySettings& settings) {
-  refuse_untimeable(*docs.scene, *docs.plan);
   Trajectory trajectory = timed(*docs.scene, *docs.plan, settings);
   return {std::move(*docs.scene), std::move(trajectory), std::move(docs.mapping)};
 }

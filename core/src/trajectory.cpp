@@ -994,17 +994,25 @@ void check_settings(const TrajectorySettings& s) {
   }
 }
 
+// A plan that is not solved, or that the checker rejects (its first violation named), has no
+// trajectory.
 void check_source(const Scene& scene, const Plan& plan) {
   if (plan.status != PlanStatus::Solved) {
-    fail("plan", std::string("the plan's status is '") + to_string(plan.status) +
-                     "', not 'solved': only a solved plan has a trajectory");
+    std::string rule = "must be solved to be timed (got ";
+    rule += to_string(plan.status);
+    if (!plan.message.empty()) rule += ": " + plan.message;
+    fail("plan.status", rule + ")");
   }
-  const CheckReport report = check_plan(scene, plan);
+  CheckSettings settings;
+  settings.max_violations = 1;
+  const CheckReport report = check_plan(scene, plan, settings);
   if (!report.valid) {
-    const Violation& v = report.violations.front();
-    fail("plan", "the checker rejects the plan: rule '" + v.rule + "' at segment " +
-                     std::to_string(v.segment) + ", waypoint " + std::to_string(v.waypoint) + ": " +
-                     v.message);
+    std::string rule = "rejected by the path checker";
+    if (!report.violations.empty()) {
+      const Violation& v = report.violations.front();
+      rule += " at " + violation_place(v, "the plan") + ": " + v.rule + ": " + v.message;
+    }
+    fail("plan", rule);
   }
   for (std::size_t i = 0; i < 2; ++i) {
     const Arm& arm = scene.arms[i];

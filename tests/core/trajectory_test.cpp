@@ -428,8 +428,8 @@ TEST_CASE("a plan the checker rejects is refused, naming the rule", "[trajectory
     REQUIRE(transfer != nullptr);
     transfer->waypoints[1].arms[0][0] += 0.2;
     const std::string what = input_error([&] { time_plan(c.scene, bad); });
-    CHECK_THAT(what, Catch::StartsWith("plan: "));
-    CHECK_THAT(what, Catch::Contains("'closure'"));
+    CHECK_THAT(what, Catch::StartsWith("plan: rejected by the path checker at segment "));
+    CHECK_THAT(what, Catch::Contains(": closure: "));
   }
   SECTION("a waypoint moved into a collision") {
     const Case& f = figure4();
@@ -452,15 +452,14 @@ TEST_CASE("a plan the checker rejects is refused, naming the rule", "[trajectory
     }
     REQUIRE(found);
     const std::string what = input_error([&] { time_plan(f.scene, bad); });
-    CHECK_THAT(what, Catch::StartsWith("plan: "));
-    CHECK_THAT(what, Catch::Contains("'collision'"));
+    CHECK_THAT(what, Catch::StartsWith("plan: rejected by the path checker at segment "));
+    CHECK_THAT(what, Catch::Contains(": collision: "));
   }
   SECTION("a plan that is not solved") {
     Plan failed = c.plan;
     failed.status = PlanStatus::Failed;
     const std::string what = input_error([&] { time_plan(c.scene, failed); });
-    CHECK_THAT(what, Catch::StartsWith("plan: "));
-    CHECK_THAT(what, Catch::Contains("'failed'"));
+    CHECK_THAT(what, Catch::StartsWith("plan.status: must be solved to be timed (got failed"));
   }
 }
 

@@ -121,8 +121,9 @@ struct Trajectory {
   std::vector<TrajectorySegment> segments;
 };
 
-/// The timed trajectory of a solved plan. Throws InputError: "plan: ..." for a plan that is not
-/// solved or that the checker rejects (its first violation named), "settings: ..." for settings out
+/// The timed trajectory of a solved plan. Throws InputError: "plan.status: must be solved to be
+/// timed (got ...)", "plan: rejected by the path checker at ..." (its first violation named),
+/// "settings: ..." for settings out
 /// of range, "trajectory: ..." when the trajectory would exceed max_samples or its resampled path
 /// is rejected by the checker even without blends.
 Trajectory time_plan(const Scene& scene, const Plan& plan, const TrajectorySettings& settings = {});
