@@ -42,7 +42,7 @@ sanitizer_tests() {
   build build-asan --target dualarm_tests scene_reader_fuzz
   (cd "$DUALARM_ROOT" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    build-asan/tests/dualarm_tests "[scene_io],[plan_io],[check],[cgrasp],[chain3],[planner2],[planner3]~[seeds],[trajectory],[trajectory_io]")
+    build-asan/tests/dualarm_tests "[scene_io],[plan_io],[check],[geometry],[collision],[validity],[large_buffer],[cgrasp],[chain3],[planner2],[planner3]~[seeds],[trajectory],[trajectory_io]")
 }
 
 # The target sanitizer_tests built.
@@ -127,7 +127,7 @@ run_step "build wasm" build build-wasm
 run_step "native tests (unit, schema, CLI)" run_ctest build
 run_step "wasm tests (unit under Node, node --test)" run_ctest build-wasm
 run_step "browser tests (Chromium, end to end)" browser_tests
-run_step "ASan+UBSan: [scene_io],[plan_io],[check],[cgrasp],[chain3],[planner2],[planner3]~[seeds],[trajectory],[trajectory_io]" sanitizer_tests
+run_step "ASan+UBSan: [scene_io],[plan_io],[check],[geometry],[collision],[validity],[large_buffer],[cgrasp],[chain3],[planner2],[planner3]~[seeds],[trajectory],[trajectory_io]" sanitizer_tests
 run_step "libFuzzer: scene_reader_fuzz for ${fuzz_seconds}s" fuzz_scene_reader
 run_step "serve.sh smoke test" serve_smoke
 print_summary
