@@ -201,7 +201,8 @@ struct CobjField {
   std::uint16_t steps(int ix, int iy, int itheta) const { return d[index(ix, iy, itheta)]; }
 };
 
-// The bar's potential: NF1 of its two ends towards their goal positions, arbitrated.
+// The potentials: the bar's (NF1 of its two ends towards their goal positions, arbitrated, or
+// cobj, NF1 over its own configurations), the arms' and the transits' workspace grid.
 struct BarPotential {
   WorkspaceGrid grid{};
   std::vector<std::int32_t> va;

@@ -128,12 +128,16 @@ struct Bisection {
   const Config& b;
   long n;
   bool bar_moves;
-  Clearances travel;  // m, over the whole motion, per clearance
+  Clearances travel;   // m, over the whole motion, per clearance
+  Segment fixed_axis;  // the bar's axis when it does not move
   Sample s{};
 
-  Clearances clearances(const std::array<ArmPoints, 2>& points, const Pose& object) const {
+  Segment bar_axis(const Pose& object) const {
+    return bar_moves ? bar_segment(v.scene->object, object) : fixed_axis;
+  }
+
+  Clearances clearances(const std::array<ArmPoints, 2>& points, const Segment& bar) const {
     const double inf = std::numeric_limits<double>::infinity();
-    const Segment bar = bar_segment(v.scene->object, object);
     const bool same = v.scene->arms_layer == ArmsLayer::Same;
     return {same ? arm_scene_clearance(v.model, 0, points[0], bar, !bar_moves) : inf,
             same ? arm_scene_clearance(v.model, 1, points[1], bar, !bar_moves) : inf,
@@ -144,7 +148,7 @@ struct Bisection {
   Clearances at_end(const Config& c) const {
     std::array<ArmPoints, 2> p;
     for (std::size_t i = 0; i < 2; ++i) forward_kinematics(v.scene->arms[i], c.arms[i], p[i]);
-    return clearances(p, c.object);
+    return clearances(p, bar_axis(c.object));
   }
 
   // The sampling's verdict on samples k0 < k < k1 (clearances c0 and c1), but for the grips of a
@@ -161,9 +165,11 @@ struct Bisection {
     if (proven) return true;
     const long km = k0 + (k1 - k0) / 2;
     if (!take_sample(v, a, b, static_cast<double>(km) / static_cast<double>(n), s)) return false;
-    const Clearances cm = clearances(s.points, s.object);
+    const Segment bar = bar_axis(s.object);
+    const Clearances cm = clearances(s.points, bar);
+    // a fixed bar's pairs with the wall and the obstacles were found free once
     if (!(*std::min_element(cm.begin(), cm.end()) > 0.0) &&
-        !check_collision(v.model, s.points, s.object).free) {
+        !check_collision(v.model, s.points, bar, !bar_moves).free) {
       return false;
     }
     return free(k0, c0, km, cm) && free(km, cm, k1, c1);
@@ -228,7 +234,13 @@ bool Validity::is_interior_free(const Config& a, const Config& b) const {
   const double t0 = arm_travel(scene->arms[0], a.arms[0], b.arms[0]);
   const double t1 = arm_travel(scene->arms[1], a.arms[1], b.arms[1]);
   const double tb = bar_travel(*scene, a.object, b.object);
-  Bisection bisection{*this, a, b, n, bar_moves, {t0 + tb, t1 + tb, t0 + t1, tb}};
+  Bisection bisection{*this,
+                      a,
+                      b,
+                      n,
+                      bar_moves,
+                      {t0 + tb, t1 + tb, t0 + t1, tb},
+                      bar_segment(scene->object, a.object)};
   if (!bisection.free(0, bisection.at_end(a), n, bisection.at_end(b))) return false;
   if (!bar_moves || scene->arms_layer != ArmsLayer::Same) return true;
   // the grips, at every sample
