@@ -10,6 +10,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -17,10 +18,8 @@
 namespace dualarm {
 namespace {
 
-constexpr double kEndpointTol = 1e-6;          // rad or m: first and last waypoint
-constexpr double kFixedTol = 1e-9;             // rad or m: continuity, fixed bar, fixed arm
-constexpr double kGraspTolFraction = 1e-6;     // of the workspace diagonal, at waypoints
-constexpr double kClosureTolFraction = 0.005;  // of the bar's length, between waypoints
+constexpr double kEndpointTol = 1e-6;  // rad or m: first and last waypoint
+constexpr double kFixedTol = 1e-9;     // rad or m: continuity, fixed bar, fixed arm
 
 using StretchKey = std::array<int, 6>;
 
@@ -36,7 +35,7 @@ struct CheckRun {
   const Plan& plan;
   const CheckSettings& settings;
   std::size_t max_violations = 1;
-  CollisionModel model{};
+  Validity validity;
   double grasp_tol = 0.0;    // m, effector to grasp point at a waypoint
   double closure_tol = 0.0;  // m, effector to grasp point between waypoints
   double travel_step = 0.0;  // m, largest travel of any point between two samples
@@ -289,7 +288,7 @@ void check_grasp_at_waypoint(CheckRun& run, const char* rule, Stretch& stretch, 
   add(run, rule, s, w, 0.0,
       segment_name(run.plan, s) + " waypoint " + std::to_string(w) + ": " + who + "is " + num(d) +
           " m from " + grasp_name(g) + " (tolerance " + num(run.grasp_tol) +
-          " m, 1e-6 of the workspace diagonal)");
+          " m, the least of 1e-6 of the workspace diagonal and 1e-4 m)");
 }
 
 // The rules that hold at waypoint w of segment s (start, continuity, fixed bar, grasps, goal).
@@ -375,81 +374,152 @@ StretchKey collision_key(const CollisionResult& r) {
           static_cast<int>(r.b.kind), r.b.arm, r.b.index};
 }
 
-// Samples the linear motion from waypoint w to w+1 of segment s at t = k/n: joint limits,
-// collisions and, in a transfer, closure. `test_first` also tests t = 0.
-void check_motion(CheckRun& run, int s, int w, bool test_first) {
+// Joint limits at waypoint w of segment s: the straight motion between two waypoints within
+// the stops stays within them, so the waypoints decide for the whole path.
+void check_limits(CheckRun& run, int s, int w) {
+  const Scene& scene = run.scene;
+  const Config& c =
+      run.plan.segments[static_cast<std::size_t>(s)].waypoints[static_cast<std::size_t>(w)];
+  int arm = -1;
+  int joint = -1;
+  if (within_joint_limits(scene, c, &arm, &joint)) {
+    run.joint_limit.open = false;
+    return;
+  }
+  if (!begins_stretch(run.joint_limit, {arm, joint, 0, 0, 0, 0})) return;
+  const JointLimit& lim =
+      scene.arms[static_cast<std::size_t>(arm)].limits[static_cast<std::size_t>(joint)];
+  add(run, "joint-limit", s, w, 0.0,
+      segment_name(run.plan, s) + " " + where(w, 0.0) + ": " + arm_name(scene, arm) + " joint " +
+          std::to_string(joint + 1) + " is " +
+          num(c.arms[static_cast<std::size_t>(arm)][static_cast<std::size_t>(joint)]) +
+          " rad, outside its limits [" + num(lim.lo) + ", " + num(lim.hi) + "] rad");
+}
+
+// The first sample k / n (of the spec's density, k from `k0`) before `t_hit` that collides, or
+// t_hit itself: a collision the proof found is reported where the motion first meets it.
+double first_collision(CheckRun& run, const Config& a, const Config& b, long k0, double t_hit,
+                       CollisionResult& r) {
+  const long n = motion_steps(run.scene, a, b, sampling(run.settings));
+  for (long k = k0; k <= n; ++k) {
+    const double t = static_cast<double>(k) / static_cast<double>(n);
+    if (!(t < t_hit)) break;
+    interpolate(a, b, t, run.sample);
+    compute_points(run, run.sample);
+    ++run.report.samples;
+    if (const CollisionResult here =
+            check_collision(run.validity.model, run.points, run.sample.object);
+        !here.free) {
+      r = here;
+      return t;
+    }
+  }
+  return t_hit;
+}
+
+// Rule 6 on the whole straight motion from waypoint w to w+1 of segment s, by the validity seam's
+// proof: a collision is reported where it begins, a stretch that cannot be proven free as such.
+void check_motion_collision(CheckRun& run, int s, int w, bool test_first) {
+  const Scene& scene = run.scene;
+  const PlanSegment& seg = run.plan.segments[static_cast<std::size_t>(s)];
+  const Config& a = seg.waypoints[static_cast<std::size_t>(w)];
+  const Config& b = seg.waypoints[static_cast<std::size_t>(w) + 1];
+  const std::function<bool()>* keep_going =
+      run.settings.keep_going ? &run.settings.keep_going : nullptr;
+  const MotionProof proof = run.validity.prove_motion(a, b, keep_going);
+  run.report.samples += proof.evaluations;
+  switch (proof.verdict) {
+    case MotionVerdict::Free:
+      run.collision.open = false;
+      return;
+    case MotionVerdict::Stopped:
+      run.report.stopped = true;
+      return;
+    case MotionVerdict::Collides: {
+      CollisionResult r = proof.pair;
+      double t = proof.t;
+      // the shared first waypoint was tested as the previous motion's end
+      if (t > 0.0) t = first_collision(run, a, b, test_first ? 0 : 1, t, r);
+      const bool at_end = t == 1.0;
+      const int at_w = at_end ? w + 1 : w;
+      const double at_t = at_end ? 0.0 : t;
+      if (begins_stretch(run.collision, collision_key(r))) {
+        add(run, "collision", s, at_w, at_t,
+            segment_name(run.plan, s) + " " + where(at_w, at_t) + ": " +
+                describe_collision(scene, r) + " collide (they come within " +
+                num(kContactEpsilon) + " m)");
+      }
+      // a stretch goes on into the next motion only when this one ends colliding
+      interpolate(a, b, 1.0, run.sample);
+      compute_points(run, run.sample);
+      const CollisionResult end =
+          check_collision(run.validity.model, run.points, run.sample.object);
+      run.collision.open = !end.free && collision_key(end) == run.collision.key;
+      return;
+    }
+    case MotionVerdict::NotProven:
+      run.collision.open = false;
+      add(run, "collision", s, w, proof.t,
+          segment_name(run.plan, s) + " between waypoints " + std::to_string(w) + " and " +
+              std::to_string(w + 1) + " (t = " + num(proof.t) + " to " + num(proof.t_end) +
+              "): not proven free of collision: the clearance of " +
+              kClearanceNames[static_cast<std::size_t>(proof.group)] + " is " +
+              num(proof.clearance_m) + " m at the ends of that stretch, less than the travel of " +
+              "its bodies over it (the proof refuses a stretch unproven below " +
+              num(run.validity.proof.min_travel_m) + " m of travel or after " +
+              std::to_string(run.validity.proof.max_evaluations) + " configurations)");
+      return;
+  }
+}
+
+// Rule 3 between the waypoints of a transfer, sampled at the spec's density (the waypoints
+// themselves are held to the stricter waypoint tolerance by check_waypoint).
+void check_motion_closure(CheckRun& run, int s, int w) {
   const Scene& scene = run.scene;
   const PlanSegment& seg = run.plan.segments[static_cast<std::size_t>(s)];
   const Config& a = seg.waypoints[static_cast<std::size_t>(w)];
   const Config& b = seg.waypoints[static_cast<std::size_t>(w) + 1];
   const long n = motion_steps(scene, a, b, sampling(run.settings));
-  // after the first report of a rule, move on to the next waypoint pair for that rule
-  bool limit_done = false;
-  bool collision_done = false;
-  std::array<bool, 2> closure_done{seg.kind != SegmentKind::Transfer,
-                                   seg.kind != SegmentKind::Transfer};
-
-  for (long k = test_first ? 0 : 1; k <= n; ++k) {
+  std::array<bool, 2> done{false, false};
+  for (long k = 1; k < n && !(done[0] && done[1]); ++k) {
     const double t = static_cast<double>(k) / static_cast<double>(n);
     interpolate(a, b, t, run.sample);
-    // the last sample is waypoint w+1 itself
-    const int at_w = k == n ? w + 1 : w;
-    const double at_t = k == n ? 0.0 : t;
-
-    if (!limit_done) {
-      int arm = -1;
-      int joint = -1;
-      if (within_joint_limits(scene, run.sample, &arm, &joint)) {
-        run.joint_limit.open = false;
-      } else if (begins_stretch(run.joint_limit, {arm, joint, 0, 0, 0, 0})) {
-        const JointLimit& lim =
-            scene.arms[static_cast<std::size_t>(arm)].limits[static_cast<std::size_t>(joint)];
-        add(run, "joint-limit", s, at_w, at_t,
-            segment_name(run.plan, s) + " " + where(at_w, at_t) + ": " + arm_name(scene, arm) +
-                " joint " + std::to_string(joint + 1) + " is " +
-                num(run.sample
-                        .arms[static_cast<std::size_t>(arm)][static_cast<std::size_t>(joint)]) +
-                " rad, outside its limits [" + num(lim.lo) + ", " + num(lim.hi) + "] rad");
-        limit_done = true;
-        if (full(run)) return;
-      }
-    }
-
     compute_points(run, run.sample);
-    if (!collision_done) {
-      ++run.report.samples;
-      const CollisionResult r = check_collision(run.model, run.points, run.sample.object);
-      if (r.free) {
-        run.collision.open = false;
-      } else if (begins_stretch(run.collision, collision_key(r))) {
-        add(run, "collision", s, at_w, at_t,
-            segment_name(run.plan, s) + " " + where(at_w, at_t) + ": " +
-                describe_collision(scene, r) + " collide (sampled every " +
-                num(run.settings.joint_step_rad * 180.0 / kPi) + " degrees of joint motion and " +
-                num(run.travel_step) + " m of travel)");
-        collision_done = true;
-        if (full(run)) return;
-      }
-    }
-
-    // at the waypoints themselves the stricter waypoint rule applies
-    if (k == 0 || k == n) continue;
     for (std::size_t i = 0; i < 2; ++i) {
-      if (closure_done[i]) continue;
+      if (done[i]) continue;
       const int g = seg.pairing[i];
       const double d = grasp_distance(run, static_cast<int>(i), run.sample.object, g);
       // a passing sample does not end a stretch opened at a waypoint by the stricter rule
       if (d <= run.closure_tol ||
           !begins_stretch(run.closure[i], {static_cast<int>(i), g, 0, 0, 0, 0}))
         continue;
-      add(run, "closure", s, at_w, at_t,
-          segment_name(run.plan, s) + " " + where(at_w, at_t) + ": " + "the effector of " +
+      add(run, "closure", s, w, t,
+          segment_name(run.plan, s) + " " + where(w, t) + ": " + "the effector of " +
               arm_name(scene, static_cast<int>(i)) + " is " + num(d) + " m from " + grasp_name(g) +
-              " (tolerance " + num(run.closure_tol) + " m, 0.5 % of the bar's length)");
-      closure_done[i] = true;
+              " (tolerance " + num(run.closure_tol) + " m, the gripper length)");
+      done[i] = true;
       if (full(run)) return;
     }
   }
+}
+
+// The rules that hold along the straight motion from waypoint w to w+1 of segment s: joint
+// limits, collisions and, in a transfer, closure. `test_first` also tests waypoint w's limits.
+void check_motion(CheckRun& run, int s, int w, bool test_first) {
+  if (test_first) check_limits(run, s, w);
+  if (full(run)) return;
+  const std::size_t first = run.report.violations.size();
+  check_motion_collision(run, s, w, test_first);
+  if (!full(run) && !run.report.stopped &&
+      run.plan.segments[static_cast<std::size_t>(s)].kind == SegmentKind::Transfer) {
+    check_motion_closure(run, s, w);
+  }
+  if (!full(run)) check_limits(run, s, w + 1);
+  // the motion's violations in path order
+  std::stable_sort(run.report.violations.begin() + static_cast<std::ptrdiff_t>(first),
+                   run.report.violations.end(), [](const Violation& x, const Violation& y) {
+                     return std::pair(x.waypoint, x.t) < std::pair(y.waypoint, y.t);
+                   });
 }
 
 void check_path(CheckRun& run) {
@@ -476,7 +546,7 @@ void check_path(CheckRun& run) {
         return;
       }
       check_motion(run, s, w, test_first);
-      if (full(run)) return;
+      if (full(run) || run.report.stopped) return;
     }
   }
 }
@@ -485,7 +555,7 @@ void check_path(CheckRun& run) {
 
 CheckReport check_plan(const Scene& scene, const Plan& plan, const CheckSettings& settings) {
   assert(settings.joint_step_rad > 0.0 && settings.travel_step_fraction > 0.0);
-  CheckRun run{scene, plan, settings};
+  CheckRun run{scene, plan, settings, 1, Validity(scene, sampling(settings), settings.proof)};
   run.max_violations = static_cast<std::size_t>(std::max(1, settings.max_violations));
 
   if (plan.status != PlanStatus::Solved) {
@@ -499,9 +569,8 @@ CheckReport check_plan(const Scene& scene, const Plan& plan, const CheckSettings
   check_structure(run);
   if (!run.report.violations.empty()) return run.report;
 
-  run.model = make_collision_model(scene);
-  run.grasp_tol = kGraspTolFraction * scene.diagonal();
-  run.closure_tol = kClosureTolFraction * scene.object.length;
+  run.grasp_tol = grasp_tolerance(scene);
+  run.closure_tol = gripper_length(scene);
   for (std::size_t i = 0; i < 2; ++i) {
     run.sample.arms[i].assign(scene.arms[i].links.size(), 0.0);
     run.points[i].n = static_cast<int>(scene.arms[i].links.size());

@@ -12,10 +12,8 @@ namespace dualarm {
 
 namespace {
 
-// Spec: the last radius_arm + radius_object + this many metres of a last link are its tip.
-constexpr double kTipMargin = 1e-6;  // m
-
-// A capsule: a segment, its radius and its box grown by the radius (for culling).
+// A capsule: a segment, its radius and its box grown by the radius and kContactEpsilon (for
+// culling: bodies whose boxes are apart are farther apart than the epsilon).
 struct Capsule {
   Segment s{};
   double r = 0.0;  // m
@@ -23,15 +21,17 @@ struct Capsule {
 };
 
 Capsule make_capsule(const Segment& s, double r) {
-  return {s, r, segment_box(s, r)};
+  return {s, r, segment_box(s, r + kContactEpsilon)};
 }
 
-// The workspace rectangle is closed: a capsule may touch its boundary from inside; it collides
-// only when some point of it lies strictly outside.
+// The wall is a body like any other: a capsule collides with it when some point of it comes
+// within kContactEpsilon of the workspace's boundary or lies outside. Written so that NaN
+// collides.
 bool outside_wall(const Capsule& c, const Aabb& ws) {
+  const double r = c.r + kContactEpsilon;
   for (const Vec2& p : {c.s.a, c.s.b}) {
-    if (p.x() - c.r < ws.lo.x() || p.x() + c.r > ws.hi.x() || p.y() - c.r < ws.lo.y() ||
-        p.y() + c.r > ws.hi.y()) {
+    if (!(p.x() - r > ws.lo.x() && p.x() + r < ws.hi.x() && p.y() - r > ws.lo.y() &&
+          p.y() + r < ws.hi.y())) {
       return true;
     }
   }
@@ -46,7 +46,7 @@ bool hits_polygon(const Capsule& c, std::span<const Vec2> polygon) {
   for (std::size_t i = 0; i < n; ++i) {
     const Segment e{polygon[i], polygon[(i + 1) % n]};
     if (!boxes_overlap(c.box, segment_box(e, 0.0))) continue;
-    if (segment_segment_distance(c.s, e) <= c.r) return true;
+    if (segment_segment_distance(c.s, e) <= c.r + kContactEpsilon) return true;
   }
   return false;
 }
@@ -60,16 +60,17 @@ double box_gap(const Aabb& a, const Aabb& b) {
 
 bool hits_capsule(const Capsule& a, const Capsule& b) {
   if (!boxes_overlap(a.box, b.box)) return false;
-  return segment_segment_distance(a.s, b.s) <= a.r + b.r;
+  return segment_segment_distance(a.s, b.s) <= a.r + b.r + kContactEpsilon;
 }
 
-// The least of `best` and the capsule's distances, less its radius, to the wall (signed: the
-// differences outside_wall compares, negative outside) and to the obstacles (0 inside): the
-// quantities of outside_wall and hits_polygon. Obstacles and edges whose boxes lie `best` or
-// more away are skipped, as they cannot lower it.
+// The least of `best` and the capsule's distances, less its radius and kContactEpsilon, to the
+// wall (signed: the differences outside_wall compares, negative outside) and to the obstacles
+// (negative inside): the quantities of outside_wall and hits_polygon, > 0 exactly where they find
+// no collision. Obstacles and edges whose boxes lie `best` or more away are skipped, as they
+// cannot lower it.
 double scene_clearance(const CollisionModel& model, const Capsule& c, double best) {
   const Aabb& ws = model.scene->workspace;
-  const double r = c.r;
+  const double r = c.r + kContactEpsilon;
   for (const Vec2& p : {c.s.a, c.s.b}) {
     best = std::min({best, (p.x() - r) - ws.lo.x(), ws.hi.x() - (p.x() + r),
                      (p.y() - r) - ws.lo.y(), ws.hi.y() - (p.y() + r)});
@@ -152,7 +153,7 @@ CollisionModel make_collision_model(const Scene& scene) {
   CollisionModel model;
   model.scene = &scene;
   for (std::size_t i = 0; i < 2; ++i) {
-    model.tip_exempt[i] = scene.arms[i].radius + scene.object.radius + kTipMargin;
+    model.tip_exempt[i] = scene.arms[i].radius + scene.object.radius + gripper_length(scene);
   }
   model.obstacle_boxes.reserve(scene.obstacles.size());
   model.obstacles_box = points_box({});
@@ -279,7 +280,8 @@ double arm_scene_clearance(const CollisionModel& model, int arm, const ArmPoints
     if (k == points.n - 1 && !last_link_and_bar) break;
     Capsule part;
     if (bar_facing_part(model, arm, points, k, part) && box_gap(part.box, bar.box) < best) {
-      best = std::min(best, segment_segment_distance(part.s, bar.s) - (part.r + bar.r));
+      best = std::min(best,
+                      segment_segment_distance(part.s, bar.s) - (part.r + bar.r + kContactEpsilon));
     }
   }
   return best;

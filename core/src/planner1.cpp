@@ -47,9 +47,9 @@ bool has_type(TypeMask mask, int type) {
 
 // A grasp point nearer than this to a base of equal links leaves the shoulder angle undefined.
 constexpr double kMinReach = 1e-9;  // m
-// The checker's closure tolerance is 0.5 % of the bar's length; densified motions aim for a
-// quarter of it, leaving room for the checker's own sampling between our test points.
-constexpr double kClosureFraction = 0.005 * 0.25;
+// The checker's closure tolerance between waypoints is the gripper length; densified motions aim
+// for a quarter of it, leaving room for the checker's own sampling between our test points.
+constexpr double kClosureFraction = 0.25;
 constexpr int kMaxDensifyDepth = 8;  // at most 2^8 pieces per grid step
 
 using detail::number_text;
@@ -1007,7 +1007,7 @@ std::vector<Run> runs_with_room(const ArmsModel& m, const std::vector<TypeMask>&
 // the effectors would stray from their grasp points.
 void append_transfer_motion(const Scene& scene, const ArmsModel& m, const Config& a,
                             const Config& b, int type, int depth, std::vector<Config>& out) {
-  const double tolerance = kClosureFraction * scene.object.length;
+  const double tolerance = kClosureFraction * gripper_length(scene);
   if (depth < kMaxDensifyDepth &&
       detail::closure_deviation(scene, a, b, pairing_of(type)) > tolerance) {
     const Pose mid{std::lerp(a.object.x, b.object.x, 0.5), std::lerp(a.object.y, b.object.y, 0.5),
@@ -1135,7 +1135,7 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
 
   // A bar that ends where it starts needs no grasp: one transit takes the arms to their goal.
   {
-    const Validity validity(scene);
+    const Validity validity(scene, {}, kPlannerProof);
     switch (run.transit_arms_only(
         validity,
         detail::transit_settings(settings.transit_step_rad, settings.transit_max_expansions,
@@ -1191,7 +1191,7 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
   // bar path
   const double t_bar = context.elapsed_ms();
   const ArmsModel arms = make_arms_model(scene, settings, {dx, dy, dtheta});
-  const Validity validity(scene);
+  const Validity validity(scene, {}, kPlannerProof);
   const Search search{scene, settings, grid, potential, arms, validity, context, 0.25, 0.8};
   BarPath path;
   const SearchEnd end = search_bar_path(search, path);

@@ -24,7 +24,6 @@
 namespace dualarm {
 namespace {
 
-using detail::kCheckClosureFraction;
 using detail::kDensifyFraction;
 using detail::kMaxDensifyDepth;
 using detail::kMaxRefineDepth;
@@ -188,10 +187,10 @@ struct Chain {
   }
 
   // `c` with each effector drawn back along its last link by three quarters of the checker's
-  // tolerance at waypoints (1e-6 of the workspace diagonal), so that the stray of the straight
-  // motion to the next waypoint must first cover that gap before a thin link crosses the bar.
+  // tolerance at waypoints (grasp_tolerance), so that the stray of the straight motion to the
+  // next waypoint must first cover that gap before a thin link crosses the bar.
   Config drawn_back(const Config& c) const {
-    const double gap = 0.75e-6 * scene.diagonal();
+    const double gap = 0.75 * grasp_tolerance(scene);
     Config out = c;
     for (std::size_t i = 0; i < 2; ++i) {
       // arm 2 exactly straight is the glue's crossing (through_glue): it stays exact
@@ -228,7 +227,7 @@ struct Chain {
       return validity.is_free(glue) && append(glue, out, depth + 1) &&
              append(exact, out, depth + 1, draw_back);
     }
-    const double tol = kCheckClosureFraction * scene.object.length;
+    const double tol = gripper_length(scene);
     const double d = deviation(a, b);
     if (d > kDensifyFraction * tol) {
       Config mid;
@@ -838,9 +837,9 @@ TransferResult transfer(const Scene& scene, const Chain& chain, const CgraspGrid
 }
 
 // Whether arm `arm` of `c` has its effector on its grasp point of `pairing`, as the checker asks
-// of a transfer's waypoints (1e-6 of the workspace's diagonal).
+// of a transfer's waypoints (grasp_tolerance).
 bool holds(const Scene& scene, const Config& c, std::size_t arm, std::array<int, 2> pairing) {
-  const double tol = 1e-6 * (scene.workspace.hi - scene.workspace.lo).norm();
+  const double tol = grasp_tolerance(scene);
   const Vec2 e = effector_point(scene.arms[arm], c.arms[arm]);
   return (e - grasp_point(scene.object, c.object, pairing[arm])).norm() <= 0.5 * tol;
 }
@@ -873,7 +872,7 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
   if (const auto why = bad_settings(settings)) return run.finish(PlanStatus::Failed, *why);
   if (!context.keep_going(0.0, "cgrasp grid")) return run.stopped("C_grasp grid construction");
 
-  const Validity validity(scene);
+  const Validity validity(scene, {}, kPlannerProof);
   // A bar that ends where it starts may need no grasp: first a transit of the arms to their goal;
   // if there is none, the arms may have to carry the bar out of their way and back (the graph).
   switch (run.transit_arms_only(

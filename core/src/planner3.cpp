@@ -24,7 +24,6 @@
 namespace dualarm {
 namespace {
 
-using detail::kCheckClosureFraction;
 using detail::kDensifyFraction;
 using detail::kMaxDensifyDepth;
 using detail::kMaxRefineDepth;
@@ -136,10 +135,10 @@ struct ChainMotion {
   }
 
   // `c` with each effector drawn back along its last link by three quarters of the checker's
-  // tolerance at waypoints (1e-6 of the workspace diagonal): with thin bodies the tip exemption is
+  // tolerance at waypoints (grasp_tolerance): with thin bodies the tip exemption is
   // shorter than the effector's stray between waypoints, and the gap must be covered first.
   Config drawn_back(const Config& c) const {
-    const double gap = 0.75e-6 * scene.diagonal();
+    const double gap = 0.75 * grasp_tolerance(scene);
     Config out = c;
     for (std::size_t i = 0; i < 2; ++i) {
       const double phi = last_link_angle(c.arms[i]);
@@ -159,7 +158,7 @@ struct ChainMotion {
               bool draw_back = true) const {
     const Config a = out.back();
     const Config b = draw_back ? drawn_back(exact) : exact;
-    const double tol = kCheckClosureFraction * scene.object.length;
+    const double tol = gripper_length(scene);
     if (detail::closure_deviation(scene, a, b, pairing) > kDensifyFraction * tol) {
       Config mid;
       if (depth >= kMaxDensifyDepth || !midpoint(a, b, mid)) return false;
@@ -1010,7 +1009,7 @@ class Search {
     t.kind = SegmentKind::TwoArmTransit;
     t.pairing = to;
     return chain3_coords_of(scene_, grid_, t.waypoints.back(), to, end_coords,
-                            1e-6 * scene_.diagonal());
+                            grasp_tolerance(scene_));
   }
 
   // A one-arm transit of `arm` around one of the obstacles it hit, chosen at random: the segment
@@ -1131,7 +1130,7 @@ class Search {
     t.arm = static_cast<int>(arm);
     t.pairing = pairing;
     return chain3_coords_of(scene_, grid_, t.waypoints.back(), pairing, end_coords,
-                            1e-6 * scene_.diagonal());
+                            grasp_tolerance(scene_));
   }
 
   // A transit from the minimum `m`, of the kind the down motion's collisions choose, appended to
@@ -1257,7 +1256,7 @@ class Search {
     const Config& s = scene_.start;
     for (const std::array<int, 2> p : {std::array<int, 2>{0, 1}, std::array<int, 2>{1, 0}}) {
       Chain3Coords c;
-      if (chain3_coords_of(scene_, grid_, s, p, c, 1e-6 * scene_.diagonal()) &&
+      if (chain3_coords_of(scene_, grid_, s, p, c, grasp_tolerance(scene_)) &&
           leaves_exactly(make_step(c, s))) {
         path.push_back(make_step(c, s));
         return true;
@@ -1293,7 +1292,7 @@ class Search {
       if (stopped()) return false;
       if (!found) continue;
       Chain3Coords c;
-      if (!chain3_coords_of(scene_, grid_, w.back(), p, c, 1e-6 * scene_.diagonal()) ||
+      if (!chain3_coords_of(scene_, grid_, w.back(), p, c, grasp_tolerance(scene_)) ||
           !leaves_exactly(make_step(c, w.back()))) {
         continue;
       }
@@ -1517,7 +1516,7 @@ Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanCon
     return run.finish(PlanStatus::InvalidScene, "planner 3: " + grid.message);
   }
   if (const auto why = bad_settings(settings)) return run.finish(PlanStatus::Failed, *why);
-  const Validity validity(scene);
+  const Validity validity(scene, {}, kPlannerProof);
   const TransitSettings arms_only =
       detail::transit_settings(settings.transit_step_rad, 200'000, true);
   switch (run.transit_arms_only(validity, arms_only)) {
@@ -1592,7 +1591,7 @@ Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanCon
   if (settings.arm_potential_weight > 0.0) {
     // the arms' targets: the free grasp of the goal pose (either pairing) with the most
     // comfortable joints, by the scan of its cross-section
-    const Validity v(scene);
+    const Validity v(scene, {}, kPlannerProof);
     double best = 0.0;
     const Config* chosen = nullptr;
     std::array<Chain3Scan, 2> scans;

@@ -16,11 +16,10 @@
 
 namespace dualarm::detail {
 
-// How the closed chain's transfers are densified (Planners 2 and 3). The checker's closure
-// tolerance between waypoints, as a fraction of the bar's length:
-inline constexpr double kCheckClosureFraction = 0.005;
-// waypoints are added until the straight motion strays from closure by at most this fraction of
-// that tolerance, so that the samples between them stay inside it,
+// How the closed chain's transfers are densified (Planners 2 and 3): waypoints are added until the
+// straight motion strays from closure by at most this fraction of the checker's tolerance between
+// waypoints (the gripper length), so that the samples between them stay inside it and the last
+// links keep clear of the bar,
 inline constexpr double kDensifyFraction = 0.4;
 inline constexpr int kMaxDensifyDepth = 14;
 // and a step whose straight motion is blocked is halved at most this many times.

@@ -2,6 +2,7 @@
 
 #include "dualarm/detmath.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <numeric>
@@ -14,6 +15,14 @@ double Arm::reach() const {
 
 double Scene::diagonal() const {
   return (workspace.hi - workspace.lo).norm();
+}
+
+double gripper_length(const Scene& scene) {
+  return std::min(0.005 * scene.object.length, 0.01);
+}
+
+double grasp_tolerance(const Scene& scene) {
+  return std::min(1e-6 * scene.diagonal(), 1e-4);
 }
 
 Segment bar_segment(const Bar& bar, const Pose& pose) {

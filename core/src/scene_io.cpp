@@ -4,6 +4,7 @@
 #include "json_util.h"
 
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <utility>
 
@@ -65,6 +66,15 @@ bool read_workspace(const Json& root, Issues& issues, Workspace& out) {
     json_util::add_error(
         issues, "workspace",
         "min must be < max on both axes (got min " + lo_text + ", max " + hi_text + ")");
+    return false;
+  }
+  // the tolerances are absolute: a larger workspace would leave them below rounding
+  const Vec2 side = *hi - *lo;
+  if (!(side.x() <= kMaxWorkspaceSide && side.y() <= kMaxWorkspaceSide)) {
+    char text[96];
+    std::snprintf(text, sizeof text, "each side must be at most %g m (got %g by %g m)",
+                  kMaxWorkspaceSide, side.x(), side.y());
+    json_util::add_error(issues, "workspace", text);
     return false;
   }
   out = {{*lo, *hi}, lo_text + " to " + hi_text};

@@ -7,6 +7,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <span>
 
 namespace dualarm {
@@ -20,35 +21,23 @@ struct Sample {
 };
 
 // The configuration at t of the straight motion a -> b, computed exactly as the path checker
-// interpolates (std::lerp per value), with its joint points. False when past a joint limit.
-bool take_sample(const Validity& v, const Config& a, const Config& b, double t, Sample& s) {
+// interpolates (std::lerp per value), with its joint points.
+void take_sample(const Validity& v, const Config& a, const Config& b, double t, Sample& s) {
   const Scene& scene = *v.scene;
   for (std::size_t i = 0; i < 2; ++i) {
     const Arm& arm = scene.arms[i];
     const std::size_t n = arm.links.size();
-    for (std::size_t j = 0; j < n; ++j) {
-      const double q = std::lerp(a.arms[i][j], b.arms[i][j], t);
-      // limits as within_joint_limits reads them: NaN fails too
-      if (j < arm.limits.size() && arm.limits[j].limited &&
-          !(arm.limits[j].lo <= q && q <= arm.limits[j].hi)) {
-        return false;
-      }
-      s.q[i][j] = q;
-    }
+    for (std::size_t j = 0; j < n; ++j) s.q[i][j] = std::lerp(a.arms[i][j], b.arms[i][j], t);
     forward_kinematics(arm, std::span<const double>(s.q[i].data(), n), s.points[i]);
   }
   s.object.x = std::lerp(a.object.x, b.object.x, t);
   s.object.y = std::lerp(a.object.y, b.object.y, t);
   s.object.theta = std::lerp(a.object.theta, b.object.theta, t);
-  return true;
 }
 
-bool sample_free(const Validity& v, const Config& a, const Config& b, double t, Sample& s) {
-  return take_sample(v, a, b, t, s) && check_collision(v.model, s.points, s.object).free;
-}
-
-// m: a certified motion keeps the arms this far apart beyond their radii, far above rounding
-constexpr double kCertifyMargin = 1e-9;
+// m, a proof's slack for the rounding of its distances (a few ulps of coordinates up to the
+// workspace's 1000 m), far below the contact epsilon
+constexpr double kRoundingSlack = 1e-11;
 
 // Bound on the travel of any point of an arm from joint values a to b, as in motion_steps.
 double arm_travel(const Arm& arm, const std::vector<double>& a, const std::vector<double>& b) {
@@ -61,8 +50,9 @@ double arm_travel(const Arm& arm, const std::vector<double>& a, const std::vecto
   return travel;
 }
 
-// m, distance between the two arms' links less their radii: when > 0, check_collision's capsule
-// test finds them apart too (same distance function; its box culling only skips far pairs).
+// m, distance between the two arms' links less their radii and the contact epsilon: > 0 exactly
+// where check_collision's capsule test finds them apart (the same sum; its box culling only skips
+// pairs apart by more).
 double points_clearance(const Scene& scene, const std::array<ArmPoints, 2>& p) {
   double best = std::numeric_limits<double>::infinity();
   for (int k = 0; k < p[0].n; ++k) {
@@ -70,7 +60,7 @@ double points_clearance(const Scene& scene, const std::array<ArmPoints, 2>& p) {
       best = std::min(best, segment_segment_distance(p[0].link(k), p[1].link(l)));
     }
   }
-  return best - (scene.arms[0].radius + scene.arms[1].radius);
+  return best - (scene.arms[0].radius + scene.arms[1].radius + kContactEpsilon);
 }
 
 double arms_clearance(const Scene& scene, const Config& c) {
@@ -81,25 +71,6 @@ double arms_clearance(const Scene& scene, const Config& c) {
 
 bool fixed_bar(const Config& a, const Config& b) {
   return a.object.x == b.object.x && a.object.y == b.object.y && a.object.theta == b.object.theta;
-}
-
-// Samples k = 1 .. n-1 of n, coarse to fine, until `free(t)` says no: every k is h * odd for one
-// power of two h, so the levels h = 2^m, ..., 2, 1 visit each once, the middle first.
-template <typename Free>
-bool coarse_to_fine(long n, const Free& free) {
-  long top = 1;
-  while (top < n) top *= 2;
-  for (long h = top; h >= 1; h /= 2) {
-    for (long k = h; k < n; k += 2 * h) {
-      if (!free(static_cast<double>(k) / static_cast<double>(n))) return false;
-    }
-  }
-  return true;
-}
-
-bool interior_free(const Validity& v, const Config& a, const Config& b, long n) {
-  Sample s;
-  return coarse_to_fine(n, [&](double t) { return sample_free(v, a, b, t, s); });
 }
 
 // Bound on the travel of any point of the bar from pose a to b, as in motion_steps: its
@@ -114,23 +85,23 @@ double bar_travel(const Scene& scene, const Pose& a, const Pose& b) {
   return std::sqrt(dx * dx + dy * dy) + std::abs(b.theta - a.theta) * reach;
 }
 
-// Clearances of one sample, m, each falling at most by the travel of the bodies it involves:
-// [0], [1] each arm's links against the wall, the obstacles and the bar (layer "same"; +inf
-// above, where they cannot meet), without its last link's pair with the bar when the bar moves
-// (a grip: tested at every sample instead); [2] the arms against each other; [3] the bar against
-// the wall and the obstacles when it moves (+inf when fixed: tested once).
+// Clearances of one configuration, m, less the contact epsilon, each falling at most by the
+// travel of the bodies it involves: [0], [1] each arm's links against the wall, the obstacles and
+// the bar (layer "same"; +inf above, where they cannot meet); [2] the arms against each other;
+// [3] the bar against the wall and the obstacles when it moves (+inf when fixed: tested once).
 using Clearances = std::array<double, 4>;
 
-// Bisection of a motion's samples by their clearances (see Validity::is_interior_free).
-struct Bisection {
+// Conservative advancement over one motion (see Validity::prove_motion).
+struct Prover {
   const Validity& v;
   const Config& a;
   const Config& b;
-  long n;
+  const std::function<bool()>* keep_going;
   bool bar_moves;
   Clearances travel;   // m, over the whole motion, per clearance
   Segment fixed_axis;  // the bar's axis when it does not move
   Sample s{};
+  MotionProof out{};
 
   Segment bar_axis(const Pose& object) const {
     return bar_moves ? bar_segment(v.scene->object, object) : fixed_axis;
@@ -139,40 +110,71 @@ struct Bisection {
   Clearances clearances(const std::array<ArmPoints, 2>& points, const Segment& bar) const {
     const double inf = std::numeric_limits<double>::infinity();
     const bool same = v.scene->arms_layer == ArmsLayer::Same;
-    return {same ? arm_scene_clearance(v.model, 0, points[0], bar, !bar_moves) : inf,
-            same ? arm_scene_clearance(v.model, 1, points[1], bar, !bar_moves) : inf,
+    return {same ? arm_scene_clearance(v.model, 0, points[0], bar) : inf,
+            same ? arm_scene_clearance(v.model, 1, points[1], bar) : inf,
             points_clearance(*v.scene, points),
             bar_moves ? bar_scene_clearance(v.model, bar) : inf};
   }
 
-  Clearances at_end(const Config& c) const {
-    std::array<ArmPoints, 2> p;
-    for (std::size_t i = 0; i < 2; ++i) forward_kinematics(v.scene->arms[i], c.arms[i], p[i]);
-    return clearances(p, bar_axis(c.object));
+  // The clearances at t, or nullopt with `out` saying why when the configuration there collides
+  // or the caller stops.
+  std::optional<Clearances> evaluate(double t) {
+    if (++out.evaluations % 256 == 0 && keep_going != nullptr && !(*keep_going)()) {
+      out.verdict = MotionVerdict::Stopped;
+      return std::nullopt;
+    }
+    take_sample(v, a, b, t, s);
+    const Segment bar = bar_axis(s.object);
+    Clearances c = clearances(s.points, bar);
+    const double least = *std::min_element(c.begin(), c.end());
+    // a clearance not positive is a collision, which the exact test names
+    if (!(least > 0.0)) {
+      const CollisionResult r = check_collision(v.model, s.points, bar, !bar_moves);
+      if (!r.free) {
+        out.verdict = MotionVerdict::Collides;
+        out.t = t;
+        out.pair = r;
+        return std::nullopt;
+      }
+    }
+    if (v.proof.margin_m > 0.0) {
+      for (double& x : c) x -= v.proof.margin_m;
+      if (!(least > v.proof.margin_m)) {
+        const auto g = static_cast<std::size_t>(std::min_element(c.begin(), c.end()) - c.begin());
+        refuse(t, c, t, c, g);
+        out.clearance_m = least;
+        return std::nullopt;
+      }
+    }
+    return c;
   }
 
-  // The sampling's verdict on samples k0 < k < k1 (clearances c0 and c1), but for the grips of a
-  // moving bar: when each c0 + c1 exceeds its travel between the two samples, every sample
-  // between is free of those pairs; otherwise the middle sample is tested (exactly, by
-  // check_collision, when its clearances do not already show it free) and both halves recurse.
-  bool free(long k0, const Clearances& c0, long k1, const Clearances& c1) {
-    if (k1 - k0 <= 1) return true;
-    const double part = static_cast<double>(k1 - k0) / static_cast<double>(n);
-    bool proven = true;
-    for (std::size_t g = 0; g < c0.size(); ++g) {
-      proven = proven && c0[g] + c1[g] - travel[g] * part > 2.0 * kCertifyMargin;
+  bool refuse(double t0, const Clearances& c0, double t1, const Clearances& c1, std::size_t g) {
+    out.verdict = MotionVerdict::NotProven;
+    out.t = t0;
+    out.t_end = t1;
+    out.group = static_cast<int>(g);
+    out.clearance_m = std::min(c0[g], c1[g]);
+    return false;
+  }
+
+  // Whether the stretch t0 < t < t1 between configurations of clearances c0 and c1 is free: when
+  // each c0 + c1 exceeds its travel over the stretch, every configuration between keeps that
+  // clearance positive; otherwise the middle is evaluated and both halves recurse.
+  bool free(double t0, const Clearances& c0, double t1, const Clearances& c1) {
+    const double part = t1 - t0;
+    std::size_t open = c0.size();  // the first clearance not proven, if any
+    for (std::size_t g = 0; g < c0.size() && open == c0.size(); ++g) {
+      if (!(c0[g] + c1[g] - travel[g] * part > kRoundingSlack)) open = g;
     }
-    if (proven) return true;
-    const long km = k0 + (k1 - k0) / 2;
-    if (!take_sample(v, a, b, static_cast<double>(km) / static_cast<double>(n), s)) return false;
-    const Segment bar = bar_axis(s.object);
-    const Clearances cm = clearances(s.points, bar);
-    // a fixed bar's pairs with the wall and the obstacles were found free once
-    if (!(*std::min_element(cm.begin(), cm.end()) > 0.0) &&
-        !check_collision(v.model, s.points, bar, !bar_moves).free) {
-      return false;
+    if (open == c0.size()) return true;
+    const double tm = 0.5 * (t0 + t1);
+    if (travel[open] * part < v.proof.min_travel_m || !(t0 < tm && tm < t1) ||
+        out.evaluations >= v.proof.max_evaluations) {
+      return refuse(t0, c0, t1, c1, open);
     }
-    return free(k0, c0, km, cm) && free(km, cm, k1, c1);
+    const std::optional<Clearances> cm = evaluate(tm);
+    return cm && free(t0, c0, tm, *cm) && free(tm, *cm, t1, c1);
   }
 };
 
@@ -208,8 +210,11 @@ long motion_steps(const Scene& scene, const Config& a, const Config& b,
   return static_cast<long>(n);
 }
 
-Validity::Validity(const Scene& s, SamplingSettings sampling_settings)
-    : scene(&s), model(make_collision_model(s)), sampling(sampling_settings) {
+Validity::Validity(const Scene& s, SamplingSettings sampling_settings, ProofSettings proof_settings)
+    : scene(&s),
+      model(make_collision_model(s)),
+      sampling(sampling_settings),
+      proof(proof_settings) {
   assert(sampling.joint_step_rad > 0.0 && sampling.travel_step_fraction > 0.0);
 }
 
@@ -222,33 +227,38 @@ bool Validity::is_motion_free(const Config& a, const Config& b) const {
 }
 
 bool Validity::is_interior_free(const Config& a, const Config& b) const {
-  const long n = motion_steps(*scene, a, b, sampling);
-  if (n < 2) return true;
-  // the bisection skips samples between ends within the stops, which are within them too
-  if (!within_joint_limits(*scene, a) || !within_joint_limits(*scene, b)) {
-    return interior_free(*this, a, b, n);
-  }
+  // the straight motion between ends within the stops stays within them; past a stop, it is not
+  return within_joint_limits(*scene, a) && within_joint_limits(*scene, b) &&
+         prove_motion(a, b).verdict == MotionVerdict::Free;
+}
+
+MotionProof Validity::prove_motion(const Config& a, const Config& b,
+                                   const std::function<bool()>* keep_going) const {
   const bool bar_moves = !fixed_bar(a, b);
-  // a fixed bar's pairs with the wall and the obstacles are the same at every sample
-  if (!bar_moves && !check_bar_collision(model, a.object).free) return false;
   const double t0 = arm_travel(scene->arms[0], a.arms[0], b.arms[0]);
   const double t1 = arm_travel(scene->arms[1], a.arms[1], b.arms[1]);
   const double tb = bar_travel(*scene, a.object, b.object);
-  Bisection bisection{*this,
-                      a,
-                      b,
-                      n,
-                      bar_moves,
-                      {t0 + tb, t1 + tb, t0 + t1, tb},
-                      bar_segment(scene->object, a.object)};
-  if (!bisection.free(0, bisection.at_end(a), n, bisection.at_end(b))) return false;
-  if (!bar_moves || scene->arms_layer != ArmsLayer::Same) return true;
-  // the grips, at every sample
-  Sample s;
-  return coarse_to_fine(n, [&](double t) {
-    return take_sample(*this, a, b, t, s) &&
-           last_links_clear_of_bar(model, s.points, bar_segment(scene->object, s.object));
-  });
+  Prover prover{*this,
+                a,
+                b,
+                keep_going,
+                bar_moves,
+                {t0 + tb, t1 + tb, t0 + t1, tb},
+                bar_segment(scene->object, a.object)};
+  // a fixed bar's pairs with the wall and the obstacles are the same all along
+  if (!bar_moves) {
+    if (const CollisionResult r = check_bar_collision(model, a.object); !r.free) {
+      prover.out.verdict = MotionVerdict::Collides;
+      prover.out.pair = r;
+      return prover.out;
+    }
+  }
+  const std::optional<Clearances> ca = prover.evaluate(0.0);
+  if (!ca) return prover.out;
+  const std::optional<Clearances> cb = prover.evaluate(1.0);
+  if (!cb) return prover.out;
+  prover.free(0.0, *ca, 1.0, *cb);
+  return prover.out;
 }
 
 ArmsProbe Validity::probe_arms(const Config& c) const {
@@ -264,7 +274,7 @@ bool Validity::proves_motion_free(const Config& a, double clearance_a, const Con
   if (scene->arms_layer != ArmsLayer::Above || !fixed_bar(a, b)) return false;
   const double travel = arm_travel(scene->arms[0], a.arms[0], b.arms[0]) +
                         arm_travel(scene->arms[1], a.arms[1], b.arms[1]);
-  return clearance_a + clearance_b - travel > 2.0 * kCertifyMargin;
+  return clearance_a + clearance_b - travel > kRoundingSlack + 2.0 * proof.margin_m;
 }
 
 }  // namespace dualarm

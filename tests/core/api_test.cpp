@@ -189,7 +189,7 @@ TEST_CASE("check accepts a free motion and rejects a bar that moves in a transit
   const json good = json::parse(api::check_plan(kScene, kGoodPlan));
   CHECK(good["valid"] == true);
   CHECK(good["violations"].empty());
-  CHECK(good["samples"].get<long>() > 2);
+  CHECK(good["samples"].get<long>() >= 2);  // the proof evaluates both ends at least
 
   const json bad = json::parse(api::check_plan(kScene, kBarMovesPlan));
   CHECK(bad["valid"] == false);

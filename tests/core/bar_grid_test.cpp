@@ -302,9 +302,10 @@ TEST_CASE("cells touching at their centres are settled by the exact test", "[bar
   const BarGrid g = build_bar_grid(c.scene, c.spec);
   CHECK(g.exact_checks > 0);
   // Horizontal bar (k = 0) in row 16 (y = 4.125): its end touches the left wall at i = 3 and the
-  // block's left side at i = 8; touching is free from the wall, and collides with the block.
+  // block's left side at i = 8; touching collides with both.
   CHECK_FALSE(g.is_free(2, 16, 0));
-  CHECK(g.is_free(3, 16, 0));
+  CHECK_FALSE(g.is_free(3, 16, 0));
+  CHECK(g.is_free(4, 16, 0));
   CHECK(g.is_free(7, 16, 0));
   CHECK_FALSE(g.is_free(8, 16, 0));
 }

@@ -366,9 +366,10 @@ TEST_CASE("cgrasp grid digest", "[cgrasp]") {
     mix(static_cast<std::uint64_t>(static_cast<std::int64_t>(g.component(cell))));
   }
   INFO("free " << g.free_cells << " components " << g.component_sizes.size() << " digest " << h);
-  CHECK(g.free_cells == 1105);
-  CHECK(g.component_sizes.size() == 74);
-  CHECK(h == 14622002591323581108ull);
+  // (recorded again when the gripper's exempt tip grew from 1e-6 m to the gripper length)
+  CHECK(g.free_cells == 1832);
+  CHECK(g.component_sizes.size() == 95);
+  CHECK(h == 14532378297475853145ull);
 }
 
 }  // namespace dualarm

@@ -1,6 +1,6 @@
 // The path checker: every fixture of tests/data/plans/manifest.json gets the verdict the manifest
-// states, and small hand-built plans pin the sampling density, the tolerances at their edges and
-// the reporting of stretches.
+// states, and small hand-built plans pin the continuous proof, the closure's sampling density, the
+// tolerances at their edges and the reporting of stretches.
 
 #include "support.h"
 
@@ -256,7 +256,7 @@ TEST_CASE("a motion too long to sample is refused as structure", "[check]") {
   CHECK(r.samples == 0);
 }
 
-TEST_CASE("the sampling of a motion follows the joint and travel bounds", "[check]") {
+TEST_CASE("the closure's sampling follows the joint and travel bounds", "[check]") {
   Scene scene = open_scene();
   CheckSettings settings;
   settings.max_violations = 1000;
@@ -268,7 +268,7 @@ TEST_CASE("the sampling of a motion follows the joint and travel bounds", "[chec
     to.arms[0][0] += 0.1;
     const CheckReport r = check_plan(scene, one_motion(scene, scene.start, to), settings);
     CHECK(r.valid);
-    CHECK(r.samples == 30);
+    CHECK(motion_steps(scene, scene.start, to) == 29);
   }
   SECTION("a large joint turn of a short arm is sampled every 0.5 degrees") {
     // joint 2 turns 1 rad on a link of 0.1 m: 114.6 steps of 0.5 degrees beat 7.1 travel steps
@@ -277,7 +277,7 @@ TEST_CASE("the sampling of a motion follows the joint and travel bounds", "[chec
     to.arms[0][1] += 1.0;
     const CheckReport r = check_plan(scene, one_motion(scene, scene.start, to), settings);
     CHECK(r.valid);
-    CHECK(r.samples == 116);
+    CHECK(motion_steps(scene, scene.start, to) == 115);
   }
   SECTION("the bar: |d(x, y)| + |d theta| max(L / 2, |grasp point|)") {
     // a transfer whose arms do not follow the bar: closure fails but every sample is tested
@@ -290,17 +290,18 @@ TEST_CASE("the sampling of a motion follows the joint and travel bounds", "[chec
       const CheckReport r = check_plan(scene, plan, settings);
       CHECK_FALSE(r.valid);
       // 0.3 + 0.2 * 1.0 = 0.5 m: 35.4 -> 36 steps; 0.3 + 0.2 * 1.5 = 0.6 m: 42.4 -> 43 steps
-      CHECK(r.samples == (g.y() == 0.0 ? 37 : 44));
+      CHECK(motion_steps(scene, scene.start, to) == (g.y() == 0.0 ? 36 : 43));
     }
   }
   SECTION("a motion that moves nothing is one step") {
     const CheckReport r = check_plan(scene, one_motion(scene, scene.start, scene.start), settings);
     CHECK(r.valid);
-    CHECK(r.samples == 2);
+    CHECK(motion_steps(scene, scene.start, scene.start) == 1);
+    CHECK(r.samples == 2);  // the proof evaluates the two ends and is done
   }
 }
 
-TEST_CASE("a collision in a gap smaller than one step of a coarser sampling is found", "[check]") {
+TEST_CASE("a collision in a gap smaller than one step of any sampling is found", "[check]") {
   Scene scene = open_scene();
   // a 2 cm post 3.5 m from the left base, at 0.7 rad: the stretched arm sweeps over it
   const Vec2 c = scene.arms[0].base + 3.5 * Vec2{std::cos(0.7), std::sin(0.7)};
@@ -326,13 +327,15 @@ TEST_CASE("a collision in a gap smaller than one step of a coarser sampling is f
   // default sampling steps 4 m of tip travel in 283 steps of 0.0035 rad
   CHECK_THAT(fine.violations[0].t, Catch::Matchers::WithinAbs(0.5, 0.004));
 
-  // 15 steps of 0.067 rad sample the shoulder at 0.667 and 0.733 rad, on either side of the post
+  // 15 steps of 0.067 rad would sample the shoulder at 0.667 and 0.733 rad, on either side of the
+  // post; the proof does not depend on the sampling and finds the post all the same
   CheckSettings coarse;
   coarse.joint_step_rad = 0.07;
   coarse.travel_step_fraction = 0.05;
-  const CheckReport missed = check_plan(scene, plan, coarse);
-  CHECK(missed.valid);
-  CHECK(missed.samples == 16);
+  const CheckReport still = check_plan(scene, plan, coarse);
+  CHECK_FALSE(still.valid);
+  REQUIRE(still.violations.size() == 1);
+  CHECK(still.violations[0].rule == "collision");
 }
 
 TEST_CASE("a collision stretch is reported once, separate stretches once each", "[check]") {
@@ -448,6 +451,20 @@ TEST_CASE("tolerances hold just inside and fail just outside", "[check]") {
       CHECK(r.violations[1].message.find("arm 'right'") != std::string::npos);
     }
   }
+  SECTION("closure at a waypoint within 1e-4 m however large the workspace") {
+    // 1000 m by 1000 m: 1e-6 of the diagonal would be 1.4 mm, the absolute cap is 0.1 mm
+    scene.workspace = {{0.0, 0.0}, {1000.0, 1000.0}};
+    Config held = held_bar(scene);
+    held.object.y += factor * 1e-4;
+    scene.start = scene.goal = held;
+    Plan plan = solved({segment(SegmentKind::Transfer, {held, held})});
+    const CheckReport r = check_plan(scene, plan);
+    CHECK(r.valid == inside);
+    if (!inside) {
+      CHECK(rules(r) == std::vector<std::string>{"closure", "closure"});
+      CHECK(r.violations[0].message.find("tolerance 0.0001 m") != std::string::npos);
+    }
+  }
   SECTION("the holding arm of a one-arm transit within 1e-6 of the diagonal") {
     Config held = held_bar(scene);
     scene.start = scene.goal = held;
@@ -468,7 +485,7 @@ TEST_CASE("tolerances hold just inside and fail just outside", "[check]") {
       CHECK(r.violations[0].message.find("arm 'left'") != std::string::npos);
     }
   }
-  SECTION("closure between waypoints within 0.5 % of the bar's length") {
+  SECTION("closure between waypoints within the gripper length") {
     // Two parallel stretched arms 2 m apart turn their shoulders together by delta while the bar
     // slides along the chord between the end positions of the effectors: the waypoints hold
     // exactly and the middle sample is off by the sagitta rho (1 - cos(delta / 2)).
@@ -476,8 +493,9 @@ TEST_CASE("tolerances hold just inside and fail just outside", "[check]") {
     // pins 5 mm beyond the bar's ends, so that the forearms cross its line outside it
     scene.object.length = 1.99;
     scene.object.grasp_points = {Vec2{-1.0, 0.0}, Vec2{1.0, 0.0}};
-    const double rho = 4.0;  // m, stretched reach
-    const double tol = 0.005 * scene.object.length;
+    const double rho = 4.0;                          // m, stretched reach
+    const double tol = 0.005 * scene.object.length;  // below 0.01 m: the gripper length
+    REQUIRE(gripper_length(scene) == tol);
     const double delta = 2.0 * std::acos(1.0 - factor * tol / rho);
     const auto at = [&](double q1) {
       const Vec2 e = effector_point(scene.arms[0], std::vector<double>{q1, 0.0});
@@ -494,7 +512,7 @@ TEST_CASE("tolerances hold just inside and fail just outside", "[check]") {
         CHECK(v.waypoint == 0);
         CHECK(v.t > 0.3);
         CHECK(v.t < 0.5);
-        CHECK(v.message.find("0.5 % of the bar's length") != std::string::npos);
+        CHECK(v.message.find("the gripper length") != std::string::npos);
       }
     }
   }
@@ -530,21 +548,58 @@ TEST_CASE("angles compare modulo 2 pi only at start and goal and only for joints
   }
 }
 
-TEST_CASE("a joint leaving its limits is reported at the first sample past them", "[check]") {
+TEST_CASE("a joint leaving its limits is reported at the first waypoint past them", "[check]") {
   Scene scene = open_scene();
   scene.arms[0].limits[1] = {true, -3.0, 2.92};
   Config a = scene.start;
   a.arms[0][1] = 2.9;
   Config b = a;
   b.arms[0][1] = 2.95;
-  // 0.05 rad on a 2 m link: 5.7 joint steps, 0.1 m / 0.0141 m = 7.1 travel steps, so n = 8 and
-  // the elbow is 2.9 + 0.05 k / 8: k = 3 gives 2.91875, k = 4 gives 2.925
+  // the straight motion between two waypoints within the stops stays within them, so the
+  // waypoints decide
   const Plan plan = one_motion(scene, a, b);
   const CheckReport r = check_plan(scene, plan);
   REQUIRE(rules(r) == std::vector<std::string>{"joint-limit"});
+  CHECK(r.violations[0].waypoint == 1);
+  CHECK(r.violations[0].t == 0.0);
+  CHECK(r.violations[0].message.find("arm 'left' joint 2 is 2.95 rad") != std::string::npos);
+}
+
+}  // namespace dualarm
+
+namespace dualarm {
+
+TEST_CASE("a transit that passes every sample but crosses the bar between two is refused",
+          "[check]") {
+  // One straight motion of a two-arm transit that an earlier Planner 2 made on figure-4: the
+  // right arm's elbow turns 0.94 rad while its link 2 passes the bar's end.
+  const Scene scene = parse_scene(read_repo_file("tests/data/scenes/figure-4-graze.json"));
+  const Plan plan =
+      parse_plan(read_repo_file("tests/data/plans/collision-between-samples.json"), scene);
+  const Config& a = plan.segments[0].waypoints[0];
+  const Config& b = plan.segments[0].waypoints[1];
+  const CollisionModel model = make_collision_model(scene);
+  // sampled at density times the spec's, every sample free or not
+  const auto samples_free = [&](long density) {
+    const long n = density * motion_steps(scene, a, b);
+    for (long k = 0; k <= n; ++k) {
+      Config c = a;
+      c.arms[1][1] =
+          std::lerp(a.arms[1][1], b.arms[1][1], static_cast<double>(k) / static_cast<double>(n));
+      if (!check_collision(model, c).free) return false;
+    }
+    return true;
+  };
+  CHECK(samples_free(1));
+  CHECK_FALSE(samples_free(4));
+
+  const CheckReport r = check_plan(scene, plan);
+  CHECK_FALSE(r.valid);
+  REQUIRE(rules(r) == std::vector<std::string>{"collision"});
+  CHECK(r.violations[0].segment == 0);
   CHECK(r.violations[0].waypoint == 0);
-  CHECK(r.violations[0].t == 0.5);
-  CHECK(r.violations[0].message.find("arm 'left' joint 2 is 2.925 rad") != std::string::npos);
+  CHECK(r.violations[0].t > 0.95);
+  CHECK(r.violations[0].message.find("arm 'right' link 2 and bar collide") != std::string::npos);
 }
 
 }  // namespace dualarm

@@ -68,7 +68,8 @@ namespace {
 
 using namespace dualarm;
 
-constexpr double kNear = 1e-9;  // m, a near miss
+constexpr double kNear = 1e-8;                     // m, a near miss: ten contact epsilons
+constexpr double kWithin = 0.5 * kContactEpsilon;  // m, a gap that still collides
 
 Arm make_arm(const char* name, Vec2 base, std::vector<double> links, double radius) {
   Arm arm;
@@ -156,8 +157,10 @@ TEST_CASE("the collision model precomputes tip lengths and obstacle boxes", "[co
   const Scene scene = make_scene();
   const CollisionModel model = make_collision_model(scene);
   CHECK(model.scene == &scene);
-  CHECK(model.tip_exempt[0] == 0.25 + 0.0625 + 1e-6);
-  CHECK(model.tip_exempt[1] == 0.125 + 0.0625 + 1e-6);
+  // the gripper length of a bar of 2 m: min(0.005 * 2, 0.01) m
+  CHECK(gripper_length(scene) == 0.01);
+  CHECK(model.tip_exempt[0] == 0.25 + 0.0625 + 0.01);
+  CHECK(model.tip_exempt[1] == 0.125 + 0.0625 + 0.01);
   REQUIRE(model.obstacle_boxes.size() == 2);
   CHECK(model.obstacle_boxes[1].lo == Vec2{6.5, 6.5});
   CHECK(model.obstacle_boxes[1].hi == Vec2{9.5, 9.5});
@@ -182,6 +185,9 @@ TEST_CASE("a link touching an obstacle at its radius collides and a near miss is
                  link(0, 1), obstacle(0)));
   CHECK(
       check(scene, chain({{1, 1}, {1, y - kNear}, {5, y - kNear}}), kRightParked, kBarParked).free);
+  CHECK(collides(
+      check(scene, chain({{1, 1}, {1, y - kWithin}, {5, y - kWithin}}), kRightParked, kBarParked),
+      link(0, 1), obstacle(0)));
   // End-on, against the block's left edge.
   CHECK(collides(check(scene, chain({{1, 1}, {1, 5}, {4 - radius, 5}}), kRightParked, kBarParked),
                  link(0, 1), obstacle(0)));
@@ -212,21 +218,26 @@ TEST_CASE("a link lying wholly inside a non-convex obstacle collides, one in its
                  link(0, 1), obstacle(0)));
 }
 
-TEST_CASE("a link may touch the wall from inside and collides when it pokes out", "[collision]") {
+TEST_CASE("a link just inside the wall is free and one touching it collides", "[collision]") {
   const Scene scene = make_scene();
   constexpr Pose bar{5.0, 8.0, 0.0};
-  // Link 2 of the left arm (radius 0.25) reaching for each wall in turn.
+  // Link 2 of the left arm (radius 0.25) reaching for each wall in turn: the point where it
+  // touches, and the way out.
   const std::vector<std::pair<Vec2, Vec2>> reaches{
-      {{9.75, 3}, {9.75 + kNear, 3}},
-      {{0.25, 3}, {0.25 - kNear, 3}},
-      {{1, 9.75}, {1, 9.75 + kNear}},
-      {{1, 0.25}, {1, 0.25 - kNear}},
+      {{9.75, 3}, {1, 0}},
+      {{0.25, 3}, {-1, 0}},
+      {{1, 9.75}, {0, 1}},
+      {{1, 0.25}, {0, -1}},
   };
-  for (const auto& [inside, outside] : reaches) {
-    INFO("reaching " << inside.transpose());
-    CHECK(check(scene, chain({{1, 1}, {1, 3}, inside}), kRightParked, bar).free);
-    CHECK(collides(check(scene, chain({{1, 1}, {1, 3}, outside}), kRightParked, bar), link(0, 1),
-                   kWall));
+  for (const auto& [touch, out] : reaches) {
+    INFO("reaching " << touch.transpose());
+    const auto reach = [&](double beyond) {
+      return check(scene, chain({{1, 1}, {1, 3}, touch + beyond * out}), kRightParked, bar);
+    };
+    CHECK(reach(-kNear).free);
+    for (double beyond : {-kWithin, 0.0, kNear}) {
+      CHECK(collides(reach(beyond), link(0, 1), kWall));
+    }
   }
 }
 
@@ -236,6 +247,8 @@ TEST_CASE("links of the two arms collide at the sum of their radii", "[collision
   CHECK(collides(check(scene, left, chain({{9, 1}, {9, 3}, {4.375, 3}}), kBarParked), link(0, 1),
                  link(1, 1)));
   CHECK(check(scene, left, chain({{9, 1}, {9, 3}, {4.375 + kNear, 3}}), kBarParked).free);
+  CHECK(collides(check(scene, left, chain({{9, 1}, {9, 3}, {4.375 + kWithin, 3}}), kBarParked),
+                 link(0, 1), link(1, 1)));
   // Side by side: link 1 of the right arm parallel below link 2 of the left arm.
   CHECK(collides(check(scene, left, chain({{3, 2.625}, {9, 2.625}, {9, 1}}), kBarParked),
                  link(0, 1), link(1, 0)));
@@ -253,6 +266,9 @@ TEST_CASE("zero-radius links of the two arms collide when they cross or touch", 
   CHECK(collides(check(scene, left, chain({{9, 1}, {5, 2}, {3.5, 2}}), kBarParked), link(0, 1),
                  link(1, 1)));
   CHECK(check(scene, left, chain({{9, 1}, {5, 2}, {3.5 + kNear, 2}}), kBarParked).free);
+  // two effectors on one point: touching, whatever the rounding leaves of their distance
+  const ArmPoints right = chain({{9, 1}, {5, 2}, {3.5 + 3e-15, 2}});
+  CHECK(collides(check(scene, left, right, kBarParked), link(0, 1), link(1, 1)));
 }
 
 TEST_CASE("links of one arm never collide with each other", "[collision]") {
@@ -277,14 +293,15 @@ TEST_CASE("a link collides with the bar at the sum of their radii", "[collision]
 TEST_CASE("the tip of the last link is exempt from the bar and the part before it is not",
           "[collision]") {
   const Scene scene = make_scene();
-  const double tip = 0.25 + 0.0625 + 1e-6;  // left arm radius + bar radius + margin
+  const double tip = 0.25 + 0.0625 + 0.01;  // left arm radius + bar radius + gripper length
   const ArmPoints left = chain({{1, 1}, {1, 2.5}, {4, 2.5}});  // effector (4, 2.5)
   const auto bar_across_at = [](double x) { return Pose{x, 2.5, 0.5 * kPi}; };
   // The bar's axis through the effector, and just inside the exempt length.
   CHECK(check(scene, left, kRightParked, bar_across_at(4.0)).free);
-  CHECK(check(scene, left, kRightParked, bar_across_at(4.0 - 0.5e-6)).free);
+  CHECK(check(scene, left, kRightParked, bar_across_at(4.0 - 0.01 + 1e-7)).free);
   // Just before the exempt length, and well before it.
-  CHECK(collides(check(scene, left, kRightParked, bar_across_at(4.0 - 2e-6)), link(0, 1), kBar));
+  CHECK(collides(check(scene, left, kRightParked, bar_across_at(4.0 - 0.01 - 1e-7)), link(0, 1),
+                 kBar));
   CHECK(collides(check(scene, left, kRightParked, bar_across_at(3.0)), link(0, 1), kBar));
   // The bar in line with the last link, its end A on the effector.
   CHECK(check(scene, left, kRightParked, {5.0, 2.5, 0.0}).free);
@@ -297,19 +314,21 @@ TEST_CASE("both arms grasping the bar's ends are free; pushing one in collides",
   constexpr Pose bar{5.0, 3.0, 0.0};  // A = (4, 3), B = (6, 3)
   const ArmPoints left = chain({{1, 1}, {4, 1}, {4, 3}});
   CHECK(check(scene, left, chain({{9, 1}, {6, 1}, {6, 3}}), bar).free);
-  // The right arm's tip is 0.1875 + 1e-6 long; pushed 2e-6 past B its link meets the bar.
+  // The right arm's tip is 0.1875 + 0.01 long; pushed 0.005 past B its tip alone meets the bar,
+  // pushed 0.02 past its link does.
+  CHECK(check(scene, left, chain({{9, 1}, {6, 1}, {6, 3 + 0.005}}), bar).free);
   CHECK(
-      collides(check(scene, left, chain({{9, 1}, {6, 1}, {6, 3 + 2e-6}}), bar), link(1, 1), kBar));
+      collides(check(scene, left, chain({{9, 1}, {6, 1}, {6, 3 + 0.02}}), bar), link(1, 1), kBar));
 }
 
 TEST_CASE("a last link no longer than its tip is wholly exempt from the bar", "[collision]") {
   Scene scene = make_scene();
   scene.arms[0].radius = 0.0;
-  scene.object.radius = 0.0;  // the tip is 1e-6 long
-  // The bar crosses the last link 0.25e-6 above its start.
-  const Pose bar{1.5, 3.0 + 0.25e-6, 0.0};
-  CHECK(check(scene, chain({{1, 1}, {1, 3}, {1, 3 + 0.5e-6}}), kRightParked, bar).free);
-  CHECK(collides(check(scene, chain({{1, 1}, {1, 3}, {1, 3 + 2e-6}}), kRightParked, bar),
+  scene.object.radius = 0.0;  // the tip is the gripper length, 0.01 m
+  // The bar crosses the last link 0.0025 above its start.
+  const Pose bar{1.5, 3.0 + 0.0025, 0.0};
+  CHECK(check(scene, chain({{1, 1}, {1, 3}, {1, 3 + 0.005}}), kRightParked, bar).free);
+  CHECK(collides(check(scene, chain({{1, 1}, {1, 3}, {1, 3 + 0.02}}), kRightParked, bar),
                  link(0, 1), kBar));
 }
 
@@ -324,11 +343,13 @@ TEST_CASE("the bar collides with an obstacle at its radius", "[collision]") {
                  obstacle(1)));
 }
 
-TEST_CASE("the bar may touch the wall from inside and collides when it pokes out", "[collision]") {
+TEST_CASE("the bar just inside the wall is free and touching it collides", "[collision]") {
   const Scene scene = make_scene();
-  CHECK(check(scene, kLeftParked, kRightParked, {8.9375, 5.0, 0.0}).free);
+  CHECK(check(scene, kLeftParked, kRightParked, {8.9375 - kNear, 5.0, 0.0}).free);
+  CHECK(collides(check(scene, kLeftParked, kRightParked, {8.9375, 5.0, 0.0}), kBar, kWall));
   CHECK(collides(check(scene, kLeftParked, kRightParked, {8.9375 + kNear, 5.0, 0.0}), kBar, kWall));
-  CHECK(check(scene, kLeftParked, kRightParked, {1.0625, 5.0, kPi}).free);
+  CHECK(check(scene, kLeftParked, kRightParked, {1.0625 + kNear, 5.0, kPi}).free);
+  CHECK(collides(check(scene, kLeftParked, kRightParked, {1.0625, 5.0, kPi}), kBar, kWall));
   CHECK(collides(check(scene, kLeftParked, kRightParked, {1.0625 - kNear, 5.0, kPi}), kBar, kWall));
 }
 
@@ -433,10 +454,10 @@ TEST_CASE("an arm's clearance of the scene is its least distance to the wall, ob
   const Segment parked_bar = bar_segment(scene.object, kBarParked);
   // parked along y = 1 with radius 0.25: 0.75 m from the floor and from the left wall
   CHECK_THAT(arm_scene_clearance(model, 0, kLeftParked, parked_bar),
-             Catch::Matchers::WithinAbs(0.75, 1e-12));
+             Catch::Matchers::WithinAbs(0.75 - kContactEpsilon, 1e-12));
   // link 2 ends 0.5 m below the block (radius 0.25): 0.25 m
   CHECK_THAT(arm_scene_clearance(model, 0, chain({{1, 1}, {5, 1}, {5, 3.5}}), parked_bar),
-             Catch::Matchers::WithinAbs(0.25, 1e-12));
+             Catch::Matchers::WithinAbs(0.25 - kContactEpsilon, 1e-12));
   // a link inside the block: its radius below zero
   CHECK(arm_scene_clearance(model, 0, chain({{1, 1}, {4.5, 4.5}, {5, 5}}), parked_bar) <= 0.0);
 

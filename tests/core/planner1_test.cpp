@@ -272,15 +272,15 @@ TEST_CASE("planner 1 gives the same plan on every run, natively and in wasm", "[
   CHECK(plan_digest(a) == plan_digest(b));
   // Golden: these tests run natively and under Node, so both builds must give this plan. A change
   // to the planner, the grid, the transits or the trigonometry that moves it updates this value.
-  CHECK(plan_digest(a) == "b4a3c22e459af151");
+  CHECK(plan_digest(a) == "e6b9f412f324493c");
 }
 
 TEST_CASE("planner 1 solves figures 2 and 3 with two regrasps, as in the paper", "[planner1]") {
   // Golden digests too: a change to the planner, the grid, the transits or the trigonometry that
   // moves these plans updates them (the wasm build runs this test as well).
   const auto [name, digest] = GENERATE(table<std::string, std::string>({
-      {"figure-2", "4ddb43c8f4cd0567"},
-      {"figure-3", "d25f8c0fa4291e86"},
+      {"figure-2", "06b6b735102d284a"},
+      {"figure-3", "fece86d36cf35ea0"},
   }));
   INFO(name);
   const Scene scene = test_scene("scenes/" + name);
@@ -302,6 +302,30 @@ TEST_CASE("planner 1 fails on figures 2 and 3 when regrasps are forbidden", "[pl
   CHECK(plan.status == PlanStatus::Failed);
   CHECK(plan.segments.empty());
   CHECK_THAT(plan.message, Catch::StartsWith("no bar path at 128x128x120: the search reached "));
+}
+
+}  // namespace dualarm
+
+namespace dualarm {
+
+TEST_CASE("two effectors on one grasp point collide, and planner 1 plans around it", "[planner1]") {
+  // p1-half-turn with arms of radius 0: an earlier Planner 1 ended a transit with both effectors
+  // on one grasp point, 3e-15 m apart by rounding, which the checker then counted as free
+  const Scene scene = test_scene("p1-half-turn-thin");
+  const Plan touching =
+      parse_plan(read_repo_file("tests/data/plans/touching-effectors.json"), scene);
+  const CheckReport r = check_plan(scene, touching);
+  CHECK_FALSE(r.valid);
+  REQUIRE_FALSE(r.violations.empty());
+  CHECK(r.violations[0].rule == "collision");
+  CHECK(r.violations[0].segment == 2);
+  CHECK(r.violations[0].waypoint == 1);
+  CHECK(r.violations[0].message.find("arm 'left' link 2 and arm 'right' link 2 collide") !=
+        std::string::npos);
+
+  const Plan plan = run(scene);
+  require_accepted(scene, plan);
+  CHECK(plan.stats.at("regrasps") >= 1.0);
 }
 
 }  // namespace dualarm

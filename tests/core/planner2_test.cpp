@@ -242,7 +242,7 @@ TEST_CASE("planner 2 gives the same plan on every run, natively and in wasm", "[
   CHECK(plan_digest(again) == plan_digest(figure4_plan()));
   // Golden: a change to the grids, the graph search, the transits or the trigonometry that
   // changes the plan shows here, in both builds.
-  CHECK(plan_digest(figure4_plan()) == "6194ce08d1311eaf");
+  CHECK(plan_digest(figure4_plan()) == "e889787f905953f4");
   // another seed draws other jump points; the plan is still accepted
   const Plan other = run(scene, {}, 12345);
   require_accepted(scene, other);

@@ -213,8 +213,8 @@ TEST_CASE("planner 3 gives the same plan for the same seed, natively and in wasm
   CHECK(plan_digest(again) == plan_digest(figure5_plan()));
   // Golden: a change to the grid, the potentials, the random draws or the trigonometry that
   // changes the plan shows here, in both builds.
-  CHECK(plan_digest(figure5_plan()) == "075db84d099a5ddb");
-  CHECK(plan_digest(figure1_plan()) == "ec26abf8b789b11f");
+  CHECK(plan_digest(figure5_plan()) == "7654bfad08ccb1ab");
+  CHECK(plan_digest(figure1_plan()) == "71a95cf9c22ad9c6");
   // another seed draws other walks; the plan is still accepted
   const Plan other = run(scene, 7);
   require_accepted(scene, other);

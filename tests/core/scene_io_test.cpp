@@ -173,6 +173,12 @@ TEST_CASE("every broken scene rule is reported with its path and rule", "[scene_
       {{{"/workspace/min", "[10, 0]"}},
        "workspace: min must be < max on both axes (got min [10, 0], max [10, 8])",
        1},
+      {{{"/workspace/min", "[-1e10, -1e10]"}, {"/workspace/max", "[1e10, 1e10]"}},
+       "workspace: each side must be at most 1000 m (got 2e+10 by 2e+10 m)",
+       1},
+      {{{"/workspace/max", "[1000.5, 8]"}},
+       "workspace: each side must be at most 1000 m (got 1000.5 by 8 m)",
+       1},
       // arms_layer
       {{{"/arms_layer", "\"below\""}}, R"(arms_layer: must be "same" or "above" (got "below"))", 1},
       {{{"/arms_layer", "true"}}, R"(arms_layer: must be "same" or "above", got boolean)", 1},

@@ -3,9 +3,12 @@
 // on a plan, the stop statuses of a planner, and a seeded generator.
 
 #include "dualarm/check.h"
+#include "dualarm/collision.h"
+#include "dualarm/kinematics.h"
 #include "dualarm/plan.h"
 #include "dualarm/plan_context.h"
 #include "dualarm/scene_io.h"
+#include "dualarm/validity.h"
 
 #include <catch2/catch.hpp>
 
@@ -36,13 +39,56 @@ inline Scene load_scene(const std::string& relative) {
   return parse_scene(read_repo_file(relative));
 }
 
-/// A solved plan that the path checker accepts: the planner checked it, this checks it again.
+/// The first place where an independent sampled check, at other points than any the path checker
+/// takes (three times the spec's density, offset by half a step), finds a collision or an
+/// effector of a transfer farther than the gripper length from its grasp point; empty when none.
+inline std::string resampled_violation(const Scene& scene, const Plan& plan) {
+  const CollisionModel model = make_collision_model(scene);
+  const double g = gripper_length(scene);
+  for (std::size_t s = 0; s < plan.segments.size(); ++s) {
+    const PlanSegment& seg = plan.segments[s];
+    for (std::size_t w = 0; w + 1 < seg.waypoints.size(); ++w) {
+      const Config& a = seg.waypoints[w];
+      const Config& b = seg.waypoints[w + 1];
+      const long n = 3 * motion_steps(scene, a, b);
+      for (long k = 0; k < n; ++k) {
+        const double t = (static_cast<double>(k) + 0.5) / static_cast<double>(n);
+        Config c = a;
+        for (std::size_t i = 0; i < 2; ++i) {
+          for (std::size_t j = 0; j < c.arms[i].size(); ++j) {
+            c.arms[i][j] = a.arms[i][j] + t * (b.arms[i][j] - a.arms[i][j]);
+          }
+        }
+        c.object = {a.object.x + t * (b.object.x - a.object.x),
+                    a.object.y + t * (b.object.y - a.object.y),
+                    a.object.theta + t * (b.object.theta - a.object.theta)};
+        const std::string place = "segment " + std::to_string(s) + " waypoint " +
+                                  std::to_string(w) + " t " + std::to_string(t) + ": ";
+        if (const CollisionResult r = check_collision(model, c); !r.free) {
+          return place + describe_collision(scene, r);
+        }
+        if (seg.kind != SegmentKind::Transfer) continue;
+        for (std::size_t i = 0; i < 2; ++i) {
+          const Vec2 e = effector_point(scene.arms[i], c.arms[i]);
+          if ((e - grasp_point(scene.object, c.object, seg.pairing[i])).norm() > g) {
+            return place + "effector " + std::to_string(i) + " off its grasp point";
+          }
+        }
+      }
+    }
+  }
+  return "";
+}
+
+/// A solved plan that the path checker accepts: the planner checked it, this checks it again, and
+/// so does an independent sampling at other points.
 inline void require_accepted(const Scene& scene, const Plan& plan) {
   INFO(plan.message);
   REQUIRE(plan.status == PlanStatus::Solved);
   const CheckReport report = check_plan(scene, plan);
   INFO((report.violations.empty() ? std::string() : report.violations.front().message));
   REQUIRE(report.valid);
+  CHECK(resampled_violation(scene, plan).empty());
 }
 
 inline int count_kind(const Plan& p, SegmentKind kind) {

@@ -256,9 +256,10 @@ TEST_CASE("planner 2's figure-4 plan times within the limits, closed and certifi
   require_sound_trajectory(c.scene, c.plan, figure4_trajectory());
 }
 
-TEST_CASE("blends the checker objects to are narrowed near where it objects", "[trajectory]") {
-  // figure-4's transfers hold the bar against the arms' last links, where some blends would make
-  // them touch: the corners near those places are narrowed, the others keep their blends
+TEST_CASE("figure-4's blends are kept where the checker does not object, and save time",
+          "[trajectory]") {
+  // figure-4's transfers hold the bar against the arms' last links; with the gripper's 1 cm of
+  // tip exempt from the bar, no blend of the default width makes them touch
   const Case& c = figure4();
   const Trajectory& tr = figure4_trajectory();
   int relaxed = 0;
@@ -269,8 +270,8 @@ TEST_CASE("blends the checker objects to are narrowed near where it objects", "[
     CHECK(tr.segments[s].blend_deviation == 0.02);
   }
   INFO(relaxed << " of " << corners << " corners narrowed");
-  CHECK(relaxed > 0);
-  CHECK(relaxed < corners);
+  CHECK(corners > 0);
+  CHECK(relaxed == 0);
   // what blends are left still save time over stopping at every waypoint
   TrajectorySettings stop;
   stop.blend_deviation = 0.0;

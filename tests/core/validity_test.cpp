@@ -1,5 +1,5 @@
-// The validity seam: free configurations, free motions, and the sampling density it shares with
-// the path checker, so that a motion it accepts is one the checker accepts.
+// The validity seam: free configurations, and free motions proven over their whole length (not
+// only at the spec's samples), as the path checker proves them.
 
 #include "dualarm/validity.h"
 
@@ -103,10 +103,11 @@ constexpr const char* kSameThickScene = R"({
   "goal": {"object": [5, 5.2, 0.3], "arms": [[1.5, 0.0, 0.0], [1.6, 0.0, 0.0]]}
 })";
 
-// The sampling itself, as the spec defines it: every sample k / n of a -> b, std::lerp per value,
-// within the stops and free of collision.
-bool sampled_free(const Validity& v, const Config& a, const Config& b) {
-  const long n = motion_steps(*v.scene, a, b);
+// The sampling, as the spec defines it, `density` times as dense: every sample k / n of a -> b,
+// std::lerp per value, within the stops and free of collision. A motion proven free passes it at
+// any density.
+bool sampled_free(const Validity& v, const Config& a, const Config& b, long density = 1) {
+  const long n = density * motion_steps(*v.scene, a, b);
   for (long k = 1; k < n; ++k) {
     const double t = static_cast<double>(k) / static_cast<double>(n);
     Config c = a;
@@ -122,13 +123,41 @@ bool sampled_free(const Validity& v, const Config& a, const Config& b) {
   return true;
 }
 
-// One motion of a sweep across contact, `gap` from it: free ends, the seam's verdict equal to the
-// reference's, and free exactly for a positive gap away from contact. Returns the verdict.
+// What a refused motion must show: a configuration of it that collides (the proof's t), or a
+// stretch left unproven only where the clearance is below a hair.
+void check_refusal(const Validity& v, const Config& a, const Config& b) {
+  const MotionProof proof = v.prove_motion(a, b);
+  REQUIRE(proof.verdict != MotionVerdict::Free);
+  if (proof.verdict == MotionVerdict::Collides) {
+    Config c = a;
+    for (std::size_t i = 0; i < 2; ++i) {
+      for (std::size_t j = 0; j < c.arms[i].size(); ++j) {
+        c.arms[i][j] = std::lerp(a.arms[i][j], b.arms[i][j], proof.t);
+      }
+    }
+    c.object = {std::lerp(a.object.x, b.object.x, proof.t),
+                std::lerp(a.object.y, b.object.y, proof.t),
+                std::lerp(a.object.theta, b.object.theta, proof.t)};
+    CHECK_FALSE(check_collision(v.model, c).free);
+  } else {
+    CHECK(proof.verdict == MotionVerdict::NotProven);
+    CHECK(proof.clearance_m < 1e-6);
+  }
+}
+
+// One motion of a sweep across contact, `gap` from it: free ends, a verdict that the reference
+// sampling does not contradict (a motion proven free passes it, dense too), and free exactly for a
+// positive gap away from contact. Returns the verdict.
 bool graze(const Validity& v, const Config& from, const Config& to, double gap, bool reference) {
   REQUIRE(v.is_free(from));
   REQUIRE(v.is_free(to));
   const bool seam = v.is_motion_free(from, to);
-  CHECK(seam == reference);
+  if (seam) {
+    CHECK(reference);
+    CHECK(sampled_free(v, from, to, 7));
+  } else {
+    check_refusal(v, from, to);
+  }
   if (std::abs(gap) > 1e-4) CHECK(seam == (gap > 0.0));
   return seam;
 }
@@ -236,10 +265,11 @@ TEST_CASE("a motion fails when either end is not free, but its interior may be",
   CHECK_FALSE(v.is_motion_free(b, a));
   const Config c = arms_at(scene, {3.0, 0.0}, {0.1, 2.0});
   CHECK(v.is_motion_free(a, c));
-  // only the end is past the limit: every interior sample is within it
+  // only the end is past the limit, but so is the motion's last stretch before it, though no
+  // sample at the spec's density lands there
   const Config d = arms_at(scene, {3.0, 0.0}, {0.1, 2.0 + 1e-6});
   CHECK_FALSE(v.is_motion_free(a, d));
-  CHECK(v.is_interior_free(a, d));
+  CHECK_FALSE(v.is_interior_free(a, d));
 }
 
 TEST_CASE("a thin post that a link sweeps across is found by the sampling", "[validity]") {
@@ -314,7 +344,7 @@ TEST_CASE(
   CHECK(refused >= 100);
 }
 
-TEST_CASE("with the bar moving, motions get the sampling's verdict, the grips' included",
+TEST_CASE("with the bar moving, motions proven free pass the sampling, the grips' included",
           "[validity]") {
   const Scene scene = parse_scene(kSameThickScene);
   const Validity v(scene);
@@ -338,7 +368,9 @@ TEST_CASE("with the bar moving, motions get the sampling's verdict, the grips' i
       const std::array<double, 2> phi{rng.uniform(0.3, 2.8), rng.uniform(0.3, 2.8)};
       const std::array<double, 2> phi_b{phi[0] + rng.uniform(-reach, reach),
                                         phi[1] + rng.uniform(-reach, reach)};
-      const double gap = rng.uniform(0.0, 0.004);
+      // up to 9 mm past the grasp point along the last link: the gripper's 1 cm still covers
+      // the bar at the ends, and the stray between them may or may not push the link into it
+      const double gap = rng.uniform(-0.009, 0.004);
       const int elbow = rng.uniform(0.0, 1.0) < 0.5 ? 1 : -1;
       if (!grip(scene, p, phi, gap, elbow, a) || !grip(scene, q, phi_b, gap, elbow, b)) continue;
       for (std::size_t i = 0; i < 2; ++i) {
@@ -361,7 +393,11 @@ TEST_CASE("with the bar moving, motions get the sampling's verdict, the grips' i
     if (!v.is_free(a) || !v.is_free(b)) continue;
     const bool seam = v.is_motion_free(a, b);
     INFO("trial " << trial);
-    CHECK(seam == sampled_free(v, a, b));
+    if (seam) {
+      CHECK(sampled_free(v, a, b, 3));
+    } else {
+      check_refusal(v, a, b);
+    }
     (seam ? accepted : refused) += 1;
     if (gripping) (seam ? gripped_accepted : gripped_refused) += 1;
   }
@@ -373,8 +409,8 @@ TEST_CASE("with the bar moving, motions get the sampling's verdict, the grips' i
 }
 
 TEST_CASE(
-    "a bar that sweeps past the block or a link gets the sampling's verdict on both sides "
-    "of contact",
+    "a bar that sweeps past the block or a link is proven free or refused on both sides of "
+    "contact",
     "[validity]") {
   // kSameThickScene's block, small arms at the sides, out of the bar's way unless it dips
   Scene scene = parse_scene(kSameThickScene);
@@ -434,7 +470,8 @@ TEST_CASE("with the bar fixed, the arms' probe agrees with is_free and measures 
 
   // the left arm pointing left along y = 1, the right one pointing up from (6, 1): 2 m apart
   const Config apart = arms_at(scene, {kPi, 0.0}, {kPi / 2.0, 0.0});
-  CHECK_THAT(v.probe_arms(apart).clearance, Catch::Matchers::WithinAbs(2.0 - 0.2, 1e-12));
+  CHECK_THAT(v.probe_arms(apart).clearance,
+             Catch::Matchers::WithinAbs(2.0 - 0.2 - kContactEpsilon, 1e-12));
 }
 
 TEST_CASE("a motion is proven free when the ends' clearances exceed the arms' travel",
@@ -482,6 +519,7 @@ TEST_CASE("a motion is proven free when the ends' clearances exceed the arms' tr
 
 TEST_CASE("motions that graze the other arm get the checker's verdict on both sides of contact",
           "[validity]") {
+  // (the checker proves motions through the same seam)
   const Scene scene = parse_scene(kAboveScene);
   const Validity v(scene);
   // the right arm points straight up from (6, 1); the left arm's elbow stands 2.2 m + gap left of
@@ -500,6 +538,80 @@ TEST_CASE("motions that graze the other arm get the checker's verdict on both si
   }
   CHECK(accepted > 0);
   CHECK(refused > 0);
+}
+
+TEST_CASE("a link that cuts a corner between two samples is refused, not missed", "[validity]") {
+  // The left arm from (1, 1), link 1 at 45 degrees: its elbow E = (1 + sqrt 2, 1 + sqrt 2). A small
+  // square post has its corner on link 2's line, 1.495 m out along it, 5 mm inside the effector's
+  // reach: the link meets the post only while it points within about 3.3 mrad of the corner.
+  Scene scene = parse_scene(kSameScene);
+  scene.arms[0].base = {1.0, 1.0};
+  const double e = 1.0 + std::sqrt(2.0);
+  const double c = e + 1.495 / std::sqrt(2.0);
+  scene.obstacles[0].polygon = {{c, c}, {c + 0.04, c}, {c + 0.04, c + 0.04}, {c, c + 0.04}};
+  scene.obstacles[0].box = points_box(scene.obstacles[0].polygon);
+  const Validity v(scene);
+  // link 2 sweeps across the corner in one joint step of 0.5 degrees: the spec's samples are the
+  // two ends, 4.2 mrad to either side of it, and both miss the post
+  const Config a = arms_at(scene, {kPi / 4.0, -0.0042}, {1.6, 0.0});
+  const Config b = arms_at(scene, {kPi / 4.0, 0.0043}, {1.6, 0.0});
+  REQUIRE(motion_steps(scene, a, b) == 1);
+  REQUIRE(v.is_free(a));
+  REQUIRE(v.is_free(b));
+  CHECK(sampled_free(v, a, b));
+  const MotionProof proof = v.prove_motion(a, b);
+  CHECK(proof.verdict == MotionVerdict::Collides);
+  CHECK(proof.t > 0.0);
+  CHECK(proof.t < 1.0);
+  check_refusal(v, a, b);
+  CHECK_FALSE(sampled_free(v, a, b, 64));  // denser sampling finds it too
+  CHECK_FALSE(v.is_motion_free(a, b));
+  CHECK_FALSE(checker_accepts(scene, a, b));
+  // passing 2 mm outside the reach instead, the same sweep is proven free
+  Scene clear = scene;
+  const double f = c + 0.007 / std::sqrt(2.0);
+  clear.obstacles[0].polygon = {{f, f}, {f + 0.04, f}, {f + 0.04, f + 0.04}, {f, f + 0.04}};
+  clear.obstacles[0].box = points_box(clear.obstacles[0].polygon);
+  const Validity vc(clear);
+  CHECK(vc.prove_motion(a, b).verdict == MotionVerdict::Free);
+  CHECK(checker_accepts(clear, a, b));
+}
+
+TEST_CASE("a proof stops at a graze below its floor and within its budget", "[validity]") {
+  const Scene scene = parse_scene(kAboveScene);
+  // the left arm's tip swings past the right arm, which points up from (6, 1): at its nearest the
+  // gap between the capsules is `gap`
+  const auto sweep = [&](double gap) {
+    const double q1 = std::acos((-0.2 - gap) / 2.0);
+    return std::pair{arms_at(scene, {q1, -0.5 - q1}, {kPi / 2.0, 0.0}),
+                     arms_at(scene, {q1, 0.5 - q1}, {kPi / 2.0, 0.0})};
+  };
+  const Validity v(scene);
+  SECTION("a gap of a few epsilons is proven, a touch is not") {
+    const auto [a, b] = sweep(5e-9);
+    CHECK(v.prove_motion(a, b).verdict == MotionVerdict::Free);
+    const auto [c, d] = sweep(0.0);
+    CHECK(v.prove_motion(c, d).verdict != MotionVerdict::Free);
+  }
+  SECTION("a budget too small to prove a close pass refuses it") {
+    ProofSettings tight;
+    tight.max_evaluations = 8;
+    const Validity vt(scene, {}, tight);
+    const auto [a, b] = sweep(1e-4);
+    const MotionProof proof = vt.prove_motion(a, b);
+    CHECK(proof.verdict == MotionVerdict::NotProven);
+    CHECK(proof.group == 2);  // the two arms
+    CHECK(proof.evaluations <= 9);
+    CHECK(v.prove_motion(a, b).verdict == MotionVerdict::Free);
+  }
+  SECTION("keep_going stops a long proof") {
+    const auto [a, b] = sweep(1e-7);
+    int asked = 0;
+    const std::function<bool()> stop = [&] { return ++asked < 2; };
+    const MotionProof proof = v.prove_motion(a, b, &stop);
+    CHECK(proof.verdict == MotionVerdict::Stopped);
+    CHECK(asked == 2);
+  }
 }
 
 }  // namespace dualarm

@@ -268,7 +268,7 @@ std::vector<Case> basic_cases(const Scene& scene) {
   {
     auto s = valid;
     s[4].waypoints[1].arms[1] = {0.9, 3.05};
-    add("joint-limit-elbow", s, {false, "joint-limit", 4, 0});
+    add("joint-limit-elbow", s, {false, "joint-limit", 4, 1});
   }
   return cases;
 }
@@ -327,11 +327,12 @@ std::vector<Case> above_cases(const Scene& above, const Scene& same) {
                    "check-above.json",
                    solved(above.name, above_crossing(above)),
                    {}});
-  // the same motion with the arms in the plane of the ridge and the bar
+  // the same motion with the arms in the plane of the ridge and the bar: the right forearm meets
+  // the bar as the bar nears the ridge
   cases.push_back({"same-layer-rejects-above-plan",
                    "check-above-same.json",
                    solved(same.name, above_crossing(same)),
-                   {false, "collision", 1, 0}});
+                   {false, "collision", 1, 18}});
   return cases;
 }
 

@@ -3,6 +3,7 @@
 
 #include "dualarm/plan.h"
 #include "dualarm/scene.h"
+#include "dualarm/validity.h"
 
 #include <functional>
 #include <string>
@@ -27,14 +28,16 @@ struct CheckSettings {
   double joint_step_rad = 0.5 * kPi / 180.0;  // spec: sample at least every 0.5 degrees
   double travel_step_fraction = 0.001;        // spec: and every 0.1 % of the workspace diagonal
   long max_samples_per_motion = 10'000'000;   // a longer motion is refused as "structure"
-  // Asked before each motion between two waypoints; false stops the check (CheckReport::stopped).
+  ProofSettings proof;                        // the bounds of each motion's collision proof
+  // Asked before each motion between two waypoints and every 256 configurations of its proof;
+  // false stops the check (CheckReport::stopped).
   std::function<bool()> keep_going;
 };
 
 struct CheckReport {
   bool valid = false;
   std::vector<Violation> violations;  // in path order, at most max_violations
-  long samples = 0;                   // configurations tested for collision
+  long samples = 0;                   // configurations whose collisions or clearances were computed
   bool stopped = false;               // keep_going said stop: not valid, the rest is unchecked
 };
 
@@ -42,9 +45,10 @@ struct CheckReport {
 /// returns it). A plan that is not solved gets one "status" violation; a plan whose structure is
 /// broken (missing segments or waypoints, bad pairing or arm index, wrong vector lengths, values
 /// that are not finite) gets only its "structure" violations, since its motion cannot be read.
-/// Otherwise every waypoint and every sample of the linear motions between them is checked, and a
-/// stretch of consecutive failures of one rule (same bodies, same arm) is reported once, at its
-/// first sample.
+/// Otherwise every waypoint is checked, and every straight motion between two waypoints on its
+/// whole length: collisions by Validity::prove_motion (a motion that cannot be proven free is
+/// refused), joint limits by its ends, closure at the spec's samples. A stretch of consecutive
+/// failures of one rule (same bodies, same arm) is reported once, where it begins.
 CheckReport check_plan(const Scene& scene, const Plan& plan, const CheckSettings& settings = {});
 
 /// Where a violation is, as messages name it: "segment 2, waypoint 5 (t=0.40)" (0-based, as in the

@@ -28,7 +28,7 @@ struct CollisionResult {
 /// Precomputed per scene (boxes, tip lengths) so that queries allocate nothing.
 struct CollisionModel {
   const Scene* scene = nullptr;
-  std::array<double, 2> tip_exempt{};  // m, length of each arm's last link exempt from the bar
+  std::array<double, 2> tip_exempt{};  // m, of each arm's last link, exempt from the bar
   Aabb obstacles_box{};                // box of all obstacles
   std::vector<Aabb> obstacle_boxes;    // one per obstacle, computed from its polygon
 };
@@ -39,7 +39,9 @@ CollisionModel make_collision_model(const Scene& scene);
 /// Joint limits are not checked here (see `within_joint_limits`). Pairs are tested in a fixed
 /// order and the first colliding one is reported: bar-wall, bar-obstacles; then, in layer "same",
 /// for arm 1 then arm 2, each link against the wall, the obstacles and the bar; last, every link of
-/// arm 1 against every link of arm 2. A body touching the workspace boundary from inside is free.
+/// arm 1 against every link of arm 2. Two bodies collide when they come within kContactEpsilon of
+/// each other (the wall too: a body touching the workspace's boundary collides), and the last
+/// radius_arm + radius_object + gripper_length of a last link is exempt from the bar.
 /// The model's scene must outlive it.
 CollisionResult check_collision(const CollisionModel& model, const Config& c);
 /// The same with the arms' joint points already computed.
@@ -63,8 +65,9 @@ bool arm_clear_of_scene(const CollisionModel& model, int arm, const ArmPoints& p
 /// bar in check_collision (layer "same", the gripping tip exempt as there).
 bool arm_clear_of_bar(const CollisionModel& model, int arm, const ArmPoints& points,
                       const Segment& bar_axis);
-/// m, the least distance, less the radii, from arm `arm`'s links at `points` to the wall (signed:
-/// negative outside), the obstacles (0 inside) and the bar on `bar_axis` (layer "same", the
+/// m, the least distance, less the radii and kContactEpsilon, from arm `arm`'s links at `points`
+/// to the wall (signed: negative outside), the obstacles (negative inside) and the bar on
+/// `bar_axis` (layer "same", the
 /// gripping tip exempt): those pairs of check_collision are free exactly where it is > 0, and it
 /// changes at most by the links' travel and the bar's. Without `last_link_and_bar`, the last
 /// link's pair with the bar (a grip, when the bar is held) is left out. Far pairs are skipped by

@@ -11,6 +11,13 @@ namespace dualarm {
 
 constexpr int kMaxLinks = 8;
 
+/// m: two bodies collide when they come within this of each other (scene format: in favour of
+/// collision, so that touching is colliding and rounding cannot make contact look free).
+constexpr double kContactEpsilon = 1e-9;
+/// m: the longest side a workspace may have (scene format); the absolute tolerances below are then
+/// far above double rounding everywhere in it.
+constexpr double kMaxWorkspaceSide = 1000.0;
+
 enum class ArmsLayer { Same, Above };
 
 /// A joint without stop (`limited == false`) turns freely; otherwise lo <= q <= hi.
@@ -72,6 +79,14 @@ struct Scene {
 
   double diagonal() const;  // m, length of the workspace diagonal
 };
+
+/// m, the gripper length g = min(0.005 L, 0.01 m) (scene format): the last radius_arm +
+/// radius_object + g of an arm's last link is exempt from collision with the bar, and an effector
+/// stays within g of its grasp point between a transfer's waypoints.
+double gripper_length(const Scene& scene);
+/// m, how far an effector may be from its grasp point at a waypoint: min(1e-6 of the workspace
+/// diagonal, 1e-4 m) (plan format, rule 3).
+double grasp_tolerance(const Scene& scene);
 
 /// Bar end points A and B at a pose.
 Segment bar_segment(const Bar& bar, const Pose& pose);
