@@ -27,10 +27,10 @@ constexpr double kDefaultMaxVelocity = 1.0;      // rad/s
 constexpr double kDefaultMaxAcceleration = 2.0;  // rad/s^2
 constexpr std::size_t kMiB = 1024u * 1024u;
 
-std::string size_text(std::size_t bytes, bool in_mib) {
+std::string size_text(std::uint64_t bytes, bool in_mib) {
   if (!in_mib) return std::to_string(bytes) + " bytes";
   // Tenths rounded up, so that a document just over the limit never reads as equal to it.
-  const std::uint64_t tenths = (static_cast<std::uint64_t>(bytes) * 10u + kMiB - 1u) / kMiB;
+  const std::uint64_t tenths = (bytes * 10u + kMiB - 1u) / kMiB;
   return std::to_string(tenths / 10u) + "." + std::to_string(tenths % 10u) + " MiB";
 }
 
@@ -396,15 +396,16 @@ std::string join_issues(const std::vector<InputIssue>& issues) {
 InputError::InputError(std::vector<InputIssue> issues)
     : std::runtime_error(join_issues(issues)), issues_(std::move(issues)) {}
 
+std::string document_size_message(std::optional<std::uint64_t> bytes, std::size_t max_bytes) {
+  const std::string limit = max_bytes % kMiB == 0 ? std::to_string(max_bytes / kMiB) + " MiB"
+                                                  : size_text(max_bytes, false);
+  if (!bytes) return "document is more than the " + limit + " limit";
+  return "document is " + size_text(*bytes, max_bytes >= kMiB) + ", over the " + limit + " limit";
+}
+
 std::optional<InputIssue> check_document_limits(std::string_view text, std::size_t max_bytes,
                                                 int max_depth) {
-  if (text.size() > max_bytes) {
-    const bool in_mib = max_bytes >= kMiB;
-    const std::string limit = max_bytes % kMiB == 0 ? std::to_string(max_bytes / kMiB) + " MiB"
-                                                    : size_text(max_bytes, false);
-    return InputIssue{
-        "", "document is " + size_text(text.size(), in_mib) + ", over the " + limit + " limit"};
-  }
+  if (text.size() > max_bytes) return InputIssue{"", document_size_message(text.size(), max_bytes)};
   // One pass that skips strings (and the escapes inside them) and counts open brackets.
   int depth = 0;
   bool in_string = false;

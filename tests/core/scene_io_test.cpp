@@ -541,6 +541,15 @@ TEST_CASE("documents over 16 MiB are rejected before parsing", "[scene_io]") {
         "document is 9 bytes, over the 5 bytes limit");
 }
 
+TEST_CASE("the size message names a file's own size, or says more than the limit", "[scene_io]") {
+  // a reader that stops one byte past the limit knows the file's size from elsewhere (stat)
+  CHECK(document_size_message(20000000u) == "document is 19.1 MiB, over the 16 MiB limit");
+  CHECK(document_size_message(std::uint64_t{5} << 40) ==
+        "document is 5242880.0 MiB, over the 16 MiB limit");
+  CHECK(document_size_message(std::nullopt) == "document is more than the 16 MiB limit");
+  CHECK(document_size_message(std::nullopt, 5) == "document is more than the 5 bytes limit");
+}
+
 TEST_CASE("huge counts are rejected before their entries are read", "[scene_io]") {
   std::string obstacles = "[";
   for (int i = 0; i < 100000; ++i) obstacles += i == 0 ? "{}" : ",{}";

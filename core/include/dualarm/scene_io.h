@@ -5,6 +5,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -46,6 +47,12 @@ struct SceneReadResult {
 std::optional<InputIssue> check_document_limits(std::string_view text,
                                                 std::size_t max_bytes = kMaxDocumentBytes,
                                                 int max_depth = kMaxNestingDepth);
+
+/// What check_document_limits says of a document of `bytes` bytes over `max_bytes`: "document is
+/// 20.0 MiB, over the 16 MiB limit"; without `bytes` (a stream cut at the limit), "document is
+/// more than the 16 MiB limit".
+std::string document_size_message(std::optional<std::uint64_t> bytes,
+                                  std::size_t max_bytes = kMaxDocumentBytes);
 
 /// Reads a scene document with every rule and default of the spec, including the check that
 /// start and goal are collision-free and within joint limits.
