@@ -15,11 +15,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <functional>
@@ -34,8 +37,9 @@ namespace {
 
 // Exit codes, the same for every verb.
 constexpr int kExitOk = 0;
-constexpr int kExitRejected = 1;  // the scene or plan was read and judged invalid
-constexpr int kExitUnusable = 2;  // usage error, unreadable file, input that cannot be read
+constexpr int kExitRejected = 1;     // the scene or plan was read and judged invalid
+constexpr int kExitUnusable = 2;     // usage error, unreadable file, input that cannot be read
+constexpr int kExitWriteFailed = 3;  // an output could not be written (full disk, closed stdout)
 
 // A verb: its subcommand, and what to do once the command line has been parsed.
 struct Verb {
@@ -43,8 +47,14 @@ struct Verb {
   std::function<int()> run;
 };
 
-std::string read_document(const std::string& path) {
-  return read_text_file(path, kMaxDocumentBytes);
+// The text of a document file; one over the size limit is refused with its own size, every path
+// starting with its document ("scene", "plan", ...) as in the api's messages.
+std::string read_document(const std::string& path, const std::string& document) {
+  try {
+    return read_text_file(path, kMaxDocumentBytes);
+  } catch (const FileTooLong& error) {
+    throw InputError({{document, document_size_message(error.bytes())}});
+  }
 }
 
 // A SCENE argument that holds "#scene=" is a share link (docs/link-format.md), not a file name.
@@ -54,7 +64,7 @@ bool is_link(const std::string& argument) {
 
 // The scene and settings of SCENE: a link's texts, or the file's text and no settings.
 LinkTexts read_scene_argument(const std::string& argument) {
-  if (!is_link(argument)) return {read_document(argument), ""};
+  if (!is_link(argument)) return {read_document(argument, "scene"), ""};
 #if DUALARM_LINK_DECODER
   return api::decode_link(argument);
 #else
@@ -63,12 +73,24 @@ LinkTexts read_scene_argument(const std::string& argument) {
 #endif
 }
 
+// Whether two output paths name one file (through links and ".." too).
+bool same_file(const std::string& a, const std::string& b) {
+  if (a == "-" || b == "-") return false;
+  std::error_code error;
+  const auto first = std::filesystem::weakly_canonical(std::filesystem::absolute(a), error);
+  const auto second = std::filesystem::weakly_canonical(std::filesystem::absolute(b), error);
+  return !error && first == second;
+}
+
 // Bad input of every kind ends here with its message on stderr.
 int guarded(const std::function<int()>& run) {
   try {
     return run();
   } catch (const FileError& error) {
     std::cerr << error.what() << '\n';
+  } catch (const WriteError& error) {
+    std::cerr << error.what() << '\n';
+    return kExitWriteFailed;
   } catch (const InputError& error) {
     std::cerr << error.what() << '\n';
   } catch (const std::exception& error) {
@@ -88,10 +110,18 @@ Verb add_validate(CLI::App& app) {
   command->add_flag("--json", options->json, "Print the api's JSON answer instead of text");
   command->footer(
       "Prints 'valid: <name>' on stdout, or every error on stderr (one per line, 'path: rule').\n"
-      "Warnings go to stderr. Exit 0 valid, 1 invalid scene, 2 unreadable file or bad usage.");
+      "Warnings go to stderr. Exit 0 valid, 1 invalid scene, 2 unreadable file or bad usage,\n"
+      "3 stdout could not be written.");
   return {command, [options] {
-            const std::string text = read_document(options->scene);
-            const SceneReadResult result = api::validate_scene_result(text);
+            std::string text;
+            SceneReadResult result;
+            try {
+              text = read_text_file(options->scene, kMaxDocumentBytes);
+              result = api::validate_scene_result(text);
+            } catch (const FileTooLong& error) {
+              // judged like any document over the limit, with the file's own size
+              result.errors.push_back({"", document_size_message(error.bytes())});
+            }
             const bool valid = result.scene.has_value();
             if (options->json) {
               std::cout << api::validate_result_json(result, text) << '\n';
@@ -126,10 +156,10 @@ Verb add_check(CLI::App& app) {
       "Prints 'valid: plan accepted (N samples)', or 'invalid: ...' and one line per violation:\n"
       "'segment S, waypoint W (t=T): rule: message' (0-based indices).\n"
       "Exit 0 valid, 1 invalid plan, 2 unusable input (unreadable file, invalid scene,\n"
-      "malformed plan) or bad usage.");
+      "malformed plan) or bad usage, 3 stdout could not be written.");
   return {command, [options] {
-            const std::string scene = read_document(options->scene);
-            const std::string plan = read_document(options->plan);
+            const std::string scene = read_document(options->scene, "scene");
+            const std::string plan = read_document(options->plan, "plan");
             CheckSettings settings;
             settings.max_violations = options->max_violations;
             const CheckReport report = api::check_plan_report(scene, plan, settings);
@@ -184,12 +214,14 @@ Verb add_render(CLI::App& app) {
       "The scene: start solid, goal dashed. A plan: one panel per event (start, grasp, ungrasp,\n"
       "regrasp, swap, goal) and evenly spaced panels between them. A plan that is not solved is\n"
       "drawn as its scene with the planner's status. A link's settings are not used.\n"
-      "Exit 0 written, 2 unreadable or invalid input, unwritable output or bad usage.");
+      "Exit 0 written, 2 unreadable or invalid input, unwritable output or bad usage (nothing is\n"
+      "written), 3 the SVG could not be written whole (an old file stays).");
   return {command, [options] {
+            check_output(options->output);
             const std::string scene = read_scene_argument(options->scene).scene_text;
             std::string plan;
             if (!options->plan.empty()) {
-              plan = read_document(options->plan);
+              plan = read_document(options->plan, "plan");
               // an empty plan text means "no plan" to the api; an empty file is a mistake
               if (plan.empty())
                 throw FileError("cannot read '" + options->plan + "': file is empty");
@@ -370,14 +402,16 @@ Verb add_plan(CLI::App& app) {
       "Options: a link's settings, or --options FILE instead when given; the flags override\n"
       "either, key by key.\n"
       "Exit 0 solved, 1 not solved (failed, timeout, cancelled, invalid_scene), 2 unusable input\n"
-      "(unreadable file, invalid scene or options, a broken link) or bad usage.");
+      "(unreadable file, invalid scene or options, a broken link, unwritable output) or bad\n"
+      "usage (nothing is written), 3 the plan could not be written whole (an old file stays).");
   return {command, [options, planner, grid, time_limit, seed] {
+            check_output(options->output);
             const LinkTexts input = read_scene_argument(options->scene);
             const std::string& scene = input.scene_text;
             // an options file replaces a link's settings; the flags go over either
             const std::string option_text = options->options_file.empty()
                                                 ? input.settings_text
-                                                : read_document(options->options_file);
+                                                : read_document(options->options_file, "options");
             // the flags given override the options file, key by key
             const auto adjust = [&](api::PlanOptions& o) {
               if (planner->count() > 0) o.planner = options->planner;
@@ -506,30 +540,38 @@ Verb add_export(CLI::App& app) {
       "stderr when either is '-' (standard output).\n"
       "Exit 0 written, 2 unusable input (unreadable file, invalid scene, malformed plan or\n"
       "mapping, a plan that is not solved or that the path checker rejects, its violation\n"
-      "named), output that cannot be written, or bad usage. Nothing is written on exit 2.");
+      "named), output that cannot be written, or bad usage. Nothing is written on exit 2.\n"
+      "3 a file could not be written whole: neither file is replaced.");
   return {command, [options] {
+            if (options->output == "-" && options->plot == "-")
+              throw FileError("-o and --plot cannot both be '-' (standard output)");
+            check_output(options->output);
+            if (!options->plot.empty()) {
+              check_output(options->plot);
+              if (same_file(options->output, options->plot))
+                throw FileError("-o and --plot name the same file ('" + options->plot + "')");
+            }
             const std::string scene = read_scene_argument(options->scene).scene_text;
-            const std::string plan = read_document(options->plan);
+            const std::string plan = read_document(options->plan, "plan");
             api::ExportOptions settings;
             settings.format =
                 options->format == "csv" ? api::TrajectoryFormat::Csv : api::TrajectoryFormat::Json;
             settings.settings.rate_hz = options->rate_hz;
             settings.settings.blend_deviation = options->blend;
             if (!options->mapping.empty()) {
-              settings.mapping_text = read_document(options->mapping);
+              settings.mapping_text = read_document(options->mapping, "mapping");
               // an empty mapping text means "no mapping" to the api; an empty file is a mistake
               if (settings.mapping_text.empty())
                 throw FileError("cannot read '" + options->mapping + "': file is empty");
             }
-            if (options->output == "-" && options->plot == "-")
-              throw FileError("-o and --plot cannot both be '-' (standard output)");
             const api::TimedPlan timed = api::time_plan_documents(scene, plan, settings);
             // both texts before either file, so that nothing is written when one fails
             const std::string text = api::trajectory_text(timed, settings.format);
             const std::string svg =
                 options->plot.empty() ? "" : render_trajectory_svg(timed.scene, timed.trajectory);
-            write_text_file(options->output, text);
-            if (!options->plot.empty()) write_text_file(options->plot, svg);
+            std::vector<Output> outputs{{options->output, text}};
+            if (!options->plot.empty()) outputs.push_back({options->plot, svg});
+            write_outputs(outputs);
             // what goes to standard output keeps it to itself
             const bool piped = options->output == "-" || options->plot == "-";
             std::ostream& said = piped ? std::cerr : std::cout;
@@ -573,11 +615,12 @@ Verb add_link(CLI::App& app) {
       "Prints BASE#scene=PAYLOAD (docs/link-format.md), the same link as the page's 'Copy link'.\n"
       "The scene and the options are validated first; without --options the settings are {}.\n"
       "Exit 0 printed, 2 unreadable or invalid scene or options, a link past the size limits,\n"
-      "or bad usage.");
+      "or bad usage, 3 stdout could not be written.");
   return {command, [options] {
-            const std::string scene = read_document(options->scene);
-            const std::string option_text =
-                options->options_file.empty() ? "" : read_document(options->options_file);
+            const std::string scene = read_document(options->scene, "scene");
+            const std::string option_text = options->options_file.empty()
+                                                ? ""
+                                                : read_document(options->options_file, "options");
             // both documents are read before either is refused, as by `plan`
             std::vector<InputIssue> issues = scene_issues(scene);
             try {
@@ -657,7 +700,8 @@ Verb add_bench(CLI::App& app) {
       "With --seeds K: per scene, runs, solved, success rate, the median and 95th percentile of\n"
       "time_ms over all runs and over the solved runs, and the runs not solved by status and by\n"
       "message. Scenes outside the planner's assumptions (status invalid_scene) are listed as\n"
-      "skipped. Exit 0 done (whatever the statuses), 2 unusable input or bad usage.");
+      "skipped. Exit 0 done (whatever the statuses), 2 unusable input or bad usage, 3 stdout\n"
+      "could not be written.");
   return {command, [options] {
             std::vector<std::string> files = options->scenes;
             for (const std::string& dir : options->scene_dirs) {
@@ -685,7 +729,7 @@ Verb add_bench(CLI::App& app) {
                       << std::flush;
             std::vector<SceneBench> table;
             for (const std::string& file : files) {
-              const std::string text = read_document(file);
+              const std::string text = read_document(file, "scene");
               SceneBench bench;
               bench.scene = std::filesystem::path(file).stem().string();
               for (int r = 0; r < count; ++r) {
@@ -708,6 +752,30 @@ Verb add_bench(CLI::App& app) {
             std::cout << (by_seed ? seeds_table(table) : bench_table(table));
             return kExitOk;
           }};
+}
+
+// Throws FileError unless `dir` is a writable folder, or can be made: its nearest existing
+// ancestor is a writable folder.
+void check_output_folder(const std::filesystem::path& dir) {
+  std::error_code error;
+  if (std::filesystem::exists(dir, error)) {
+    if (!std::filesystem::is_directory(dir, error))
+      throw FileError("cannot write into '" + dir.string() + "': not a folder");
+    if (::access(dir.c_str(), W_OK | X_OK) != 0)
+      throw FileError("cannot write into '" + dir.string() + "': " + std::strerror(errno));
+    return;
+  }
+  std::filesystem::path ancestor = dir.parent_path();
+  while (!ancestor.empty() && !std::filesystem::exists(ancestor, error)) {
+    ancestor = ancestor.parent_path();
+  }
+  if (ancestor.empty()) ancestor = ".";
+  if (!std::filesystem::is_directory(ancestor, error)) {
+    throw FileError("cannot make the folder '" + dir.string() + "': " + std::strerror(ENOTDIR));
+  }
+  if (::access(ancestor.c_str(), W_OK | X_OK) != 0) {
+    throw FileError("cannot make the folder '" + dir.string() + "': " + std::strerror(errno));
+  }
 }
 
 Verb add_generate(CLI::App& app) {
@@ -733,33 +801,40 @@ Verb add_generate(CLI::App& app) {
       "Each scene: figure-1's two 3-link arms and 3 m bar in its 10 x 8 m workspace, 1 to 4\n"
       "random rectangles (0.6 to 1.8 m) away from the bases, and a random start and goal at which\n"
       "the arms hold the bar in a free grasp configuration. The same seed gives the same files.\n"
-      "Prints 'wrote DIR/random-SEED-k.json' per file. Exit 0 written, 2 a folder that cannot\n"
-      "be made or written, or bad usage.");
+      "Every scene is drawn before the first file is written. Prints 'wrote\n"
+      "DIR/random-SEED-k.json' per file. Exit 0 written, 2 a folder that cannot be made or\n"
+      "written, or bad usage (nothing is written), 3 a file could not be written whole.");
   return {
       command, [options] {
         const std::filesystem::path dir(options->output);
-        std::error_code error;
-        if (std::filesystem::exists(dir, error)) {
-          if (!std::filesystem::is_directory(dir, error))
-            throw FileError("cannot write into '" + options->output + "': not a folder");
-        } else if (!std::filesystem::create_directories(dir, error) || error) {
-          throw FileError("cannot make the folder '" + options->output + "': " + error.message());
-        }
+        check_output_folder(dir);
+        // every scene before the first file, so that a refused draw writes nothing
+        std::vector<std::pair<std::string, std::string>> files;
         for (int k = 1; k <= options->count; ++k) {
           const Scene scene = generate_scene(options->seed, k);
-          const std::string path = (dir / (scene.name + ".json")).string();
-          write_text_file(path, write_scene(scene, 2) + "\n");
-          std::cout << "wrote " << path << '\n' << std::flush;
+          files.emplace_back((dir / (scene.name + ".json")).string(), write_scene(scene, 2) + "\n");
         }
+        std::error_code error;
+        std::filesystem::create_directories(dir, error);
+        if (error) {
+          throw WriteError("cannot make the folder '" + options->output + "': " + error.message());
+        }
+        std::vector<Output> outputs;
+        for (const auto& [path, text] : files) outputs.push_back({path, text});
+        write_outputs(outputs);
+        for (const auto& file : files) std::cout << "wrote " << file.first << '\n';
         return kExitOk;
       }};
 }
 
-int run(int argc, char** argv) {
+int run_command(int argc, char** argv) {
   CLI::App app{"dualarm: scenes and plans of two planar arms carrying a bar", "dualarm"};
   app.set_version_flag("--version", api::version());
   app.require_subcommand(1);
-  app.footer("Run 'dualarm VERB --help' for the options of a verb.");
+  app.footer(
+      "Run 'dualarm VERB --help' for the options of a verb.\n"
+      "Exit 0 done, 1 judged invalid or not solved, 2 bad usage or unusable input (nothing is\n"
+      "written), 3 an output could not be written (a full disk, a closed stdout).");
 
   // one line per verb
   std::vector<Verb> verbs;
@@ -798,6 +873,24 @@ int run(int argc, char** argv) {
     if (verb.command->parsed()) return guarded(verb.run);
   }
   return kExitUnusable;
+}
+
+// Every verb's standard output is checked at the end: output that did not arrive is an error.
+int run(int argc, char** argv) {
+  // a file size limit (ulimit -f) then fails the write with "File too large", which is reported
+  // and leaves the old file, rather than killing the process
+  std::signal(SIGXFSZ, SIG_IGN);
+  StdoutBuffer buffer;
+  std::streambuf* const previous = std::cout.rdbuf(&buffer);
+  int code = run_command(argc, argv);
+  try {
+    finish_stdout();
+  } catch (const WriteError& error) {
+    std::cerr << error.what() << '\n';
+    code = kExitWriteFailed;
+  }
+  std::cout.rdbuf(previous);
+  return code;
 }
 
 }  // namespace

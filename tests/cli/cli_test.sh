@@ -608,6 +608,142 @@ run "generate into a file" 2 generate -o "$FREE"
 err_has "^cannot write into '$FREE': not a folder$"
 out_empty
 
+# ---- writes that cannot destroy, and output that must arrive ----
+W="$TMP/writes"
+mkdir -p "$W"
+# no_temp_left DIR: a failed write removes its temporary file
+no_temp_left() {
+  local left
+  left=$(find "$1" -name '.*.tmp-*' | head -n 1)
+  if [[ -z $left ]]; then pass; else fail "a temporary file was left: $left"; fi
+}
+# under a file size limit the write fails (File too large) and the old plan stays, byte for byte
+cp "$TMP/good-plan.json" "$W/v.json"
+CASE="plan under ulimit -f"
+rc=0
+(ulimit -f 4 && exec "$BIN" plan "$FIG2" -o "$W/v.json") >"$OUT" 2>"$ERR" || rc=$?
+if [[ $rc -eq 3 ]]; then pass; else fail "exit $rc, expected 3"; fi
+err_has "^cannot write '$W/v.json': File too large$"
+if cmp -s "$W/v.json" "$TMP/good-plan.json"; then pass; else fail "the old plan was changed"; fi
+no_temp_left "$W"
+CASE="export under ulimit -f"
+cp "$TMP/good-plan.json" "$W/t.json"
+rc=0
+(ulimit -f 16 && exec "$BIN" export "$FIG2" "$TMP/fig2-plan.json" -o "$W/t.json") >"$OUT" 2>"$ERR" || rc=$?
+if [[ $rc -eq 3 ]]; then pass; else fail "exit $rc, expected 3"; fi
+if cmp -s "$W/t.json" "$TMP/good-plan.json"; then pass; else fail "the old file was changed"; fi
+no_temp_left "$W"
+rm -f "$W/v.json" "$W/t.json"
+
+# a replaced file keeps its mode; a link is followed and stays a link
+cp "$TMP/good-plan.json" "$W/kept.json"
+chmod 640 "$W/kept.json"
+ln -s kept.json "$W/link.json"
+run "plan over a file through a link" 0 plan "$FREE" "${COARSE[@]}" -o "$W/link.json"
+if [[ -L "$W/link.json" && $(stat -c %a "$W/kept.json") == 640 ]] &&
+  grep -q '"status": "solved"' "$W/kept.json"; then
+  pass
+else
+  fail "the link or the mode was not kept: $(ls -l "$W")"
+fi
+rm -f "$W/link.json" "$W/kept.json"
+
+# exit 2 writes nothing: every output is checked before the first is written
+run "export with a folder as the plot" 2 export "$FIG2" "$TMP/fig2-plan.json" -o "$W/new.json" --plot "$W"
+err_has "^cannot write '$W': Is a directory$"
+if [[ ! -e "$W/new.json" ]]; then pass; else fail "new.json was written on exit 2"; fi
+run "export with the plot in a missing folder" 2 export "$FIG2" "$TMP/fig2-plan.json" -o "$W/new.json" \
+  --plot "$W/no/such/plot.svg"
+err_has "^cannot write '$W/no/such/plot.svg': No such file or directory$"
+if [[ ! -e "$W/new.json" ]]; then pass; else fail "new.json was written on exit 2"; fi
+run "export with -o and --plot naming one file" 2 export "$FIG2" "$TMP/fig2-plan.json" -o "$W/new.json" \
+  --plot "$W/../writes/new.json"
+err_has "^-o and --plot name the same file"
+if [[ ! -e "$W/new.json" ]]; then pass; else fail "new.json was written on exit 2"; fi
+run "plan into a folder" 2 plan "$FREE" "${COARSE[@]}" -o "$W"
+err_has "^cannot write '$W': Is a directory$"
+run "render under a file" 2 render "$SIMPLE" -o "$FREE/x.svg"
+err_has "^cannot write '$FREE/x.svg': Not a directory$"
+run "generate under a file" 2 generate -o "$FREE/sub"
+err_has "^cannot make the folder '$FREE/sub': Not a directory$"
+if [[ -z $(ls -A "$W") ]]; then pass; else fail "files were written on exit 2: $(ls -A "$W")"; fi
+
+# a killed export leaves the old file: the plot goes to a FIFO that this shell holds open and does
+# not drain, so the export blocks while writing it, after the trajectory's text is complete, until
+# it is killed
+CASE="export killed while writing"
+K="$TMP/killed"
+mkdir -p "$K"
+mkfifo "$K/plot.svg"
+plot_bytes=$(wc -c <"$TMP/fig2.svg")
+# a pipe holds 16 pages (64 KiB): a longer plot cannot be written whole while it is not read
+pipe_bytes=$((16 * $(getconf PAGESIZE)))
+if [[ $plot_bytes -gt $((pipe_bytes + 4096)) ]]; then pass; else
+  fail "the plot is $plot_bytes bytes, too short to fill a pipe of $pipe_bytes bytes"
+fi
+cp "$TMP/good-plan.json" "$K/existing.json"
+exec 3<>"$K/plot.svg"
+"$BIN" export "$FIG2" "$TMP/fig2-plan.json" -o "$K/existing.json" --plot "$K/plot.svg" >"$OUT" 2>"$ERR" &
+pid=$!
+# the plot's first bytes: the export is past the trajectory's write and blocked on the pipe
+if read -r -t 120 -N 64 -u 3 _; then pass; else fail "no plot came through the pipe"; fi
+# (the shell's "Killed" notice goes with the block's stderr)
+{
+  kill -KILL "$pid"
+  wait "$pid" || true
+} 2>/dev/null
+exec 3<&-
+if cmp -s "$K/existing.json" "$TMP/good-plan.json"; then pass; else fail "the old file was changed"; fi
+
+# standard output that cannot be written is an error, for every verb that prints
+if [[ -w /dev/full ]]; then
+  # full NAME ARGS...: the verb's standard output goes to /dev/full
+  full() {
+    CASE="$1 > /dev/full"
+    shift
+    local rc=0
+    : >"$OUT"
+    "$BIN" "$@" >/dev/full 2>"$ERR" || rc=$?
+    if [[ $rc -eq 3 ]]; then pass; else fail "exit $rc, expected 3"; fi
+    err_has '^cannot write to standard output: No space left on device$'
+  }
+  full "link" link "$SIMPLE"
+  full "validate" validate "$SIMPLE"
+  full "validate --json" validate --json "$SIMPLE"
+  full "validate --json of a bad scene" validate --json "$TMP/bad-scene.json"
+  full "check" check "$SIMPLE" "$TMP/good-plan.json"
+  full "check --json" check --json "$SIMPLE" "$TMP/good-plan.json"
+  full "check of a rejected plan" check "$SIMPLE" "$TMP/bar-moves-plan.json"
+  full "render -o -" render "$SIMPLE" -o -
+  full "render" render "$SIMPLE" -o "$W/full.svg"
+  full "plan" plan "$FREE" "${COARSE[@]}"
+  full "export -o -" export "$FIG2" "$TMP/fig2-plan.json" -o -
+  full "export --plot -" export "$FIG2" "$TMP/fig2-plan.json" -o "$W/full-t.json" --plot -
+  full "bench" bench --runs 1 --scene "$FREE"
+  full "generate" generate -o "$W/full-gen"
+  full "help" --help
+  full "version" --version
+  full "verb help" plan --help
+  rm -rf "$W"/full*
+fi
+
+# a document over the limit is refused with its own size, not the size read
+truncate -s 20M "$TMP/20mib.json"
+run "validate a 20 MiB file" 1 validate "$TMP/20mib.json"
+err_has '^document is 20\.0 MiB, over the 16 MiB limit$'
+run "validate a 20 MiB file as JSON" 1 validate --json "$TMP/20mib.json"
+out_has '"errors":\["document is 20\.0 MiB, over the 16 MiB limit"\]'
+run "check a 20 MiB plan" 2 check "$SIMPLE" "$TMP/20mib.json"
+err_has '^plan: document is 20\.0 MiB, over the 16 MiB limit$'
+run "plan with a 20 MiB options file" 2 plan "$SIMPLE" --options "$TMP/20mib.json"
+err_has '^options: document is 20\.0 MiB, over the 16 MiB limit$'
+CASE="validate 17 MiB from a pipe"
+rc=0
+"$BIN" validate /dev/stdin < <(head -c $((17 * 1024 * 1024)) /dev/zero) >"$OUT" 2>"$ERR" || rc=$?
+if [[ $rc -eq 1 ]]; then pass; else fail "exit $rc, expected 1"; fi
+err_has '^document is more than the 16 MiB limit$'
+rm -f "$TMP/20mib.json"
+
 # ---- docs/cli.md stays true to --help ----
 DOC="$ROOT/docs/cli.md"
 for verb in validate check render plan export link bench generate; do
