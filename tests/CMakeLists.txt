@@ -61,11 +61,17 @@ if(NOT EMSCRIPTEN)
   add_test(NAME cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh" $<TARGET_FILE:dualarm>
                             "${PROJECT_SOURCE_DIR}")
 
+  # One libFuzzer target per reader of outside input; scripts/test.sh runs each on its corpus,
+  # tests/fuzz/<target without _fuzz>/.
   if(DUALARM_FUZZ)
-    add_executable(scene_reader_fuzz fuzz/scene_reader_fuzz.cpp)
-    target_compile_options(scene_reader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_options(scene_reader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(scene_reader_fuzz PRIVATE dualarm_core)
+    foreach(target scene_reader_fuzz plan_reader_fuzz link_decoder_fuzz)
+      add_executable(${target} fuzz/${target}.cpp)
+      target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+      target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+      target_link_libraries(${target} PRIVATE dualarm_core)
+    endforeach()
+    # the plan reader's fuzzer reads the fixture scenes of tests/data/scenes
+    target_compile_definitions(plan_reader_fuzz PRIVATE DUALARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
 else()
   # The same unit tests compiled to wasm and run by Node, reading the repo's files through NODERAWFS.
