@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # The README's second command and CI's: installs what is missing, builds native (warnings as
-# errors) and wasm, runs every test suite, checks formatting, runs the sanitizers and the fuzzer,
+# errors) and wasm, runs every test suite, checks formatting, runs the sanitizers and the fuzzers,
 # and checks that the page's server starts. Stops at the first failing step.
 set -euo pipefail
 # shellcheck source=scripts/common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
-fuzz_seconds="${DUALARM_FUZZ_SECONDS:-20}"
+# Seconds of fuzzing per target: three targets, about 30 s in all.
+fuzz_seconds="${DUALARM_FUZZ_SECONDS:-10}"
+fuzz_targets=(scene_reader_fuzz plan_reader_fuzz link_decoder_fuzz)
 artifacts="$DUALARM_ROOT/test-artifacts"
 
 # Every C++ file of ours that .clang-format governs.
@@ -34,31 +36,37 @@ run_ctest() {
 
 # clang, -O1 and line tables only: the shortest build that gives readable traces. Warnings are not
 # errors here, since flow warnings misfire under the sanitizers (the native build holds -Werror).
-# The fuzz target is built in the same folder: one sanitized, coverage-instrumented core serves both.
+# The fuzz targets are built in the same folder: one sanitized, coverage-instrumented core serves
+# them all.
 sanitizer_tests() {
   configure_native build-asan -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DDUALARM_SANITIZE=ON -DDUALARM_FUZZ=ON \
     -DDUALARM_WERROR=OFF
-  build build-asan --target dualarm_tests scene_reader_fuzz
+  build build-asan --target dualarm_tests "${fuzz_targets[@]}"
   (cd "$DUALARM_ROOT" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     build-asan/tests/dualarm_tests "[scene_io],[plan_io],[check],[geometry],[collision],[validity],[large_buffer],[cgrasp],[chain3],[planner2],[planner3]~[seeds],[trajectory],[trajectory_io]")
 }
 
-# The target sanitizer_tests built.
-fuzz_scene_reader() {
-  [ -d "$DUALARM_ROOT/tests/fuzz/corpus" ] || die "tests/fuzz/corpus is missing"
+# fuzz TARGET: a target sanitizer_tests built, on its corpus tests/fuzz/corpus/<TARGET without
+# _fuzz>/, for fuzz_seconds. A failing input is kept as test-artifacts/TARGET-crash-<sha1> (or
+# leak-, timeout-, oom-).
+fuzz() {
+  local target=$1
+  local seeds="$DUALARM_ROOT/tests/fuzz/corpus/${target%_fuzz}"
+  [ -d "$seeds" ] || die "${seeds#"$DUALARM_ROOT/"} is missing"
   # A copy, since libFuzzer adds what it finds to the corpus folder.
   local corpus
   corpus="$(mktemp -d)"
-  cp -R "$DUALARM_ROOT/tests/fuzz/corpus/." "$corpus/"
+  cp -R "$seeds/." "$corpus/"
   mkdir -p "$artifacts"
   local rc=0
-  "$DUALARM_ROOT/build-asan/tests/scene_reader_fuzz" -max_total_time="$fuzz_seconds" -timeout=10 \
-    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/fuzz-" "$corpus" || rc=$?
+  "$DUALARM_ROOT/build-asan/tests/$target" -max_total_time="$fuzz_seconds" -timeout=10 \
+    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/$target-" "$corpus" ||
+    rc=$?
   rm -rf "$corpus"
   if [ "$rc" -ne 0 ]; then
-    echo "the fuzzer found a failing input; see $artifacts/fuzz-*" >&2
+    echo "$target found a failing input; see $artifacts/$target-*" >&2
     return "$rc"
   fi
 }
@@ -128,7 +136,9 @@ run_step "native tests (unit, schema, CLI)" run_ctest build
 run_step "wasm tests (unit under Node, node --test)" run_ctest build-wasm
 run_step "browser tests (Chromium, end to end)" browser_tests
 run_step "ASan+UBSan: [scene_io],[plan_io],[check],[geometry],[collision],[validity],[large_buffer],[cgrasp],[chain3],[planner2],[planner3]~[seeds],[trajectory],[trajectory_io]" sanitizer_tests
-run_step "libFuzzer: scene_reader_fuzz for ${fuzz_seconds}s" fuzz_scene_reader
+for target in "${fuzz_targets[@]}"; do
+  run_step "libFuzzer: $target for ${fuzz_seconds}s" fuzz "$target"
+done
 run_step "serve.sh smoke test" serve_smoke
 print_summary
 echo "all steps passed in $((SECONDS - started))s"
