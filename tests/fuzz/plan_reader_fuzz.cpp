@@ -30,11 +30,12 @@ constexpr const char* kReadScene = "check-basic";
 constexpr const char* kSceneNames[] = {"check-basic", "check-turn", "check-above",
                                        "check-above-same"};
 
-// Small enough that one input checks in well under a second under the sanitizers: a motion
-// longer than this many samples is refused as "structure", and the check stops after as many
-// motions (keep_going).
-constexpr long kMaxSamplesPerMotion = 2000;
-constexpr int kMaxMotions = 200;
+// At most 150000 samples, about a second under the sanitizers even when one stretch of failures
+// runs through every motion (so max_violations does not stop the check): a motion longer than
+// this many samples is refused as "structure", and the check stops after as many motions
+// (keep_going). The fixtures need up to 1055 samples per motion and 80 motions.
+constexpr long kMaxSamplesPerMotion = 1500;
+constexpr int kMaxMotions = 100;
 constexpr int kMaxViolations = 4;
 
 [[noreturn]] void fail(const char* what, const std::string& detail) {
