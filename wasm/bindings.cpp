@@ -1,11 +1,14 @@
 // The JavaScript door of the core: registers the api functions with embind. No logic here.
 
 #include "dualarm/api.h"
+#include "dualarm/scene_io.h"
 
 #include <emscripten/bind.h>
+#include <emscripten/heap.h>
 #include <emscripten/val.h>
 
 #include <exception>
+#include <new>
 #include <string>
 #include <string_view>
 
@@ -16,10 +19,16 @@ using emscripten::val;
 // The one place C++ errors become JS Errors, with the same message text. The Error is returned,
 // not thrown: in Emscripten 3.1.6 a JS throw through the embind frames would skip the destructors
 // of the arguments (the scene text, up to 16 MiB) on every bad input. dualarm_post.js throws it.
+// Running out of memory unwinds like any exception, so the module stays usable after it.
 template <class F>
 val guarded(F&& f) {
   try {
     return val(f());
+  } catch (const std::bad_alloc&) {
+    const std::size_t limit_mib = emscripten_get_heap_max() / (1024u * 1024u);
+    return val::global("Error").new_(
+        std::string("out of memory: the module ran out of memory (limit ") +
+        std::to_string(limit_mib) + " MiB); smaller input or settings may fit");
   } catch (const std::exception& e) {
     return val::global("Error").new_(std::string(e.what()));
   } catch (...) {
@@ -94,6 +103,8 @@ val build_info() {
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(dualarm) {
+  // dualarm_post.js passes on no more of a text than this and one unit more: embind copies it all.
+  emscripten::constant("maxTextBytes", static_cast<double>(dualarm::kMaxDocumentBytes));
   emscripten::function("validateScene", &validate_scene);
   emscripten::function("describeScene", &describe_scene);
   emscripten::function("checkPlan", &check_plan);

@@ -17,6 +17,11 @@ export const needsCli = cliPath ? false : 'DUALARM_CLI is not set';
 
 let modulePromise = null;
 
+/** A new instance of the wasm module, apart from the one loadModule gives. */
+export function freshModule() {
+  return import(pathToFileURL(wasmPath).href).then((m) => m.default());
+}
+
 /** The wasm module, instantiated once per test file. */
 export function loadModule() {
   if (!modulePromise) {
