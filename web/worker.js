@@ -25,6 +25,16 @@ function solved(planText) {
   }
 }
 
+// A module that failed inside refuses every later call (its errors say `unusable`): the next plan
+// gets a new one, and the message says so.
+function messageOf(error) {
+  const message = error?.message ?? String(error);
+  if (error?.unusable !== true) return message;
+  modulePromise = null;
+  loadModule().catch(() => {});
+  return `${message}. The planner's wasm module was recreated: plan again.`;
+}
+
 // A binding returns or throws an Error; either way its message is what the page shows.
 function call(api, name, ...args) {
   if (typeof api[name] !== 'function') {
@@ -46,7 +56,7 @@ function exportTrajectory(api, sceneText, planText) {
     out.csv = files.csv;
     out.svg = files.svg;
   } catch (error) {
-    out.error = error?.message ?? String(error);
+    out.error = messageOf(error);
   }
   out.ms = performance.now() - started;
   return out;
@@ -74,7 +84,7 @@ async function runPlan({ id, sceneText, options, cancel }) {
     }
     self.postMessage({ type: 'done', id, planText, trajectory });
   } catch (error) {
-    self.postMessage({ type: 'error', id, message: error?.message ?? String(error) });
+    self.postMessage({ type: 'error', id, message: messageOf(error) });
   }
 }
 

@@ -97,6 +97,30 @@ describe('planning in the page', () => {
       assert.equal(JSON.parse(planText).seed, settings.seed);
     });
 
+  session.test(
+    'a planner module that fails inside is recreated, the outcome says so, and the next plan is solved',
+    async ({ open }) => {
+      const page = await open();
+      await showScene(page, 'figure-2.json');
+      assert.match(await planAndWait(page), /^solved\b/, await describeState(page));
+      const worker = page.workers().find((w) => w.url().endsWith('/worker.js'));
+      assert.ok(worker, `no planner worker among ${page.workers().map((w) => w.url())}`);
+      // A JS exception thrown through the core's frames, as an abort or a trap would be: the
+      // core reads the clock (performance.now) as it plans.
+      await worker.evaluate(() => {
+        performance.now = () => {
+          delete performance.now;
+          throw new RangeError('injected failure');
+        };
+      });
+      assert.equal(await planAndWait(page), 'error', await describeState(page));
+      assert.match(await text(page, 'outcome-message'), new RegExp(
+        '^dualarm: the module cannot be used any more: plan\\(\\) failed inside it ' +
+        '\\(RangeError: injected failure\\); .*\\. The planner\'s wasm module was recreated: ' +
+        'plan again\\.$'));
+      assert.match(await planAndWait(page), /^solved\b/, await describeState(page));
+    });
+
   session.test('cancel stops a long run within seconds and the page plans again after it',
     async ({ open, shot }) => {
       // p1-wall has no solution: at this grid its search runs for tens of seconds even natively,
