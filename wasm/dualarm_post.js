@@ -29,18 +29,20 @@ addOnPostRun(() => {
     (parent ? `${parent}.${key}` : key) : `${parent}[${JSON.stringify(key)}]`;
 
   // JSON.stringify writes NaN and the infinities as null, which the core would report as
-  // "got null"; they are named here instead, in the core's words. A mapping inside the options is
-  // a document of its own, with paths starting "mapping".
-  const nonFinite = (value, path, found, depth = 0) => {
+  // "got null"; they are named here instead, in the core's words. A trajectory's mapping inside
+  // the options is a document of its own, with paths starting "mapping".
+  const nonFinite = (value, path, found, mapping, depth = 0) => {
     if (typeof value === 'number') {
       if (!Number.isFinite(value)) found.push(`${path}: must be a finite number (got ${value})`);
     } else if (Array.isArray(value)) {
-      if (depth < 64) value.forEach((v, i) => nonFinite(v, `${path}[${i}]`, found, depth + 1));
+      if (depth < 64) {
+        value.forEach((v, i) => nonFinite(v, `${path}[${i}]`, found, false, depth + 1));
+      }
     } else if (value !== null && typeof value === 'object' && typeof value.toJSON !== 'function') {
       if (depth < 64) {
         for (const [key, v] of Object.entries(value)) {
-          const child = depth === 0 && key === 'mapping' ? 'mapping' : keyPath(path, key);
-          nonFinite(v, child, found, depth + 1);
+          const inMapping = mapping && depth === 0 && key === 'mapping';
+          nonFinite(v, inMapping ? 'mapping' : keyPath(path, key), found, false, depth + 1);
         }
       }
     }
@@ -51,7 +53,7 @@ addOnPostRun(() => {
   const optionsText = (name, options) => {
     if (options === undefined || options === null) return '';
     if (typeof options === 'object') {
-      const found = nonFinite(options, 'options', []);
+      const found = nonFinite(options, 'options', [], name !== 'plan');
       if (found.length > 0) throw new Error(found.join('\n'));
       return JSON.stringify(options);
     }

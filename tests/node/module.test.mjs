@@ -176,6 +176,8 @@ test('NaN and the infinities in an options object are named with their path, not
       'options.seed: must be a finite number (got -Infinity)\n' +
       'options.arbitration_epsilon: must be a finite number (got NaN)'],
     [{ 'odd key': NaN }, 'options["odd key"]: must be a finite number (got NaN)'],
+    // a plan's options have no mapping: the path stays in the options
+    [{ mapping: { rate: NaN } }, 'options.mapping.rate: must be a finite number (got NaN)'],
   ];
   for (const [options, message] of cases) {
     const error = thrownBy(() => api.plan(quickScene, options));
