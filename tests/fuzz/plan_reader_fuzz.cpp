@@ -30,11 +30,13 @@ constexpr const char* kReadScene = "check-basic";
 constexpr const char* kSceneNames[] = {"check-basic", "check-turn", "check-above",
                                        "check-above-same"};
 
-// At most 150000 samples, about a second under the sanitizers even when one stretch of failures
-// runs through every motion (so max_violations does not stop the check): a motion longer than
-// this many samples is refused as "structure", and the check stops after as many motions
-// (keep_going). The fixtures need up to 1055 samples per motion and 80 motions.
+// About a second under the sanitizers even when one stretch of failures runs through every
+// motion (so max_violations does not stop the check): a motion longer than this many samples is
+// refused as "structure", a motion's proof stops after kMaxProof configurations, and the check
+// stops after kMaxMotions calls of keep_going (one per motion and one per 256 configurations of a
+// proof). The fixtures need up to 1055 samples per motion and 80 motions.
 constexpr long kMaxSamplesPerMotion = 1500;
+constexpr long kMaxProof = 4096;
 constexpr int kMaxMotions = 100;
 constexpr int kMaxViolations = 4;
 
@@ -139,6 +141,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   dualarm::CheckSettings settings;
   settings.max_violations = kMaxViolations;
   settings.max_samples_per_motion = kMaxSamplesPerMotion;
+  settings.proof.max_evaluations = kMaxProof;
   int motions = 0;
   settings.keep_going = [&motions] { return ++motions <= kMaxMotions; };
   require_report_contract(dualarm::check_plan(scene, plan, settings), plan, written);
