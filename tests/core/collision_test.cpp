@@ -229,7 +229,9 @@ TEST_CASE("a link just inside the wall is free and one touching it collides", "[
       {{1, 9.75}, {0, 1}},
       {{1, 0.25}, {0, -1}},
   };
-  for (const auto& [touch, out] : reaches) {
+  for (const auto& reaching : reaches) {
+    const Vec2 touch = reaching.first;
+    const Vec2 out = reaching.second;
     INFO("reaching " << touch.transpose());
     const auto reach = [&](double beyond) {
       return check(scene, chain({{1, 1}, {1, 3}, touch + beyond * out}), kRightParked, bar);
