@@ -128,6 +128,11 @@ err_has '16 MiB|16777216|too large|over'
 rm -f "$TMP/huge.json"
 run "validate without a scene" 2 validate
 err_has 'SCENE is required'
+# the tolerances are absolute, so a workspace may not be larger than 1000 m a side
+sed -e 's/"min": \[0, 0\]/"min": [-1e10, -1e10]/' -e 's/"max": \[10, 8\]/"max": [1e10, 1e10]/' \
+  "$ROOT/scenes/figure-4.json" >"$TMP/huge-workspace.json"
+run "validate a workspace of 2e10 m" 1 validate "$TMP/huge-workspace.json"
+err_has '^workspace: each side must be at most 1000 m \(got 2e\+10 by 2e\+10 m\)$'
 
 # ---- check ----
 run "check help" 0 check --help
