@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <optional>
 #include <queue>
 #include <string>
@@ -26,6 +27,7 @@ namespace {
 // has pairing bit t >> 2 (0: arm 1 holds G1, 1: arm 1 holds G2), then arm 1's elbow bit, then arm
 // 2's (0: elbow +1, 1: elbow -1): the order of grasp_configurations, so ties go the same way.
 constexpr int kTypes = 8;
+constexpr double kMaxGridCells = 2.0e8;  // the C_obj grid's cells, a byte each
 using TypeMask = std::uint8_t;
 
 int pairing_bit(int type) {
@@ -124,13 +126,17 @@ std::string grid_text(const Planner1Settings& s) {
   return t;
 }
 
-std::optional<std::string> bad_settings(const Planner1Settings& s) {
+// A grid the planner cannot hold (docs/api.md, option grid): refused as invalid_scene.
+std::optional<std::string> bad_grid(const Planner1Settings& s) {
   const double cells = static_cast<double>(s.grid_x) * s.grid_y * s.grid_theta;
-  if (s.grid_x < 1 || s.grid_y < 1 || s.grid_theta < 3 || cells > 2.0e8) {
-    std::string m = "planner 1 needs a grid of at least 1x1x3 and at most 2e8 cells; got ";
-    m += grid_text(s);
-    return m;
-  }
+  if (s.grid_x >= 1 && s.grid_y >= 1 && s.grid_theta >= 3 && cells <= kMaxGridCells) return {};
+  char count[32];
+  std::snprintf(count, sizeof count, "%.0f", cells);
+  return "grid " + grid_text(s) + " has " + count +
+         " cells; planner 1 needs at least 1x1x3 and at most 2e8 (200000000) cells";
+}
+
+std::optional<std::string> bad_settings(const Planner1Settings& s) {
   if (!(s.closeness_cells > 0.0) || !(s.closeness_max_turn_rad > 0.0) ||
       !(s.transit_step_rad > 0.0) || !(s.arm_clearance_m >= 0.0) || s.max_bar_expansions < 1) {
     return std::string(
@@ -1130,6 +1136,7 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
   Plan& plan = run.plan();
 
   if (const auto why = broken_assumption(scene)) return run.finish(PlanStatus::InvalidScene, *why);
+  if (const auto why = bad_grid(settings)) return run.finish(PlanStatus::InvalidScene, *why);
   if (const auto why = bad_settings(settings)) return run.finish(PlanStatus::Failed, *why);
   if (!context.keep_going(0.0, "grid")) return run.stopped("grid");
 

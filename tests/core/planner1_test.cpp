@@ -264,6 +264,27 @@ TEST_CASE("planner 1 honours a cancel in every phase, the grid and the checker i
   CHECK_THAT(plan.message, Catch::StartsWith("cancelled during the "));
 }
 
+TEST_CASE("planner 1 refuses a grid of more than 2e8 cells as invalid, naming the option",
+          "[planner1]") {
+  // docs/api.md, option grid: at most 2e8 cells in all, a larger grid answered invalid_scene
+  const Scene scene = test_scene("p1-free");
+  Planner1Settings settings;
+  settings.grid_x = 1024;
+  settings.grid_y = 1024;
+  settings.grid_theta = 720;
+  const Plan plan = run(scene, settings);
+  CHECK(plan.status == PlanStatus::InvalidScene);
+  CHECK(plan.message ==
+        "grid 1024x1024x720 has 754974720 cells; planner 1 needs at least 1x1x3 and at most 2e8 "
+        "(200000000) cells");
+  CHECK(plan.segments.empty());
+  // a grid just under the limit, 512 x 542 x 720 = 199 802 880 cells, is not refused
+  settings.grid_x = 512;
+  settings.grid_y = 542;
+  PlanContext context(1, 1e-9);
+  CHECK(plan_planner1(scene, settings, context).status == PlanStatus::Timeout);
+}
+
 TEST_CASE("planner 1 gives the same plan on every run, natively and in wasm", "[planner1]") {
   const Scene scene = test_scene("scenes/p1-half-turn");
   const Plan a = run(scene);
