@@ -401,7 +401,8 @@ Verb add_plan(CLI::App& app) {
             Plan plan;
             {
               const InterruptGuard guard;
-              plan = api::plan_result(scene, option_text, adjust, progress);
+              plan = api::plan_result(scene, option_text, adjust, progress,
+                                      [] { return InterruptGuard::interrupted(); });
             }
             bar.clear();
             const double measured_ms = std::chrono::duration<double, std::milli>(

@@ -25,9 +25,11 @@ ProgressFn monotone(ProgressFn progress) {
   };
 }
 
-Plan run_planner(const Scene& scene, const PlanOptions& options, ProgressFn progress) {
+Plan run_planner(const Scene& scene, const PlanOptions& options, ProgressFn progress,
+                 CancelFn cancel) {
   PlanContext context(options.seed, options.time_limit_s, monotone(std::move(progress)));
   context.report_interval_s = options.progress_interval_s;
+  context.cancel = std::move(cancel);
   switch (options.planner) {
     case 1:
       return plan_planner1(scene, options.planner1, context);
@@ -44,7 +46,8 @@ Plan run_planner(const Scene& scene, const PlanOptions& options, ProgressFn prog
 }  // namespace
 
 Plan plan_result(std::string_view scene_text, std::string_view options_text,
-                 const std::function<void(PlanOptions&)>& adjust, ProgressFn progress) {
+                 const std::function<void(PlanOptions&)>& adjust, ProgressFn progress,
+                 CancelFn cancel) {
   // Both documents are read before either is refused, so one answer lists every issue.
   std::vector<InputIssue> issues;
   std::optional<Scene> scene;
@@ -61,7 +64,7 @@ Plan plan_result(std::string_view scene_text, std::string_view options_text,
   }
   if (!issues.empty()) throw InputError(std::move(issues));
   if (adjust) adjust(options);
-  return run_planner(*scene, options, std::move(progress));
+  return run_planner(*scene, options, std::move(progress), std::move(cancel));
 }
 
 std::string plan(std::string_view scene_text, std::string_view options_text, ProgressFn progress) {

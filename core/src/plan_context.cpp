@@ -18,6 +18,10 @@ double PlanContext::elapsed_ms() const {
 
 bool PlanContext::keep_going(double fraction, std::string_view phase) {
   if (stop_ != PlanStatus::Solved) return false;
+  if (cancel && cancel()) {
+    stop_ = PlanStatus::Cancelled;
+    return false;
+  }
   const auto now = std::chrono::steady_clock::now();
   if (std::chrono::duration<double>(now - start_).count() > time_limit_s_) {
     stop_ = PlanStatus::Timeout;

@@ -688,3 +688,22 @@ TEST_CASE("plan reports progress that never goes back, and cancels when told to"
   CHECK(cancelled.segments.empty());
   CHECK(seen == stop_at);
 }
+
+TEST_CASE("plan_result's cancel function stops the run at its next poll, between progress calls",
+          "[api]") {
+  // progress at most once an hour: only the cancel function can stop the run before its end
+  const std::string scene_text = test::read_repo_file("scenes/p1-half-turn.json");
+  const std::string options = R"({"grid": [32, 32, 40], "progress_interval_s": 3600})";
+  long progress_calls = 0;
+  const auto progress = [&](double, std::string_view) { return ++progress_calls > 0; };
+  long asked = 0;
+  const Plan plan =
+      api::plan_result(scene_text, options, {}, progress, [&] { return ++asked > 5; });
+  CHECK(plan.status == PlanStatus::Cancelled);
+  CHECK_THAT(plan.message, Catch::StartsWith("cancelled during the "));
+  CHECK(asked == 6);
+  CHECK(progress_calls == 0);
+  // a cancel function that never says stop changes nothing
+  const Plan whole = api::plan_result(scene_text, options, {}, progress, [] { return false; });
+  CHECK(plan_digest(whole) == plan_digest(api::plan_result(scene_text, options, {}, {})));
+}

@@ -126,8 +126,11 @@ LinkTexts decode_link(std::string_view link);
 
 /// `plan` with the options read and then changed by `adjust` (the CLI's flags over its --options
 /// file), returning the struct. Scene and options errors are reported together, as by `plan`.
+/// `cancel`, when set, is asked at every poll of the planner's loops (the CLI's Ctrl-C), so that
+/// a cancel does not wait for the next progress call.
 Plan plan_result(std::string_view scene_text, std::string_view options_text,
-                 const std::function<void(PlanOptions&)>& adjust, ProgressFn progress);
+                 const std::function<void(PlanOptions&)>& adjust, ProgressFn progress,
+                 CancelFn cancel = {});
 /// The JSON text `plan` returns for a plan (compact, one line).
 std::string plan_json(const Plan& plan);
 
