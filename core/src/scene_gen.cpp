@@ -206,4 +206,52 @@ Scene generate_scene(std::uint64_t seed, int k, const SceneGenSettings& settings
       std::to_string(settings.pose_tries) + " poses each)");
 }
 
+Scene add_clutter(Scene base, const ClutterSettings& settings) {
+  if (settings.obstacles < 0 || settings.obstacles > 1000 || settings.vertices < 3 ||
+      settings.vertices > 1000 || !(settings.radius_m > 0.0 && std::isfinite(settings.radius_m))) {
+    throw std::invalid_argument(
+        "add_clutter: 0 to 1000 obstacles of 3 to 1000 vertices and a radius > 0");
+  }
+  const Aabb ws = base.workspace;
+  const Vec2 size = ws.hi - ws.lo;
+  // a lattice of about 4 sites per obstacle, square cells
+  const double cell = std::sqrt(size.x() * size.y() / (4.0 * std::max(settings.obstacles, 1)));
+  const int cols = std::max(1, static_cast<int>(size.x() / cell));
+  const int rows = std::max(1, static_cast<int>(size.y() / cell));
+  std::vector<int> sites(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows));
+  for (std::size_t s = 0; s < sites.size(); ++s) sites[s] = static_cast<int>(s);
+  Random rng(settings.seed);
+  for (std::size_t s = sites.size(); s > 1; --s) {
+    std::swap(sites[s - 1], sites[static_cast<std::size_t>(rng.below(s))]);
+  }
+  const double r = std::min(settings.radius_m, 0.45 * cell);
+  Scene alone = base;  // one polygon at a time, against the start and the goal
+  int added = 0;
+  for (const int site : sites) {
+    if (static_cast<int>(base.obstacles.size()) >= settings.obstacles) break;
+    const Vec2 centre{ws.lo.x() + (site % cols + 0.5) * size.x() / cols,
+                      ws.lo.y() + (site / cols + 0.5) * size.y() / rows};
+    Obstacle o;
+    o.name = "clutter " + std::to_string(added + 1);
+    o.polygon.reserve(static_cast<std::size_t>(settings.vertices));
+    for (int v = 0; v < settings.vertices; ++v) {
+      double sn = 0.0;
+      double cs = 0.0;
+      dm::sincos(kTwoPi * v / settings.vertices, sn, cs);
+      o.polygon.push_back(centre + r * Vec2{cs, sn});
+    }
+    o.box = points_box(o.polygon);
+    if (o.box.lo.x() <= ws.lo.x() || o.box.hi.x() >= ws.hi.x() || o.box.lo.y() <= ws.lo.y() ||
+        o.box.hi.y() >= ws.hi.y()) {
+      continue;
+    }
+    alone.obstacles = {o};
+    const Validity validity(alone);
+    if (!validity.is_free(base.start) || !validity.is_free(base.goal)) continue;
+    base.obstacles.push_back(std::move(o));
+    ++added;
+  }
+  return base;
+}
+
 }  // namespace dualarm

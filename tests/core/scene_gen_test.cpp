@@ -2,6 +2,8 @@
 // scene is valid with a free start and goal at which the arms hold the bar, and scenes differ
 // between k and between seeds.
 
+#include "support.h"
+
 #include "dualarm/scene_gen.h"
 
 #include "dualarm/chain3.h"
@@ -134,6 +136,31 @@ TEST_CASE("scene generation refuses k below 1 and impossible settings", "[scene_
   crowded.max_draws = 5;
   CHECK_THROWS_WITH(generate_scene(1, 1, crowded),
                     Catch::Contains("random-1-1: no usable draw in 5 draws"));
+}
+
+TEST_CASE("add_clutter fills a scene to 1000 obstacles of 1000 vertices, start and goal free",
+          "[scene_gen]") {
+  const Scene base = parse_scene(test::read_repo_file("scenes/figure-2.json"));
+  const Scene scene = add_clutter(base);
+  REQUIRE(scene.obstacles.size() == 1000);
+  for (std::size_t o = base.obstacles.size(); o < scene.obstacles.size(); ++o) {
+    const Obstacle& ob = scene.obstacles[o];
+    CHECK(ob.polygon.size() == 1000);
+    CHECK(ob.box.lo.x() > scene.workspace.lo.x());
+    CHECK(ob.box.lo.y() > scene.workspace.lo.y());
+    CHECK(ob.box.hi.x() < scene.workspace.hi.x());
+    CHECK(ob.box.hi.y() < scene.workspace.hi.y());
+  }
+  const Validity validity(scene);
+  CHECK(validity.is_free(scene.start));
+  CHECK(validity.is_free(scene.goal));
+  // the same seed, the same scene; the base's own obstacles first
+  const Scene again = add_clutter(base);
+  CHECK(again.obstacles.back().polygon == scene.obstacles.back().polygon);
+  CHECK(scene.obstacles.front().name == base.obstacles.front().name);
+  ClutterSettings bad;
+  bad.vertices = 1001;
+  CHECK_THROWS_AS(add_clutter(base, bad), std::invalid_argument);
 }
 
 }  // namespace

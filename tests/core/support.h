@@ -5,6 +5,7 @@
 #include "dualarm/check.h"
 #include "dualarm/plan.h"
 #include "dualarm/plan_context.h"
+#include "dualarm/scene_gen.h"
 #include "dualarm/scene_io.h"
 
 #include <catch2/catch.hpp>
@@ -12,7 +13,9 @@
 #include <algorithm>
 #include <cstdint>
 #include <fstream>
+#include <functional>
 #include <initializer_list>
+#include <map>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -69,6 +72,44 @@ void check_cancels_in_each_phase(std::initializer_list<std::string_view> phases,
     CHECK_THAT(p.message, Catch::StartsWith("cancelled during the "));
     CHECK(p.segments.empty());
   }
+}
+
+/// The polls of a run by phase: a progress callback called at every poll (report_interval_s 0)
+/// that counts them, and stops the run at poll `stop_at` of phase `stop_in` when given. A work
+/// counter, not a clock: a loop that polls every N units of work polls at least work / N times.
+struct PollCount {
+  std::map<std::string, long, std::less<>> polls;
+  std::string stop_in;
+  long stop_at = 0;
+
+  PlanContext context(double time_limit_s = 600.0) {
+    PlanContext c(1, time_limit_s, [this](double, std::string_view phase) {
+      const long n = ++polls[std::string(phase)];
+      return !(phase == stop_in && n >= stop_at);
+    });
+    c.report_interval_s = 0.0;
+    return c;
+  }
+  long in(std::string_view phase) const {
+    const auto it = polls.find(phase);
+    return it == polls.end() ? 0 : it->second;
+  }
+};
+
+/// `base` (a path from the root without ".json") with obstacles of `vertices` vertices scattered
+/// by add_clutter up to `count` in all: the heavy cases of the stop tests.
+inline Scene cluttered(const std::string& base, int count, int vertices) {
+  ClutterSettings settings;
+  settings.obstacles = count;
+  settings.vertices = vertices;
+  return add_clutter(load_scene(base + ".json"), settings);
+}
+
+/// The edges of every obstacle of a scene.
+inline long edge_count(const Scene& scene) {
+  long n = 0;
+  for (const Obstacle& o : scene.obstacles) n += static_cast<long>(o.polygon.size());
+  return n;
 }
 
 /// splitmix64: a small seeded generator so that the random cases are the same everywhere.

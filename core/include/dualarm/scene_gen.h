@@ -42,4 +42,21 @@ std::string generated_scene_name(std::uint64_t seed, int k);
 /// and goal are collision-free.
 Scene generate_scene(std::uint64_t seed, int k, const SceneGenSettings& settings = {});
 
+/// How `add_clutter` scatters its obstacles.
+struct ClutterSettings {
+  int obstacles = 1000;  // obstacles of the scene, its own included (the scene format's limit)
+  int vertices = 1000;   // of each polygon, a regular one (the scene format's limit)
+  double radius_m = 0.05;
+  std::uint64_t seed = 1;
+};
+
+/// `base` with regular polygons added up to settings.obstacles in all, for the worst case of the
+/// scene format (1000 obstacles of 1000 vertices): too large for a scene file (16 MiB), so tests
+/// and benchmarks build it in memory. The polygons sit on a lattice over the workspace four times
+/// as fine as they are many, its sites taken in an order drawn from the seed; a polygon that would
+/// touch the start or the goal configuration, or leave the workspace, is not added. The scene is
+/// valid and its start and goal are collision-free. Throws std::invalid_argument for settings out
+/// of the format's bounds.
+Scene add_clutter(Scene base, const ClutterSettings& settings = {});
+
 }  // namespace dualarm
