@@ -8,6 +8,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 
 namespace dualarm {
@@ -25,6 +26,29 @@ constexpr std::uint8_t kHit = 4;     // collides with a band's width to spare
 // rounding of the interval arithmetic (a few ulp of the coordinates) and far below a cell, so a
 // cell outside every band is classified as the exact test classifies it.
 constexpr double kBandPerMetre = 1e-9;
+
+// Work between two polls of keep_going, so that a stop comes within a millisecond or two even
+// for 1000 obstacles of 1000 vertices (a slice then sweeps a million edges): rows of an edge's
+// sweep, rows of an obstacle's scanline, and exact tests, each counted as one unit (an exact test
+// costs about as much as a few dozen rows against 1000 obstacle boxes).
+constexpr long kWorkPerPoll = 4096;
+constexpr long kWorkPerExactCheck = 32;
+
+// Counts work and asks keep_going every kWorkPerPoll units; true once it said stop.
+class Poll {
+ public:
+  explicit Poll(const std::function<bool()>& keep_going) : keep_going_(keep_going) {}
+  bool stop_after(long work) {
+    work_ += work;
+    if (work_ < kWorkPerPoll) return false;
+    work_ = 0;
+    return keep_going_ && !keep_going_();
+  }
+
+ private:
+  const std::function<bool()>& keep_going_;
+  long work_ = 0;
+};
 
 // A closed interval of x; every empty one is stored as {+inf, -inf}, so hulls ignore it.
 struct Span {
@@ -203,8 +227,9 @@ bool mark(std::uint8_t* row, const Axis& ax, const Span& s, std::uint8_t m) {
 
 // The midpoints inside each obstacle do not depend on the bar's orientation: one template slice,
 // by scanline crossings with a half-open rule at vertices, as point_in_polygon counts them.
+// Empty when `poll` said stop.
 std::vector<std::uint8_t> inside_slice(const Scene& scene, const Axis& ax, const Axis& ay,
-                                       const std::vector<double>& row_y) {
+                                       const std::vector<double>& row_y, Poll& poll) {
   std::vector<std::uint8_t> base(static_cast<std::size_t>(ax.n) * ay.n, 0);
   std::vector<double> xs;
   for (const Obstacle& o : scene.obstacles) {
@@ -214,6 +239,8 @@ std::vector<std::uint8_t> inside_slice(const Scene& scene, const Axis& ax, const
     cells_in(ay, box.lo.y(), box.hi.y(), j0, j1);
     const std::size_t n = o.polygon.size();
     for (int j = j0; j <= j1; ++j) {
+      // a row costs one unit per 64 edges of the polygon
+      if (poll.stop_after(1 + static_cast<long>(n / 64))) return {};
       const double y = row_y[static_cast<std::size_t>(j)];
       xs.clear();
       for (std::size_t e = 0; e < n; ++e) {
@@ -266,7 +293,9 @@ BarGrid build_bar_grid(const Scene& scene, const BarGridSpec& spec,
   const Axis ax{ws.lo.x(), 1.0 / g.dx, nx};
   const Axis ay{ws.lo.y(), 1.0 / g.dy, ny};
   const std::size_t slice = static_cast<std::size_t>(nx) * ny;
-  g.free.resize(slice * static_cast<std::size_t>(spec.ntheta));
+  // the memory is reserved at once and filled slice by slice, between polls: at 512 x 512 x 720
+  // its first touch alone (188 MB of page faults) took a few hundred milliseconds
+  g.free.reserve(slice * static_cast<std::size_t>(spec.ntheta));
 
   const double r = scene.object.radius + spec.margin_m;
   const double size = scene.diagonal() + ws.lo.cwiseAbs().maxCoeff() + ws.hi.cwiseAbs().maxCoeff();
@@ -279,7 +308,12 @@ BarGrid build_bar_grid(const Scene& scene, const BarGridSpec& spec,
 
   std::vector<double> row_y(static_cast<std::size_t>(ny));
   for (int j = 0; j < ny; ++j) row_y[static_cast<std::size_t>(j)] = g.pose(0, j, 0).y;
-  const std::vector<std::uint8_t> base = inside_slice(scene, ax, ay, row_y);
+  Poll poll(keep_going);
+  const std::vector<std::uint8_t> base = inside_slice(scene, ax, ay, row_y, poll);
+  if (base.empty()) {
+    g.stopped = true;
+    return g;
+  }
   const CollisionModel model = make_collision_model(scene);
   std::vector<std::uint8_t> unsure_row(static_cast<std::size_t>(ny));
   std::vector<std::uint8_t> wall_row(static_cast<std::size_t>(nx));
@@ -289,6 +323,7 @@ BarGrid build_bar_grid(const Scene& scene, const BarGridSpec& spec,
       g.stopped = true;
       break;
     }
+    g.free.resize(slice * static_cast<std::size_t>(k + 1));
     double sn = 0.0;
     double cs = 0.0;
     dm::sincos(g.pose(0, 0, k).theta, sn, cs);
@@ -333,6 +368,10 @@ BarGrid build_bar_grid(const Scene& scene, const BarGridSpec& spec,
         // One row more each way: rows the rounding might have dropped are free anyway.
         j0 = std::max(j0 - 1, 0);
         j1 = std::min(j1 + 1, ny - 1);
+        if (poll.stop_after(1 + std::max(j1 - j0 + 1, 0))) {
+          g.stopped = true;
+          return g;
+        }
         for (int j = j0; j <= j1; ++j) {
           const double y = row_y[static_cast<std::size_t>(j)];
           Span out;
@@ -365,6 +404,10 @@ BarGrid build_bar_grid(const Scene& scene, const BarGridSpec& spec,
       for (int i = 0; i < nx; ++i) {
         const std::uint8_t m = row[i];
         if ((m & kHit) == 0 && (m & kUnsure) != 0) {
+          if (poll.stop_after(kWorkPerExactCheck)) {
+            g.stopped = true;
+            return g;
+          }
           ++g.exact_checks;
           row[i] = check_bar_collision(model, g.pose(i, j, k), spec.margin_m).free ? 1 : 0;
         } else {

@@ -20,6 +20,8 @@ constexpr double kAngleSlack = 1e-6;
 
 // Largest grid: cell indices (and 1.5 times them, in the arm-2 table) fit a 32-bit long.
 constexpr double kMaxCells = 1073741824.0;  // 2^30
+// The passes over every cell poll the context once per 65536 cells (well under a millisecond).
+constexpr long kCellsPerPoll = 65535;  // a mask: polls where (cell & mask) == 0
 
 struct CellCoords {
   int branch = 0;
@@ -248,6 +250,11 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
   }
   d.free_bits.assign(blocks, 0);
   for (long c = 0; c < 2 * base_cells; ++c) {
+    if ((c & kCellsPerPoll) == 0 && !context.keep_going(0.8, "cgrasp grid")) {
+      g.status = context.stop_status();
+      g.message = "stopped while testing the C_grasp cells";
+      return g;
+    }
     if (d.state[static_cast<std::size_t>(c)] == CellState::Free) {
       d.free_bits[static_cast<std::size_t>(c >> 6)] |= std::uint64_t{1} << (c & 63);
     }
@@ -325,6 +332,11 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
   std::vector<std::int32_t> label(static_cast<std::size_t>(free_count), -1);
   d.free_component.assign(static_cast<std::size_t>(free_count), -1);
   for (std::int32_t x = 0; x < free_count; ++x) {  // the free cells in cell order
+    if ((x & kCellsPerPoll) == 0 && !context.keep_going(1.0, "cgrasp components")) {
+      g.status = context.stop_status();
+      g.message = "stopped while grouping the C_grasp cells";
+      return g;
+    }
     std::int32_t& root = label[static_cast<std::size_t>(find_root(parent, x))];
     if (root < 0) {
       root = static_cast<std::int32_t>(g.component_sizes.size());

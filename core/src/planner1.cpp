@@ -547,19 +547,23 @@ struct Later {
 
 // The types with which each reached cell was accepted, by grid index: open addressing with
 // linear probing, so a run touches memory in proportion to the cells it reaches, not to the grid
-// (fresh pages are costly). Never iterated.
+// (fresh pages are costly). Never iterated. Growing rehashes every cell reached (millions at
+// 512 x 512 x 720, a few hundred milliseconds), so it polls the context; a stop there leaves the
+// table abandoned, every cell seen, and the search stops at its next poll.
 class CellTypes {
  public:
-  CellTypes() : slots_(1u << 12) {}
+  explicit CellTypes(PlanContext& context) : slots_(1u << 12), context_(context) {}
 
   TypeMask get(std::int64_t cell) const {
+    if (abandoned_) return 0xFF;
     for (std::size_t at = slot(cell);; at = (at + 1) & (slots_.size() - 1)) {
       if (slots_[at].cell == cell) return slots_[at].types;
       if (slots_[at].cell == kEmpty) return 0;
     }
   }
   void add(std::int64_t cell, TypeMask types) {
-    if (2 * (size_ + 1) > slots_.size()) grow();
+    if (abandoned_) return;
+    if (2 * (size_ + 1) > slots_.size() && !grow()) return;
     std::size_t at = slot(cell);
     while (slots_[at].cell != kEmpty && slots_[at].cell != cell) {
       at = (at + 1) & (slots_.size() - 1);
@@ -581,16 +585,24 @@ class CellTypes {
     const std::uint64_t h = static_cast<std::uint64_t>(cell) * 0x9E3779B97F4A7C15ull;
     return static_cast<std::size_t>(h >> 20) & (slots_.size() - 1);
   }
-  void grow() {
+  // False when the context said stop during the rehash.
+  bool grow() {
     std::vector<Slot> old(slots_.size() * 2);
     old.swap(slots_);
     size_ = 0;
-    for (const Slot& s : old) {
-      if (s.cell != kEmpty) add(s.cell, s.types);
+    for (std::size_t i = 0; i < old.size(); ++i) {
+      if ((i & 0xFFFF) == 0xFFFF && !context_.keep_going(0.25, "bar search")) {
+        abandoned_ = true;
+        return false;
+      }
+      if (old[i].cell != kEmpty) add(old[i].cell, old[i].types);
     }
+    return true;
   }
   std::vector<Slot> slots_;
   std::size_t size_ = 0;
+  PlanContext& context_;
+  bool abandoned_ = false;
 };
 
 // Recently computed grasp sets by cell, direct-mapped: a cell is tested from several neighbours
@@ -742,7 +754,7 @@ SearchEnd search_bar_path(const Search& s, BarPath& out) {
 
   // With regrasps a cell is accepted once, with all its types; without, once per type, since
   // each type reaching it continues differently.
-  CellTypes visited;
+  CellTypes visited(s.context);
   const bool regrasps = s.settings.allow_regrasps;
   std::vector<std::int64_t> goal_cells;  // the cells that may join the goal
   for (const CellRef& c : surrounding_cells(g, goal)) goal_cells.push_back(g.index(c.i, c.j, c.k));
@@ -1184,7 +1196,9 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
   potential.grid = make_workspace_grid(scene, settings.grid_x, settings.grid_y);
   {
     const std::vector<std::uint8_t> free =
-        point_free_bitmap(scene, potential.grid, scene.object.radius);
+        point_free_bitmap(scene, potential.grid, scene.object.radius,
+                          [&] { return context.keep_going(0.2, "potential"); });
+    if (free.empty()) return run.stopped("potential");
     const Segment goal_ends = bar_segment(scene.object, scene.goal.object);
     potential.va = nf1(potential.grid, free, goal_ends.a);
     potential.vb = nf1(potential.grid, free, goal_ends.b);

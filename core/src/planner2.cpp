@@ -270,7 +270,8 @@ struct Graph {
   }
 };
 
-void index_members(Graph& g) {
+// False when the context said stop (polled every 512 rows of psi, some 60 000 cells).
+bool index_members(Graph& g, PlanContext& context) {
   g.offset = {0, static_cast<int>(g.grids[0].component_sizes.size())};
   g.components = g.offset[1] + static_cast<int>(g.grids[1].component_sizes.size());
   g.member_start.assign(static_cast<std::size_t>(g.components) + 1, 0);
@@ -295,6 +296,7 @@ void index_members(Graph& g) {
     const CgraspCells& cells = *grid.data;
     const int offset = g.offset[static_cast<std::size_t>(p)];
     for (long row = 0; row < grid.cells(); row += n) {
+      if ((row / n) % 512 == 0 && !context.keep_going(1.0, "cgrasp components")) return false;
       for (long k = 0; k < n; ++k) {
         const std::int32_t c = cells.component_at(row + shifted[static_cast<std::size_t>(k)]);
         if (c < 0) continue;
@@ -303,6 +305,7 @@ void index_members(Graph& g) {
       }
     }
   }
+  return true;
 }
 
 // A grasp configuration of a component, off the grid or on it, and the cell it is joined to.
@@ -322,9 +325,23 @@ struct Reach {
   std::vector<Config> transit;  // its waypoints, from `from` to the entry
 };
 
+// Kept without heap memory (no Config): a budget of 100 000 jump points per pair keeps millions,
+// and their allocations alone, freed when a stop unwinds the search, took a second.
 struct JumpPoint {
   long from_cell = -1;
-  Anchor to;
+  int node = -1;
+  long cell = -1;
+  Pose pose{};
+  std::array<std::array<double, 2>, 2> arms{};  // rad, each arm's joints
+
+  Anchor anchor() const {
+    Anchor a;
+    a.node = node;
+    a.cell = cell;
+    a.config.object = pose;
+    for (std::size_t i = 0; i < 2; ++i) a.config.arms[i] = {arms[i][0], arms[i][1]};
+    return a;
+  }
 };
 
 struct Reservoir {
@@ -534,18 +551,18 @@ class Search {
       }
       JumpPoint jp;
       jp.from_cell = from_cell;
-      jp.to.node = target;
-      jp.to.cell = cell;
-      jp.to.config.object = pose;
+      jp.node = target;
+      jp.cell = cell;
+      jp.pose = pose;
       for (std::size_t i = 0; i < 2; ++i) {
         const std::array<double, 2>& q = i == 0 ? arm1 : arm2;
-        jp.to.config.arms[i] = {held_joint_angle(scene_.arms[i], 0, q[0]),
-                                held_joint_angle(scene_.arms[i], 1, q[1])};
+        jp.arms[i] = {held_joint_angle(scene_.arms[i], 0, q[0]),
+                      held_joint_angle(scene_.arms[i], 1, q[1])};
       }
       if (slot == r.kept.size()) {
-        r.kept.push_back(std::move(jp));
+        r.kept.push_back(jp);
       } else {
-        r.kept[slot] = std::move(jp);
+        r.kept[slot] = jp;
       }
     };
 
@@ -652,22 +669,23 @@ class Search {
     for (const int target : order) {
       const Reservoir& r = found[static_cast<std::size_t>(target)];
       const int q = graph_.grid_of(target);
-      for (JumpPoint jp : r.kept) {
+      for (const JumpPoint& jp : r.kept) {
         if (!context_.keep_going(0.6, "graph search")) return false;
         ++stats.jump_points_tried;
-        if (!exact_jump(q, jp.to.config) || !validity_.is_free(jp.to.config) ||
-            !joins_cell(q, jp.to.config, jp.to.cell)) {
+        Anchor to = jp.anchor();
+        if (!exact_jump(q, to.config) || !validity_.is_free(to.config) ||
+            !joins_cell(q, to.config, to.cell)) {
           continue;
         }
         Config from;
         cgrasp_config(scene_, grid, jp.from_cell, from);
-        auto w = transit(from, jp.to.config);
+        auto w = transit(from, to.config);
         if (!w) continue;
         Reach link;
         link.previous = node;
         link.from = from;
         link.from_cell = jp.from_cell;
-        link.entry = jp.to;
+        link.entry = std::move(to);
         link.transit = std::move(*w);
         reached[static_cast<std::size_t>(target)] = std::move(link);
         ++stats.links;
@@ -812,6 +830,8 @@ TransferResult transfer(const Scene& scene, const Chain& chain, const CgraspGrid
     Config from = entry;
     long at = -1;
     for (const long c : cells) {
+      // each step is a closed motion tested: a path of hundreds takes milliseconds
+      if (!context.keep_going(0.9, "transfer search")) return result;
       Config to;
       if (!step_free(at, c, from, to)) {
         if (at < 0) return result;  // the entry's own cell cannot be reached
@@ -824,6 +844,7 @@ TransferResult transfer(const Scene& scene, const Chain& chain, const CgraspGrid
     if (!all_free) continue;
     // the last waypoint exact, where a transit starts
     for (std::size_t m = 0; m < cells.size(); ++m) {
+      if (!context.keep_going(0.9, "transfer search")) return result;
       Config to;
       cgrasp_config(scene, grid, cells[m], to);
       const bool end = exit == nullptr && m + 1 == cells.size();
@@ -914,7 +935,7 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
     plan.stats["collision_checks_" + key] = static_cast<double>(g.collision_checks);
   }
   const double t_index = context.elapsed_ms();
-  index_members(graph);
+  if (!index_members(graph, context)) return run.stopped("C_grasp grid construction");
   components_ms += context.elapsed_ms() - t_index;  // the nodes' cells, listed
   plan.stats["grid_ms"] = grid_ms;
   plan.stats["components_ms"] = components_ms;

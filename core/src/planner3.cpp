@@ -1414,10 +1414,13 @@ class RefusedShortcuts {
 
 // Random shortcuts of a path: `free(i, j)` replaces the points between i and j by the shortcut
 // when it is possible.
+// A stop of the context ends the trials early (the caller asks the context afterwards).
 template <typename Free>
-void smooth_path(std::vector<Config>& w, int trials, Random& rng, const Free& free) {
+void smooth_path(std::vector<Config>& w, int trials, Random& rng, PlanContext& context,
+                 const Free& free) {
   RefusedShortcuts refused;
   for (int t = 0; t < trials && w.size() > 2; ++t) {
+    if (!context.keep_going(0.92, "smoothing")) return;
     const auto i = static_cast<std::size_t>(rng.below(w.size() - 2));
     const auto j = i + 2 + static_cast<std::size_t>(rng.below(w.size() - i - 2));
     if (refused.has(i, j)) continue;
@@ -1433,16 +1436,18 @@ void smooth_path(std::vector<Config>& w, int trials, Random& rng, const Free& fr
 
 // Random shortcuts of a transit: a straight motion between two of its waypoints replaces those
 // between when free.
-void smooth_transit(const Validity& validity, std::vector<Config>& w, int trials, Random& rng) {
-  smooth_path(w, trials, rng,
+void smooth_transit(const Validity& validity, std::vector<Config>& w, int trials, Random& rng,
+                    PlanContext& context) {
+  smooth_path(w, trials, rng, context,
               [&](std::size_t i, std::size_t j) { return validity.is_motion_free(w[i], w[j]); });
 }
 
 // Random shortcuts of a transfer's points (exact configurations of one pairing): the closed
 // chain's motion between two of them replaces the points between when it is possible.
-void smooth_transfer(const ChainMotion& m, std::vector<Config>& pts, int trials, Random& rng) {
+void smooth_transfer(const ChainMotion& m, std::vector<Config>& pts, int trials, Random& rng,
+                     PlanContext& context) {
   std::vector<Config> scratch;
-  smooth_path(pts, trials, rng, [&](std::size_t i, std::size_t j) {
+  smooth_path(pts, trials, rng, context, [&](std::size_t i, std::size_t j) {
     return m.step_free(m.drawn_back(pts[i]), pts[j], scratch);
   });
 }
@@ -1460,8 +1465,10 @@ bool transfer_waypoints(const ChainMotion& m, const std::vector<Config>& pts,
 
 // NF1 over the bar's configuration grid: breadth-first steps from the goal's point through the
 // points where the bar is free, each of x, y and theta (which wraps) one step either way, front
-// by front; kUnreachedSteps where the bar is blocked or cut off from the goal.
-CobjField cobj_nf1(const BarGrid& bars, const std::array<int, 3>& goal) {
+// by front; kUnreachedSteps where the bar is blocked or cut off from the goal. Polls the context
+// every 65536 points (a stop leaves `stopped` set and the field unfinished).
+CobjField cobj_nf1(const BarGrid& bars, const std::array<int, 3>& goal, PlanContext& context,
+                   bool& stopped) {
   CobjField f;
   f.nx = bars.spec.nx;
   f.ny = bars.spec.ny;
@@ -1490,11 +1497,16 @@ CobjField cobj_nf1(const BarGrid& bars, const std::array<int, 3>& goal) {
     next.push_back(u);
   };
   visit(static_cast<std::uint32_t>(f.index(goal[0], goal[1], goal[2])));
+  std::uint32_t work = 0;
   while (!next.empty() && steps + 1 < kOpenSteps) {
     front.swap(next);
     next.clear();
     ++steps;
     for (const std::uint32_t u : front) {
+      if ((++work & 0xFFFF) == 0 && !context.keep_going(0.0, "potential")) {
+        stopped = true;
+        return f;
+      }
       visit(u - 1);
       visit(u + 1);
       visit(u - row);
@@ -1548,15 +1560,18 @@ Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanCon
     const int ny =
         std::max(4, static_cast<int>(std::lround(settings.potential_grid * size.y() / longer)));
     potential.grid = make_workspace_grid(scene, nx, ny);
+    const auto keep_going = [&] { return context.keep_going(0.0, "potential"); };
     if (settings.bar_potential == Planner3Settings::BarPotentialKind::ControlPoints) {
       const std::vector<std::uint8_t> free =
-          point_free_bitmap(scene, potential.grid, scene.object.radius);
+          point_free_bitmap(scene, potential.grid, scene.object.radius, keep_going);
+      if (free.empty()) return run.stopped("potential");
       const Segment goal_ends = bar_segment(scene.object, scene.goal.object);
       potential.va = nf1(potential.grid, free, goal_ends.a);
       potential.vb = nf1(potential.grid, free, goal_ends.b);
     }
     potential.unreached = static_cast<double>(nx) * ny + 1.0;
-    potential.free_points = point_free_bitmap(scene, potential.grid, 0.0);
+    potential.free_points = point_free_bitmap(scene, potential.grid, 0.0, keep_going);
+    if (potential.free_points.empty()) return run.stopped("potential");
     potential.rule = settings.arbitration;
     potential.epsilon = settings.arbitration_epsilon;
     const Pose& g = scene.goal.object;
@@ -1587,7 +1602,9 @@ Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanCon
     const BarGrid bars =
         build_bar_grid(scene, spec, [&] { return context.keep_going(0.0, "potential"); });
     if (bars.stopped) return run.stopped("potential");
-    potential.cobj = cobj_nf1(bars, potential.goal);
+    bool stopped = false;
+    potential.cobj = cobj_nf1(bars, potential.goal, context, stopped);
+    if (stopped) return run.stopped("potential");
   }
   if (settings.arm_potential_weight > 0.0) {
     // the arms' targets: the free grasp of the goal pose (either pairing) with the most
@@ -1653,7 +1670,7 @@ Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanCon
   double after = 0.0;
   auto add_transit = [&](TransitPath t) {
     before += travel(t.waypoints);
-    smooth_transit(validity, t.waypoints, settings.smoothing_trials, rng);
+    smooth_transit(validity, t.waypoints, settings.smoothing_trials, rng, context);
     after += travel(t.waypoints);
     PlanSegment seg;
     seg.kind = t.kind;
@@ -1667,7 +1684,7 @@ Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanCon
     if (pts.size() < 2) return true;
     const ChainMotion m{scene, validity, pairing};
     before += travel(pts);
-    smooth_transfer(m, pts, settings.smoothing_trials, rng);
+    smooth_transfer(m, pts, settings.smoothing_trials, rng, context);
     after += travel(pts);
     PlanSegment seg;
     seg.kind = SegmentKind::Transfer;
@@ -1694,6 +1711,7 @@ Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanCon
   pts.push_back(search.goal_pose_config);
   ok = ok && add_transfer(pts, pairing);
   add_transit(search.goal_transit);
+  if (context.stop_status() != PlanStatus::Solved) return run.stopped("smoothing");
   plan.stats["smoothing_ms"] = context.elapsed_ms() - t_smooth;
   plan.stats["smoothing_gain"] = before > 0.0 ? 1.0 - after / before : 0.0;
   plan.stats["transits_one_arm"] = static_cast<double>(transits_one);

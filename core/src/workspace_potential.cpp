@@ -96,7 +96,12 @@ WorkspaceGrid make_workspace_grid(const Scene& scene, int nx, int ny) {
 }
 
 std::vector<std::uint8_t> point_free_bitmap(const Scene& scene, const WorkspaceGrid& grid,
-                                            double radius) {
+                                            double radius,
+                                            const std::function<bool()>& keep_going) {
+  // work in units of 64 box tests or 64 polygon edges, keep_going asked every 4096 units
+  constexpr long kWorkPerPoll = 4096;
+  const long per_cell = 1 + static_cast<long>(scene.obstacles.size() / 64);
+  long work = 0;
   std::vector<std::uint8_t> free(static_cast<std::size_t>(grid.nx) * grid.ny, 0);
   const Aabb& ws = scene.workspace;
   std::vector<Aabb> boxes;
@@ -107,6 +112,11 @@ std::vector<std::uint8_t> point_free_bitmap(const Scene& scene, const WorkspaceG
   }
   for (int j = 0; j < grid.ny; ++j) {
     for (int i = 0; i < grid.nx; ++i) {
+      if (work >= kWorkPerPoll) {
+        work = 0;
+        if (keep_going && !keep_going()) return {};
+      }
+      work += per_cell;
       const Vec2 c = grid.centre(i, j);
       // As in the collision model, touching the wall from inside is free.
       if (c.x() - radius < ws.lo.x() || c.x() + radius > ws.hi.x() || c.y() - radius < ws.lo.y() ||
@@ -117,6 +127,7 @@ std::vector<std::uint8_t> point_free_bitmap(const Scene& scene, const WorkspaceG
       for (std::size_t o = 0; o < scene.obstacles.size() && !hit; ++o) {
         const Aabb& b = boxes[o];
         if (c.x() < b.lo.x() || c.x() > b.hi.x() || c.y() < b.lo.y() || c.y() > b.hi.y()) continue;
+        work += 1 + static_cast<long>(scene.obstacles[o].polygon.size() / 64);
         hit = disc_hits_polygon(c, radius, scene.obstacles[o].polygon);
       }
       if (!hit) free[static_cast<std::size_t>(grid.index(i, j))] = 1;

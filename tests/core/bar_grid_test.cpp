@@ -1,12 +1,15 @@
 // The bar's C_obj grid: cell geometry, and occupancy that agrees cell for cell with the exact
 // collision test on scenes built to catch every kind of boundary.
 
+#include "support.h"
+
 #include "dualarm/bar_grid.h"
 #include "dualarm/collision.h"
 #include "dualarm/scene_io.h"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -356,4 +359,30 @@ TEST_CASE("square cells of a given size stop short of the workspace and agree wi
   CHECK(disagreements(s, g, 1, free_cells, tested) == 0);
   CHECK(free_cells > tested / 10);
   CHECK(free_cells < tested - tested / 10);
+}
+
+TEST_CASE("the bar grid asks keep_going every few thousand rows of work, inside a slice too",
+          "[bar_grid]") {
+  // 200 polygons, most of 1000 vertices: a slice sweeps 200 000 edges, each over a row or more,
+  // so a poll every 4096 rows of work comes 50 times a slice where one poll per slice came once
+  const Scene scene = test::cluttered("scenes/figure-2", 200, 1000);
+  REQUIRE(scene.obstacles.size() == 200);
+  BarGridSpec spec;
+  spec.nx = 32;
+  spec.ny = 32;
+  spec.ntheta = 4;
+  long calls = 0;
+  const BarGrid all = build_bar_grid(scene, spec, [&] { return ++calls > 0; });
+  REQUIRE_FALSE(all.stopped);
+  CHECK(calls >= spec.ntheta * test::edge_count(scene) / 4096);
+  // polling leaves every cell as it was
+  const BarGrid plain = build_bar_grid(scene, spec);
+  CHECK(plain.free.size() == all.free.size());
+  CHECK(std::equal(plain.free.begin(), plain.free.end(), all.free.begin()));
+  CHECK(plain.exact_checks == all.exact_checks);
+  // a stop at the third call comes within the first slice: fewer exact tests than a slice has
+  long asked = 0;
+  const BarGrid stopped = build_bar_grid(scene, spec, [&] { return ++asked < 3; });
+  CHECK(stopped.stopped);
+  CHECK(asked == 3);
 }

@@ -264,6 +264,38 @@ TEST_CASE("planner 1 honours a cancel in every phase, the grid and the checker i
   CHECK_THAT(plan.message, Catch::StartsWith("cancelled during the "));
 }
 
+TEST_CASE("planner 1 polls every few thousand edges in its grid and potential on 1000 obstacles",
+          "[planner1]") {
+  // 1000 polygons of 1000 vertices, the scene format's worst case: a slice of the grid sweeps a
+  // million edges, a potential cell tests a thousand boxes. Counted in polls, not in seconds.
+  const Scene scene = test::cluttered("scenes/figure-2", 1000, 1000);
+  REQUIRE(scene.obstacles.size() == 1000);
+  Planner1Settings settings;
+  settings.grid_x = 64;
+  settings.grid_y = 64;
+  settings.grid_theta = 3;
+  test::PollCount count;
+  PlanContext context = count.context();
+  const Plan plan = plan_planner1(scene, settings, context);
+  INFO(plan.message);
+  CHECK(plan.status == PlanStatus::Failed);
+  // a unit of work is a row of an edge's sweep, or 64 boxes of a potential cell; a poll every
+  // 4096 units (one per slice came 3 times, one per potential once)
+  CHECK(count.in("grid") >= 3L * test::edge_count(scene) / 4096L);
+  CHECK(count.in("potential") >= 64L * 64L * (1000L / 64L) / 4096L);
+  // and a cancel there comes back at once
+  for (const char* phase : {"grid", "potential"}) {
+    INFO(phase);
+    test::PollCount stop;
+    stop.stop_in = phase;
+    stop.stop_at = 3;
+    PlanContext c = stop.context();
+    const Plan p = plan_planner1(scene, settings, c);
+    CHECK(p.status == PlanStatus::Cancelled);
+    CHECK(stop.in(phase) == 3);
+  }
+}
+
 TEST_CASE("planner 1 refuses a grid of more than 2e8 cells as invalid, naming the option",
           "[planner1]") {
   // docs/api.md, option grid: at most 2e8 cells in all, a larger grid answered invalid_scene

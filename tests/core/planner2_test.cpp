@@ -236,6 +236,22 @@ TEST_CASE("planner 2 stops with timeout or cancelled, in the grid and in the gra
       [&](PlanContext& context) { return plan_planner2(scene, {}, context); });
 }
 
+TEST_CASE("planner 2 polls while it lists the components' cells, not only while it groups them",
+          "[planner2]") {
+  // The grouping polls once per row of arm 1's first joint and branch (2 n polls a grid); the
+  // lists of each node's cells, 2 n^2 rows of psi per grid, poll every 512 rows on top. Counted
+  // in polls, the same plan.
+  const Scene scene = load("scenes/figure-4.json");
+  const Planner2Settings settings;
+  test::PollCount count;
+  PlanContext context = count.context();
+  const Plan plan = plan_planner2(scene, settings, context);
+  CHECK(plan_digest(plan) == plan_digest(figure4_plan()));
+  const long n = settings.cgrasp.cells_per_turn;
+  const long builds = cgrasp_pairings_mirror(scene, settings.cgrasp) ? 1 : 2;
+  CHECK(count.in("cgrasp components") >= builds * 2 * n + 2 * (2 * n * n / 512));
+}
+
 TEST_CASE("planner 2 gives the same plan on every run, natively and in wasm", "[planner2]") {
   const Scene scene = load("scenes/figure-4.json");
   const Plan again = run(scene);

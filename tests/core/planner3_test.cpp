@@ -207,6 +207,28 @@ TEST_CASE("planner 3 stops with timeout or cancelled, in each of its phases", "[
       [&](PlanContext& context) { return plan_planner3(scene, {}, context); });
 }
 
+TEST_CASE("planner 3 polls at every smoothing trial, and a cancel there comes back at once",
+          "[planner3]") {
+  const Scene scene = load("scenes/figure-5.json");
+  test::PollCount count;
+  PlanContext context = count.context();
+  const Plan plan = plan_planner3(scene, {}, context);
+  REQUIRE(plan.status == PlanStatus::Solved);
+  CHECK(plan_digest(plan) == plan_digest(figure5_plan()));  // polling changes nothing
+  // each segment's path of more than two points gets up to smoothing_trials trials, one poll
+  // each; one poll for the whole phase came once
+  CHECK(count.in("smoothing") > static_cast<long>(plan.segments.size()));
+  test::PollCount stop;
+  stop.stop_in = "smoothing";
+  stop.stop_at = 5;
+  PlanContext c = stop.context();
+  const Plan stopped = plan_planner3(scene, {}, c);
+  CHECK(stopped.status == PlanStatus::Cancelled);
+  CHECK(stopped.message == "cancelled during the smoothing");
+  CHECK(stop.in("smoothing") == 5);
+  CHECK(stop.in("check") == 0);
+}
+
 TEST_CASE("planner 3 gives the same plan for the same seed, natively and in wasm", "[planner3]") {
   const Scene scene = load("scenes/figure-5.json");
   const Plan again = run(scene);

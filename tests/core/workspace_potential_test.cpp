@@ -1,5 +1,7 @@
 // Workspace bitmaps, NF1 wavefronts on hand-drawn bitmaps, and the arbitration of two potentials.
 
+#include "support.h"
+
 #include "dualarm/workspace_potential.h"
 
 #include <catch2/catch.hpp>
@@ -121,6 +123,22 @@ TEST_CASE("point_free_bitmap blocks exactly the cells within reach of the obstac
   // The block's cell, its 4 side neighbours (0.5 m away), and the 36 wall cells; the diagonal
   // neighbours are 0.71 m from the corners.
   CHECK(blocked == 1 + 4 + 36);
+}
+
+TEST_CASE("point_free_bitmap asks keep_going every few thousand box tests and stops on its word",
+          "[potential]") {
+  // 1000 polygons of 1000 vertices: every cell tests 1000 boxes, many a polygon's 1000 edges
+  const Scene s = test::cluttered("scenes/figure-2", 1000, 1000);
+  const WorkspaceGrid g = make_workspace_grid(s, 64, 64);
+  long calls = 0;
+  const std::vector<std::uint8_t> polled =
+      point_free_bitmap(s, g, 0.05, [&] { return ++calls > 0; });
+  // a unit is 64 box tests: 64 x 64 cells x 1000 boxes / 64 / 4096 units a poll
+  CHECK(calls >= 64L * 64L * 1000L / 64L / 4096L);
+  CHECK(polled == point_free_bitmap(s, g, 0.05));
+  long asked = 0;
+  CHECK(point_free_bitmap(s, g, 0.05, [&] { return ++asked < 2; }).empty());
+  CHECK(asked == 2);
 }
 
 TEST_CASE("nf1 values go around a wall through its gap", "[potential]") {

@@ -30,7 +30,7 @@ struct BarGrid {
   double dtheta = 0.0;             // rad
   LargeBuffer<std::uint8_t> free;  // 1 where the bar (radius + margin) is free, index() order
   long exact_checks = 0;           // cells settled by the exact test (the rest by the intervals)
-  bool stopped = false;            // keep_going said stop: later slices are left occupied
+  bool stopped = false;            // keep_going said stop: `free` holds fewer slices, or none
 
   std::int64_t index(int i, int j, int k) const {
     return (static_cast<std::int64_t>(k) * spec.ny + j) * spec.nx + i;
@@ -46,7 +46,8 @@ struct BarGrid {
 /// Builds the occupancy slice by slice: for each orientation and row, the x-intervals where the
 /// bar meets an obstacle or a wall, computed exactly; cells near an interval end are settled by
 /// the exact collision test (check_bar_collision), so every cell agrees with the exact model at
-/// its pose. `keep_going`, when given, is asked before each slice; false stops the build.
+/// its pose. `keep_going`, when given, is asked before each slice and after every few thousand
+/// rows or exact tests within one (a millisecond or two of work); false stops the build.
 BarGrid build_bar_grid(const Scene& scene, const BarGridSpec& spec,
                        const std::function<bool()>& keep_going = {});
 

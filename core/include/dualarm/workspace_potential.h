@@ -5,6 +5,7 @@
 #include "dualarm/scene.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace dualarm {
@@ -27,9 +28,12 @@ struct WorkspaceGrid {
 WorkspaceGrid make_workspace_grid(const Scene& scene, int nx, int ny);
 
 /// Free cells for a disc of `radius` metres at the cell centre: inside the workspace and clear of
-/// every obstacle (exact distance tests, boxes culled). 1 free, 0 blocked.
+/// every obstacle (exact distance tests, boxes culled). 1 free, 0 blocked. `keep_going`, when
+/// given, is asked after every few thousand box tests or 64 polygon edges (well under a
+/// millisecond); when it says stop, the bitmap comes back empty.
 std::vector<std::uint8_t> point_free_bitmap(const Scene& scene, const WorkspaceGrid& grid,
-                                            double radius);
+                                            double radius,
+                                            const std::function<bool()>& keep_going = {});
 
 constexpr std::int32_t kUnreached = INT32_MAX;
 
