@@ -10,6 +10,12 @@ target_link_libraries(dualarm PRIVATE dualarm_core dualarm_warnings CLI11::CLI11
 # `dualarm bench` times the bundled scenes of the tree it was built from.
 target_compile_definitions(dualarm PRIVATE DUALARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# How soon each planner stops after a time limit or a cancel (scripts/test.sh prints it).
+add_executable(dualarm_stop_latency stop_latency.cpp bench_table.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(dualarm_stop_latency PRIVATE dualarm_core dualarm_warnings Threads::Threads)
+target_compile_definitions(dualarm_stop_latency PRIVATE DUALARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The bench tables, unit-tested on their own (they are the CLI's, not the core's).
 if(DUALARM_TESTS)
   find_package(Catch2 2.13 REQUIRED)

@@ -125,6 +125,8 @@ run_step "configure wasm (build-wasm/)" configure_wasm build-wasm -DDUALARM_WERR
   "-DDUALARM_CLI=$DUALARM_ROOT/build/native/dualarm"
 run_step "build wasm" build build-wasm
 run_step "native tests (unit, schema, CLI)" run_ctest build
+# Figures, not a pass/fail test: how soon each planner stops after a time limit or a cancel.
+run_step "stop latency (native, figures only)" build/native/dualarm_stop_latency --quick
 run_step "wasm tests (unit under Node, node --test)" run_ctest build-wasm
 run_step "browser tests (Chromium, end to end)" browser_tests
 run_step "ASan+UBSan: [scene_io],[plan_io],[check],[geometry],[collision],[validity],[large_buffer],[cgrasp],[chain3],[planner2],[planner3]~[seeds],[trajectory],[trajectory_io]" sanitizer_tests
