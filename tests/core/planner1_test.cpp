@@ -271,8 +271,8 @@ TEST_CASE("planner 1 polls every few thousand edges in its grid and potential on
   const Scene scene = test::cluttered("scenes/figure-2", 1000, 1000);
   REQUIRE(scene.obstacles.size() == 1000);
   Planner1Settings settings;
-  settings.grid_x = 64;
-  settings.grid_y = 64;
+  settings.grid_x = 32;
+  settings.grid_y = 32;
   settings.grid_theta = 3;
   test::PollCount count;
   PlanContext context = count.context();
@@ -282,18 +282,18 @@ TEST_CASE("planner 1 polls every few thousand edges in its grid and potential on
   // a unit of work is a row of an edge's sweep, or 64 boxes of a potential cell; a poll every
   // 4096 units (one per slice came 3 times, one per potential once)
   CHECK(count.in("grid") >= 3L * test::edge_count(scene) / 4096L);
-  CHECK(count.in("potential") >= 64L * 64L * (1000L / 64L) / 4096L);
-  // and a cancel there comes back at once
-  for (const char* phase : {"grid", "potential"}) {
-    INFO(phase);
-    test::PollCount stop;
-    stop.stop_in = phase;
-    stop.stop_at = 3;
-    PlanContext c = stop.context();
-    const Plan p = plan_planner1(scene, settings, c);
-    CHECK(p.status == PlanStatus::Cancelled);
-    CHECK(stop.in(phase) == 3);
-  }
+  CHECK(count.in("potential") >= 32L * 32L * (1000L / 64L) / 4096L);
+  // and a cancel inside the first slice comes back at once (the bitmap's own stop is tested in
+  // workspace_potential_test.cpp)
+  test::PollCount stop;
+  stop.stop_in = "grid";
+  stop.stop_at = 3;
+  PlanContext c = stop.context();
+  const Plan p = plan_planner1(scene, settings, c);
+  CHECK(p.status == PlanStatus::Cancelled);
+  CHECK(p.message == "cancelled during the grid construction");
+  CHECK(stop.in("grid") == 3);
+  CHECK(stop.in("potential") == 0);
 }
 
 TEST_CASE("planner 1 refuses a grid of more than 2e8 cells as invalid, naming the option",
