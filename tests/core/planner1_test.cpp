@@ -264,6 +264,59 @@ TEST_CASE("planner 1 honours a cancel in every phase, the grid and the checker i
   CHECK_THAT(plan.message, Catch::StartsWith("cancelled during the "));
 }
 
+TEST_CASE("planner 1 polls every few thousand edges in its grid and potential on 1000 obstacles",
+          "[planner1]") {
+  // 1000 polygons of 1000 vertices, the scene format's worst case: a slice of the grid sweeps a
+  // million edges, a potential cell tests a thousand boxes. Counted in polls, not in seconds.
+  const Scene scene = test::cluttered("scenes/figure-2", 1000, 1000);
+  REQUIRE(scene.obstacles.size() == 1000);
+  Planner1Settings settings;
+  settings.grid_x = 32;
+  settings.grid_y = 32;
+  settings.grid_theta = 3;
+  test::PollCount count;
+  PlanContext context = count.context();
+  const Plan plan = plan_planner1(scene, settings, context);
+  INFO(plan.message);
+  CHECK(plan.status == PlanStatus::Failed);
+  // a unit of work is a row of an edge's sweep, or 64 boxes of a potential cell; a poll every
+  // 4096 units (one per slice came 3 times, one per potential once)
+  CHECK(count.in("grid") >= 3L * test::edge_count(scene) / 4096L);
+  CHECK(count.in("potential") >= 32L * 32L * (1000L / 64L) / 4096L);
+  // and a cancel inside the first slice comes back at once (the bitmap's own stop is tested in
+  // workspace_potential_test.cpp)
+  test::PollCount stop;
+  stop.stop_in = "grid";
+  stop.stop_at = 3;
+  PlanContext c = stop.context();
+  const Plan p = plan_planner1(scene, settings, c);
+  CHECK(p.status == PlanStatus::Cancelled);
+  CHECK(p.message == "cancelled during the grid construction");
+  CHECK(stop.in("grid") == 3);
+  CHECK(stop.in("potential") == 0);
+}
+
+TEST_CASE("planner 1 refuses a grid of more than 2e8 cells as invalid, naming the option",
+          "[planner1]") {
+  // docs/api.md, option grid: at most 2e8 cells in all, a larger grid answered invalid_scene
+  const Scene scene = test_scene("p1-free");
+  Planner1Settings settings;
+  settings.grid_x = 1024;
+  settings.grid_y = 1024;
+  settings.grid_theta = 720;
+  const Plan plan = run(scene, settings);
+  CHECK(plan.status == PlanStatus::InvalidScene);
+  CHECK(plan.message ==
+        "grid 1024x1024x720 has 754974720 cells; planner 1 needs at least 1x1x3 and at most 2e8 "
+        "(200000000) cells");
+  CHECK(plan.segments.empty());
+  // a grid just under the limit, 512 x 542 x 720 = 199 802 880 cells, is not refused
+  settings.grid_x = 512;
+  settings.grid_y = 542;
+  PlanContext context(1, 1e-9);
+  CHECK(plan_planner1(scene, settings, context).status == PlanStatus::Timeout);
+}
+
 TEST_CASE("planner 1 gives the same plan on every run, natively and in wasm", "[planner1]") {
   const Scene scene = test_scene("scenes/p1-half-turn");
   const Plan a = run(scene);
