@@ -22,24 +22,11 @@
 #include <string_view>
 #include <vector>
 
+constexpr const char* kFuzzTarget = "link_decoder_fuzz";
+
+#include "fuzz_support.h"
+
 namespace {
-
-[[noreturn]] void fail(const char* what, const std::string& detail) {
-  std::fprintf(stderr, "link_decoder_fuzz: %s\n%s\n", what, detail.c_str());
-  std::abort();
-}
-
-void require_printable(const std::string& text) {
-  try {
-    (void)nlohmann::json(text).dump();
-  } catch (const nlohmann::json::exception&) {
-    fail("a message is not valid UTF-8", text);
-  }
-}
-
-void require_printable(const std::vector<dualarm::InputIssue>& issues) {
-  for (const dualarm::InputIssue& issue : issues) require_printable(issue.text());
-}
 
 // link.h: every error of the codec is one issue whose path is "link".
 void require_link_error(const dualarm::InputError& error) {

@@ -23,6 +23,10 @@
 #include <string_view>
 #include <vector>
 
+constexpr const char* kFuzzTarget = "plan_reader_fuzz";
+
+#include "fuzz_support.h"
+
 namespace {
 
 // The fixture scenes of tests/data/plans: every arm has 2 joints, so a plan reads alike in each.
@@ -39,23 +43,6 @@ constexpr long kMaxSamplesPerMotion = 1500;
 constexpr long kMaxProof = 4096;
 constexpr int kMaxMotions = 100;
 constexpr int kMaxViolations = 4;
-
-[[noreturn]] void fail(const char* what, const std::string& detail) {
-  std::fprintf(stderr, "plan_reader_fuzz: %s\n%s\n", what, detail.c_str());
-  std::abort();
-}
-
-void require_printable(const std::string& text) {
-  try {
-    (void)nlohmann::json(text).dump();
-  } catch (const nlohmann::json::exception&) {
-    fail("a message is not valid UTF-8", text);
-  }
-}
-
-void require_printable(const std::vector<dualarm::InputIssue>& issues) {
-  for (const dualarm::InputIssue& issue : issues) require_printable(issue.text());
-}
 
 std::map<std::string, dualarm::Scene> load_scenes() {
   std::map<std::string, dualarm::Scene> scenes;
