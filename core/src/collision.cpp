@@ -269,7 +269,7 @@ bool arm_clear_of_scene(const CollisionModel& model, int arm, const ArmPoints& p
 }
 
 double arm_scene_clearance(const CollisionModel& model, int arm, const ArmPoints& points,
-                           const Segment& bar_axis, bool last_link_and_bar) {
+                           const Segment& bar_axis) {
   assert(model.scene != nullptr);
   const Scene& scene = *model.scene;
   const double r = scene.arms[static_cast<std::size_t>(arm)].radius;
@@ -277,7 +277,6 @@ double arm_scene_clearance(const CollisionModel& model, int arm, const ArmPoints
   double best = std::numeric_limits<double>::infinity();
   for (int k = 0; k < points.n; ++k) {
     best = scene_clearance(model, make_capsule(points.link(k), r), best);
-    if (k == points.n - 1 && !last_link_and_bar) break;
     Capsule part;
     if (bar_facing_part(model, arm, points, k, part) && box_gap(part.box, bar.box) < best) {
       best = std::min(best,
@@ -291,20 +290,6 @@ double bar_scene_clearance(const CollisionModel& model, const Segment& bar_axis)
   assert(model.scene != nullptr);
   return scene_clearance(model, make_capsule(bar_axis, model.scene->object.radius),
                          std::numeric_limits<double>::infinity());
-}
-
-bool last_links_clear_of_bar(const CollisionModel& model, const std::array<ArmPoints, 2>& arms,
-                             const Segment& bar_axis) {
-  assert(model.scene != nullptr);
-  const Capsule bar = make_capsule(bar_axis, model.scene->object.radius);
-  for (int i = 0; i < 2; ++i) {
-    const ArmPoints& points = arms[static_cast<std::size_t>(i)];
-    Capsule part;
-    if (bar_facing_part(model, i, points, points.n - 1, part) && hits_capsule(part, bar)) {
-      return false;
-    }
-  }
-  return true;
 }
 
 CollisionResult check_bar_collision(const CollisionModel& model, const Pose& object,

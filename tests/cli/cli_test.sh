@@ -428,6 +428,15 @@ run "export without a plan" 2 export "$FIG2" -o "$TMP/x.json"
 err_has 'PLAN is required'
 if [[ ! -e "$TMP/x.json" && ! -e "$TMP/x.svg" ]]; then pass; else fail "a file was written for bad input"; fi
 
+# figure-4's plan is proven free between its samples too, so it exports at any rate (a sampling
+# checker once passed a plan whose swap crossed the bar between two samples, and 200 Hz found it)
+run "plan figure-4 with planner 2" 0 plan "$ROOT/scenes/figure-4.json" --planner 2 -o "$TMP/fig4.json"
+for rate in 200 250; do
+  run "export figure-4 at $rate Hz" 0 export "$ROOT/scenes/figure-4.json" "$TMP/fig4.json" \
+    --rate "$rate" -o "$TMP/fig4-$rate.json"
+  out_has "^wrote $TMP/fig4-$rate.json \([0-9.]+ s, [0-9]+ samples at $rate Hz, "
+done
+
 # ---- link, and links in place of a scene ----
 BASE_URL="http://127.0.0.1:8080/"
 echo '{"grid": [32, 32, 40], "seed": 5}' >"$TMP/seed5.json"

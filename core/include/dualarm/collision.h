@@ -67,19 +67,13 @@ bool arm_clear_of_bar(const CollisionModel& model, int arm, const ArmPoints& poi
                       const Segment& bar_axis);
 /// m, the least distance, less the radii and kContactEpsilon, from arm `arm`'s links at `points`
 /// to the wall (signed: negative outside), the obstacles (negative inside) and the bar on
-/// `bar_axis` (layer "same", the
-/// gripping tip exempt): those pairs of check_collision are free exactly where it is > 0, and it
-/// changes at most by the links' travel and the bar's. Without `last_link_and_bar`, the last
-/// link's pair with the bar (a grip, when the bar is held) is left out. Far pairs are skipped by
-/// their boxes, never the nearest.
+/// `bar_axis` (layer "same", the gripping tip exempt): those pairs of check_collision are free
+/// exactly where it is > 0, and it changes at most by the links' travel and the bar's. Far pairs
+/// are skipped by their boxes, never the nearest.
 double arm_scene_clearance(const CollisionModel& model, int arm, const ArmPoints& points,
-                           const Segment& bar_axis, bool last_link_and_bar = true);
+                           const Segment& bar_axis);
 /// m, the same for the bar on `bar_axis` against the wall and the obstacles.
 double bar_scene_clearance(const CollisionModel& model, const Segment& bar_axis);
-/// Whether each arm's last link is clear of the bar on `bar_axis` (layer "same", the gripping
-/// tip exempt): the pairs arm_scene_clearance leaves out without `last_link_and_bar`.
-bool last_links_clear_of_bar(const CollisionModel& model, const std::array<ArmPoints, 2>& arms,
-                             const Segment& bar_axis);
 /// Whether the two arms' links are clear of each other: the last pairs of check_collision. With
 /// the bar's pairs, each arm's arm_clear_of_scene and arm_clear_of_bar, they are all its pairs in
 /// layer "same": a cross-section scan tests each arm once and each pair of arms only here.
