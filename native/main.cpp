@@ -153,6 +153,8 @@ Verb add_check(CLI::App& app) {
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   command->footer(
+      "Every straight motion is proven free of collision over its whole length, not only at\n"
+      "samples (docs/plan-format.md); N counts the configurations the proof computed.\n"
       "Prints 'valid: plan accepted (N samples)', or 'invalid: ...' and one line per violation:\n"
       "'segment S, waypoint W (t=T): rule: message' (0-based indices).\n"
       "Exit 0 valid, 1 invalid plan, 2 unusable input (unreadable file, invalid scene,\n"
