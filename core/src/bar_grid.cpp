@@ -1,7 +1,7 @@
 #include "dualarm/bar_grid.h"
 
-#include "dualarm/collision.h"
 #include "dualarm/detmath.h"
+#include "dualarm/validity.h"
 
 #include <algorithm>
 #include <array>
@@ -314,7 +314,7 @@ BarGrid build_bar_grid(const Scene& scene, const BarGridSpec& spec,
     g.stopped = true;
     return g;
   }
-  const CollisionModel model = make_collision_model(scene);
+  const Validity validity(scene);
   std::vector<std::uint8_t> unsure_row(static_cast<std::size_t>(ny));
   std::vector<std::uint8_t> wall_row(static_cast<std::size_t>(nx));
 
@@ -409,7 +409,7 @@ BarGrid build_bar_grid(const Scene& scene, const BarGridSpec& spec,
             return g;
           }
           ++g.exact_checks;
-          row[i] = check_bar_collision(model, g.pose(i, j, k), spec.margin_m).free ? 1 : 0;
+          row[i] = validity.is_bar_free(g.pose(i, j, k), spec.margin_m) ? 1 : 0;
         } else {
           row[i] = m == 0 ? 1 : 0;
         }

@@ -1,6 +1,5 @@
 #include "dualarm/cgrasp.h"
 
-#include "dualarm/collision.h"
 #include "dualarm/detmath.h"
 #include "dualarm/kinematics.h"
 
@@ -195,7 +194,7 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
       const double phi = q1[0] + q1[1];
       // Arm 1 against the wall and the obstacles does not depend on psi or arm 2: tested once
       // for the slice, which is blocked without further tests when it collides.
-      const bool arm1_blocked = !arm_clear_of_scene(validity.model, 0, points[0]);
+      const bool arm1_blocked = !validity.is_arm_clear_of_scene(0, points[0]);
       for (int k = 0; k < n; ++k) {
         const long base = (static_cast<long>(i) * n + j) * n + k;
         // one sine and cosine of the bar's angle serve its pose, its axis and arm 2's target
@@ -212,9 +211,9 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
           d.state[static_cast<std::size_t>(base_cells + base)] = CellState::Unreachable;
           continue;
         }
-        // the bar's own pairs, once for both branches (check_collision repeats the same test)
+        // the bar's own pairs, once for both branches
         const Segment axis = bar_segment(scene.object, pose, st, ct);
-        if (arm1_blocked || !check_bar_collision(validity.model, axis).free) continue;
+        if (arm1_blocked || !validity.is_bar_free(axis)) continue;
         const Ik2Result ik = ik_2link(arm2.base, arm2.links[0], arm2.links[1], target);
         if (ik.count == 0) {  // not after the test above; kept for safety
           d.state[static_cast<std::size_t>(base)] = CellState::Unreachable;
@@ -229,7 +228,7 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
           if (!joints_within_limits(arm2, q2)) continue;
           forward_kinematics(arm2, q2, points[1]);
           ++g.collision_checks;
-          if (check_collision(validity.model, points, axis, true, true).free) {
+          if (validity.are_arms_free(points, axis, true)) {
             d.state[static_cast<std::size_t>(b * base_cells + base)] = CellState::Free;
             any_free = true;
           }

@@ -1,6 +1,5 @@
 #include "dualarm/chain3.h"
 
-#include "dualarm/collision.h"
 #include "dualarm/detmath.h"
 #include "dualarm/kinematics.h"
 
@@ -330,7 +329,7 @@ Chain3Scan chain3_scan_arm(const Scene& scene, const Validity& validity, const C
   assert((arm == 0 || arm == 1) && (grasp_index == 0 || grasp_index == 1));
   Chain3Scan scan;
   const std::size_t a = static_cast<std::size_t>(arm);
-  if (!check_bar_collision(validity.model, c.object).free) {
+  if (!validity.is_bar_free(c.object)) {
     // the bar's own pairs decide is_free alone: nothing here is free
     scan.bar_blocked = true;
     scan.complete = true;
@@ -367,7 +366,7 @@ Chain3Scan chain3_scan_pair(const Scene& scene, const Validity& validity, const 
   assert(grid.status == PlanStatus::Solved && validity.scene == &scene);
   assert(valid_pairing(pairing));
   Chain3Scan scan;
-  if (!check_bar_collision(validity.model, pose).free) {
+  if (!validity.is_bar_free(pose)) {
     scan.bar_blocked = true;
     scan.complete = true;
     return scan;
@@ -399,8 +398,8 @@ Chain3Scan chain3_scan_pair(const Scene& scene, const Validity& validity, const 
         Entry e{k, b == 0 ? +1 : -1, sol.q[b]};
         forward_kinematics(scene.arms[i], e.q, e.points);
         const int arm = static_cast<int>(i);
-        e.clear = arm_clear_of_scene(validity.model, arm, e.points) &&
-                  arm_clear_of_bar(validity.model, arm, e.points, bar);
+        e.clear = validity.is_arm_clear_of_scene(arm, e.points) &&
+                  validity.is_arm_clear_of_bar(arm, e.points, bar);
         entries[i].push_back(e);
       }
     }
@@ -415,7 +414,7 @@ Chain3Scan chain3_scan_pair(const Scene& scene, const Validity& validity, const 
     set_arm(work, 0, e0.q);
     for (const Entry& e1 : entries[1]) {
       ++scan.tested;
-      if (!e1.clear || !arms_clear_of_each_other(validity.model, {e0.points, e1.points})) continue;
+      if (!e1.clear || !validity.are_arms_clear_of_each_other({e0.points, e1.points})) continue;
       set_arm(work, 1, e1.q);
       scan.found.push_back({{e0.k, e1.k}, {e0.elbow, e1.elbow}, work});
       if (static_cast<long>(scan.found.size()) >= max_found) return scan;

@@ -407,8 +407,7 @@ double first_collision(CheckRun& run, const Config& a, const Config& b, long k0,
     interpolate(a, b, t, run.sample);
     compute_points(run, run.sample);
     ++run.report.samples;
-    if (const CollisionResult here =
-            check_collision(run.validity.model, run.points, run.sample.object);
+    if (const CollisionResult here = run.validity.first_collision(run.points, run.sample.object);
         !here.free) {
       r = here;
       return t;
@@ -452,8 +451,7 @@ void check_motion_collision(CheckRun& run, int s, int w, bool test_first) {
       // a stretch goes on into the next motion only when this one ends colliding
       interpolate(a, b, 1.0, run.sample);
       compute_points(run, run.sample);
-      const CollisionResult end =
-          check_collision(run.validity.model, run.points, run.sample.object);
+      const CollisionResult end = run.validity.first_collision(run.points, run.sample.object);
       run.collision.open = !end.free && collision_key(end) == run.collision.key;
       return;
     }

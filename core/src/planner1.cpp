@@ -151,13 +151,11 @@ struct ArmsModel {
   std::array<Vec2, 2> base{};
   std::array<double, 2> l1{};
   std::array<double, 2> l2{};
-  std::array<double, 2> inv_l1sq{};  // 1/m^2
-  std::array<double, 2> inv_l2sq{};  // 1/m^2
-  std::array<double, 2> inner2{};    // m^2, squared inner radius of the reachable annulus
-  std::array<double, 2> outer2{};    // m^2, squared outer radius
-  double radii = 0.0;                // m, sum of the two arms' radii
-  double min_clearance = 0.0;        // m, kept between the arms at a grasp configuration
-  double close2 = 0.0;               // m^2, squared largest elbow motion of one step
+  std::array<double, 2> inner2{};      // m^2, squared inner radius of the reachable annulus
+  std::array<double, 2> outer2{};      // m^2, squared outer radius
+  const Validity* validity = nullptr;  // its fast path measures the arms' clearance
+  double min_clearance = 0.0;          // m, kept between the arms at a grasp configuration
+  double close2 = 0.0;                 // m^2, squared largest elbow motion of one step
   double max_chord = 0.0;      // chord on the unit circle of the largest link turn of one step
   double clearance_cap = 0.0;  // m, more than both arms' largest travel in one step
   std::array<Vec2, 2> grasp_local{};  // m, grasp points in the bar frame
@@ -170,8 +168,8 @@ double turn_bound(double chord) {
 }
 
 // step_m: the grid increments dx, dy (m) and dtheta (rad).
-ArmsModel make_arms_model(const Scene& scene, const Planner1Settings& settings,
-                          const std::array<double, 3>& step_m) {
+ArmsModel make_arms_model(const Scene& scene, const Validity& validity,
+                          const Planner1Settings& settings, const std::array<double, 3>& step_m) {
   const double cell_m = std::min(step_m[0], step_m[1]);
   ArmsModel m;
   for (std::size_t i = 0; i < 2; ++i) {
@@ -179,14 +177,12 @@ ArmsModel make_arms_model(const Scene& scene, const Planner1Settings& settings,
     m.base[i] = arm.base;
     m.l1[i] = arm.links[0];
     m.l2[i] = arm.links[1];
-    m.inv_l1sq[i] = 1.0 / (m.l1[i] * m.l1[i]);
-    m.inv_l2sq[i] = 1.0 / (m.l2[i] * m.l2[i]);
     const double inner = std::abs(m.l1[i] - m.l2[i]);
     const double outer = m.l1[i] + m.l2[i];
     m.inner2[i] = inner * inner;
     m.outer2[i] = outer * outer;
   }
-  m.radii = scene.arms[0].radius + scene.arms[1].radius;
+  m.validity = &validity;
   m.min_clearance = settings.arm_clearance_m;
   const double close = settings.closeness_cells * cell_m;
   m.close2 = close * close;
@@ -219,71 +215,9 @@ struct GraspSet {
   std::array<double, kTypes> clearance{};  // m, between the arms, for present types
 };
 
-double cross2(const Vec2& a, const Vec2& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
-// A link as a segment from `a` along `d`, with 1 / |d|^2 known from the arm's link length.
-struct LinkSegment {
-  Vec2 a{};
-  Vec2 d{};
-  double inv_len2 = 0.0;  // 1/m^2
-};
-
-double point_link_sq(const Vec2& p, const LinkSegment& s) {
-  const Vec2 ap = p - s.a;
-  const double t = std::clamp(ap.dot(s.d) * s.inv_len2, 0.0, 1.0);
-  return (ap - t * s.d).squaredNorm();
-}
-
-// Squared distance of two closed segments: 0 when they cross, else the nearest end point.
-double links_sq(const LinkSegment& s, const LinkSegment& t) {
-  const Vec2 s1 = s.a + s.d;
-  const Vec2 t1 = t.a + t.d;
-  const double o1 = cross2(s.d, t.a - s.a);
-  const double o2 = cross2(s.d, t1 - s.a);
-  const double o3 = cross2(t.d, s.a - t.a);
-  const double o4 = cross2(t.d, s1 - t.a);
-  if (((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0)) &&
-      ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0))) {
-    return 0.0;
-  }
-  return std::min(std::min(point_link_sq(s.a, t), point_link_sq(s1, t)),
-                  std::min(point_link_sq(t.a, s), point_link_sq(t1, s)));
-}
-
-// Squared gap between the boxes of two segments: a lower bound of their squared distance.
-double box_gap_sq(const LinkSegment& s, const LinkSegment& t) {
-  const Vec2 s1 = s.a + s.d;
-  const Vec2 t1 = t.a + t.d;
-  const double gx = std::max({0.0, std::min(t.a.x(), t1.x()) - std::max(s.a.x(), s1.x()),
-                              std::min(s.a.x(), s1.x()) - std::max(t.a.x(), t1.x())});
-  const double gy = std::max({0.0, std::min(t.a.y(), t1.y()) - std::max(s.a.y(), s1.y()),
-                              std::min(s.a.y(), s1.y()) - std::max(t.a.y(), t1.y())});
-  return gx * gx + gy * gy;
-}
-
-// Clearance between the two arms' links (base-elbow, elbow-effector): the planner needs its
-// value, not the collision model's yes or no, to certify the steps between cells. Returns at most
-// min_clearance when the arms are that close, and min(clearance, clearance_cap) otherwise: no
-// step needs more than the cap, so farther link pairs are culled by their boxes.
-double chains_clearance(const ArmsModel& m, const Vec2& e0, const Vec2& g0, const Vec2& e1,
-                        const Vec2& g1) {
-  const std::array<LinkSegment, 2> arm0{LinkSegment{m.base[0], e0 - m.base[0], m.inv_l1sq[0]},
-                                        LinkSegment{e0, g0 - e0, m.inv_l2sq[0]}};
-  const std::array<LinkSegment, 2> arm1{LinkSegment{m.base[1], e1 - m.base[1], m.inv_l1sq[1]},
-                                        LinkSegment{e1, g1 - e1, m.inv_l2sq[1]}};
-  const double limit = m.clearance_cap + m.radii;
-  const double touch = std::max(0.0, m.min_clearance + m.radii);
-  double best2 = limit * limit;
-  for (const LinkSegment& s : arm0) {
-    for (const LinkSegment& t : arm1) {
-      if (box_gap_sq(s, t) >= best2) continue;
-      best2 = std::min(best2, links_sq(s, t));
-      if (best2 <= touch * touch) return m.min_clearance;
-    }
-  }
-  return std::min(std::sqrt(best2) - m.radii, m.clearance_cap);
+// The range of the arms' clearances the type tests need.
+ClearanceRange clearance_range(const ArmsModel& m) {
+  return {m.min_clearance, m.clearance_cap};
 }
 
 void compute_grasp_set(const ArmsModel& m, const Vec2& mid, double c, double s, GraspSet& out) {
@@ -330,7 +264,8 @@ bool is_present(const ArmsModel& m, GraspSet& set, int t) {
     const std::size_t j1 = static_cast<std::size_t>(held_point(t, 1));
     const Vec2& e0 = set.elbow[0][j0][static_cast<std::size_t>(elbow_bit(t, 0))];
     const Vec2& e1 = set.elbow[1][j1][static_cast<std::size_t>(elbow_bit(t, 1))];
-    const double clearance = chains_clearance(m, e0, set.grasp[j0], e1, set.grasp[j1]);
+    const double clearance = m.validity->two_link_clearance(
+        {e0, e1}, {set.grasp[j0], set.grasp[j1]}, clearance_range(m));
     set.known = static_cast<TypeMask>(set.known | bit);
     if (clearance > m.min_clearance) {
       set.present = static_cast<TypeMask>(set.present | bit);
@@ -355,15 +290,9 @@ void compute_grasp_set(const ArmsModel& m, const Pose& pose, GraspSet& out) {
   compute_grasp_set(m, Vec2{pose.x, pose.y}, c, s, out);
 }
 
-// Both arms' link directions at one configuration of a straight joint motion: unit vectors of
-// link 1 and of link 2 (absolute) per arm.
-struct ChainDirections {
-  std::array<Vec2, 2> link1{};
-  std::array<Vec2, 2> link2{};
-};
-
-ChainDirections directions_of(const ArmsModel& m, const GraspSet& set, int type) {
-  ChainDirections d;
+// Both arms' link directions at the grasp configuration of type `type`.
+TwoLinkDirections directions_of(const ArmsModel& m, const GraspSet& set, int type) {
+  TwoLinkDirections d;
   for (std::size_t i = 0; i < 2; ++i) {
     const std::size_t j = static_cast<std::size_t>(held_point(type, static_cast<int>(i)));
     const Vec2& e = set.elbow[i][j][static_cast<std::size_t>(elbow_bit(type, static_cast<int>(i)))];
@@ -373,45 +302,13 @@ ChainDirections directions_of(const ArmsModel& m, const GraspSet& set, int type)
   return d;
 }
 
-// Halfway through a straight joint motion every link direction is the bisector of its two ends
-// (each link turns by less than half a turn), so the middle needs no trigonometry.
-ChainDirections halfway(const ChainDirections& a, const ChainDirections& b) {
-  ChainDirections h;
-  for (std::size_t i = 0; i < 2; ++i) {
-    h.link1[i] = (a.link1[i] + b.link1[i]).normalized();
-    h.link2[i] = (a.link2[i] + b.link2[i]).normalized();
-  }
-  return h;
-}
-
-double chains_clearance(const ArmsModel& m, const ChainDirections& d) {
-  const Vec2 e0 = m.base[0] + m.l1[0] * d.link1[0];
-  const Vec2 e1 = m.base[1] + m.l1[1] * d.link1[1];
-  return chains_clearance(m, e0, e0 + m.l2[0] * d.link2[0], e1, e1 + m.l2[1] * d.link2[1]);
-}
-
-// Is the straight joint motion between two configurations with clearances ca and cb free, both
-// arms' link points travelling at most `travel` (m, summed over the arms) along it? In the first
-// part t of it every point travels at most t * travel, so it is free when ca + cb > travel;
-// otherwise its two halves are tested the same way, from the clearance halfway, `depth` times.
-bool motion_clear(const ArmsModel& m, const ChainDirections& a, double ca, const ChainDirections& b,
-                  double cb, double travel, int depth) {
-  if (ca + cb > travel) return true;
-  if (depth == 0) return false;
-  const ChainDirections h = halfway(a, b);
-  const double ch = chains_clearance(m, h);
-  if (ch <= m.min_clearance) return false;
-  return motion_clear(m, a, ca, h, ch, 0.5 * travel, depth - 1) &&
-         motion_clear(m, h, ch, b, cb, 0.5 * travel, depth - 1);
-}
-
 // Halvings of a step's motion when its end clearances alone do not prove it free.
 constexpr int kMotionDepth = 3;
 
 // The types among `candidates` present at a and b whose grasp configurations are close (the
 // paper: each elbow moves about one translational increment or less; here also each link turns
 // at most closeness_max_turn_rad) and whose straight joint motion a -> b is free of collision
-// between the arms (motion_clear).
+// between the arms (the validity's two_link_motion_clear).
 TypeMask continuing_types(const ArmsModel& m, GraspSet& a, GraspSet& b, TypeMask candidates) {
   const TypeMask both = static_cast<TypeMask>(a.reach & b.reach & candidates);
   TypeMask out = 0;
@@ -443,8 +340,9 @@ TypeMask continuing_types(const ArmsModel& m, GraspSet& a, GraspSet& b, TypeMask
     const std::size_t ti = static_cast<std::size_t>(t);
     const double ca = a.clearance[ti];
     const double cb = b.clearance[ti];
-    if (ca + cb > travel || motion_clear(m, directions_of(m, a, t), ca, directions_of(m, b, t), cb,
-                                         travel, kMotionDepth)) {
+    if (ca + cb > travel ||
+        m.validity->two_link_motion_clear(directions_of(m, a, t), ca, directions_of(m, b, t), cb,
+                                          travel, kMotionDepth, clearance_range(m))) {
       out = static_cast<TypeMask>(out | (1u << t));
     }
   }
@@ -1211,8 +1109,8 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
 
   // bar path
   const double t_bar = context.elapsed_ms();
-  const ArmsModel arms = make_arms_model(scene, settings, {dx, dy, dtheta});
   const Validity validity(scene, {}, kPlannerProof);
+  const ArmsModel arms = make_arms_model(scene, validity, settings, {dx, dy, dtheta});
   const Search search{scene, settings, grid, potential, arms, validity, context, 0.25, 0.8};
   BarPath path;
   const SearchEnd end = search_bar_path(search, path);

@@ -1,7 +1,6 @@
 #include "dualarm/planner3.h"
 
 #include "dualarm/bar_grid.h"
-#include "dualarm/collision.h"
 #include "dualarm/detmath.h"
 #include "dualarm/geometry.h"
 #include "dualarm/kinematics.h"
@@ -299,7 +298,7 @@ class GridMemo {
     bool potential_known = false;
     double u = 0.0;
     bool collision_known = false;
-    CollisionResult collision{};  // check_collision's answer
+    CollisionResult collision{};  // first_collision's answer
     bool within_limits = false;   // and within_joint_limits's: is_free is both
   };
 
@@ -559,10 +558,10 @@ class Search {
     }
   }
 
-  // check_collision of a grid point's configuration `c`, kept in `known` (when not null) with
-  // whether `c` is within the joints' limits.
+  // The first collision of a grid point's configuration `c`, kept in `known` (when not null)
+  // with whether `c` is within the joints' limits.
   CollisionResult collision_of(const Config& c, GridMemo::Point* known) const {
-    const CollisionResult r = check_collision(validity_.model, c);
+    const CollisionResult r = validity_.first_collision(c);
     if (known != nullptr) {
       known->collision_known = true;
       known->collision = r;
@@ -890,7 +889,7 @@ class Search {
     std::vector<std::pair<Config, Config>> blocked;  // motions that verify found blocked
     auto take = [&](const Config& n) {
       ++motions;
-      const CollisionResult r = check_collision(validity_.model, n);
+      const CollisionResult r = validity_.first_collision(n);
 
       if (!r.free) {
         if ((r.a.kind == BodyKind::Link && r.b.kind == BodyKind::Link && r.a.arm != r.b.arm)) {

@@ -94,6 +94,7 @@ using Clearances = std::array<double, 4>;
 // Conservative advancement over one motion (see Validity::prove_motion).
 struct Prover {
   const Validity& v;
+  const CollisionModel& model;
   const Config& a;
   const Config& b;
   const std::function<bool()>* keep_going;
@@ -110,10 +111,9 @@ struct Prover {
   Clearances clearances(const std::array<ArmPoints, 2>& points, const Segment& bar) const {
     const double inf = std::numeric_limits<double>::infinity();
     const bool same = v.scene->arms_layer == ArmsLayer::Same;
-    return {same ? arm_scene_clearance(v.model, 0, points[0], bar) : inf,
-            same ? arm_scene_clearance(v.model, 1, points[1], bar) : inf,
-            points_clearance(*v.scene, points),
-            bar_moves ? bar_scene_clearance(v.model, bar) : inf};
+    return {same ? arm_scene_clearance(model, 0, points[0], bar) : inf,
+            same ? arm_scene_clearance(model, 1, points[1], bar) : inf,
+            points_clearance(*v.scene, points), bar_moves ? bar_scene_clearance(model, bar) : inf};
   }
 
   // The clearances at t, or nullopt with `out` saying why when the configuration there collides
@@ -129,7 +129,7 @@ struct Prover {
     const double least = *std::min_element(c.begin(), c.end());
     // a clearance not positive is a collision, which the exact test names
     if (!(least > 0.0)) {
-      const CollisionResult r = check_collision(v.model, s.points, bar, !bar_moves);
+      const CollisionResult r = check_collision(model, s.points, bar, !bar_moves);
       if (!r.free) {
         out.verdict = MotionVerdict::Collides;
         out.t = t;
@@ -178,6 +178,61 @@ struct Prover {
   }
 };
 
+double cross2(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+// A link as a segment from `a` along `d`, with 1 / |d|^2 known from the arm's link length.
+struct LinkSegment {
+  Vec2 a{};
+  Vec2 d{};
+  double inv_len2 = 0.0;  // 1/m^2
+};
+
+double point_link_sq(const Vec2& p, const LinkSegment& s) {
+  const Vec2 ap = p - s.a;
+  const double t = std::clamp(ap.dot(s.d) * s.inv_len2, 0.0, 1.0);
+  return (ap - t * s.d).squaredNorm();
+}
+
+// Squared distance of two closed segments: 0 when they cross, else the nearest end point.
+double links_sq(const LinkSegment& s, const LinkSegment& t) {
+  const Vec2 s1 = s.a + s.d;
+  const Vec2 t1 = t.a + t.d;
+  const double o1 = cross2(s.d, t.a - s.a);
+  const double o2 = cross2(s.d, t1 - s.a);
+  const double o3 = cross2(t.d, s.a - t.a);
+  const double o4 = cross2(t.d, s1 - t.a);
+  if (((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0)) &&
+      ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0))) {
+    return 0.0;
+  }
+  return std::min(std::min(point_link_sq(s.a, t), point_link_sq(s1, t)),
+                  std::min(point_link_sq(t.a, s), point_link_sq(t1, s)));
+}
+
+// Squared gap between the boxes of two segments: a lower bound of their squared distance.
+double box_gap_sq(const LinkSegment& s, const LinkSegment& t) {
+  const Vec2 s1 = s.a + s.d;
+  const Vec2 t1 = t.a + t.d;
+  const double gx = std::max({0.0, std::min(t.a.x(), t1.x()) - std::max(s.a.x(), s1.x()),
+                              std::min(s.a.x(), s1.x()) - std::max(t.a.x(), t1.x())});
+  const double gy = std::max({0.0, std::min(t.a.y(), t1.y()) - std::max(s.a.y(), s1.y()),
+                              std::min(s.a.y(), s1.y()) - std::max(t.a.y(), t1.y())});
+  return gx * gx + gy * gy;
+}
+
+// Halfway through a straight joint motion every link direction is the bisector of its two ends
+// (each link turns by less than half a turn), so the middle needs no trigonometry.
+TwoLinkDirections halfway(const TwoLinkDirections& a, const TwoLinkDirections& b) {
+  TwoLinkDirections h;
+  for (std::size_t i = 0; i < 2; ++i) {
+    h.link1[i] = (a.link1[i] + b.link1[i]).normalized();
+    h.link2[i] = (a.link2[i] + b.link2[i]).normalized();
+  }
+  return h;
+}
+
 }  // namespace
 
 double motion_steps_unbounded(const Scene& scene, const Config& a, const Config& b,
@@ -212,14 +267,25 @@ long motion_steps(const Scene& scene, const Config& a, const Config& b,
 
 Validity::Validity(const Scene& s, SamplingSettings sampling_settings, ProofSettings proof_settings)
     : scene(&s),
-      model(make_collision_model(s)),
       sampling(sampling_settings),
-      proof(proof_settings) {
+      proof(proof_settings),
+      model_(make_collision_model(s)) {
   assert(sampling.joint_step_rad > 0.0 && sampling.travel_step_fraction > 0.0);
+  if (s.arms[0].links.size() == 2 && s.arms[1].links.size() == 2) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      const Arm& arm = s.arms[i];
+      two_link_.base[i] = arm.base;
+      two_link_.l1[i] = arm.links[0];
+      two_link_.l2[i] = arm.links[1];
+      two_link_.inv_l1sq[i] = 1.0 / (two_link_.l1[i] * two_link_.l1[i]);
+      two_link_.inv_l2sq[i] = 1.0 / (two_link_.l2[i] * two_link_.l2[i]);
+    }
+    two_link_.radii = s.arms[0].radius + s.arms[1].radius;
+  }
 }
 
 bool Validity::is_free(const Config& c) const {
-  return within_joint_limits(*scene, c) && check_collision(model, c).free;
+  return within_joint_limits(*scene, c) && check_collision(model_, c).free;
 }
 
 bool Validity::is_motion_free(const Config& a, const Config& b) const {
@@ -239,6 +305,7 @@ MotionProof Validity::prove_motion(const Config& a, const Config& b,
   const double t1 = arm_travel(scene->arms[1], a.arms[1], b.arms[1]);
   const double tb = bar_travel(*scene, a.object, b.object);
   Prover prover{*this,
+                model_,
                 a,
                 b,
                 keep_going,
@@ -247,7 +314,7 @@ MotionProof Validity::prove_motion(const Config& a, const Config& b,
                 bar_segment(scene->object, a.object)};
   // a fixed bar's pairs with the wall and the obstacles are the same all along
   if (!bar_moves) {
-    if (const CollisionResult r = check_bar_collision(model, a.object); !r.free) {
+    if (const CollisionResult r = check_bar_collision(model_, a.object); !r.free) {
       prover.out.verdict = MotionVerdict::Collides;
       prover.out.pair = r;
       return prover.out;
@@ -275,6 +342,85 @@ bool Validity::proves_motion_free(const Config& a, double clearance_a, const Con
   const double travel = arm_travel(scene->arms[0], a.arms[0], b.arms[0]) +
                         arm_travel(scene->arms[1], a.arms[1], b.arms[1]);
   return clearance_a + clearance_b - travel > kRoundingSlack + 2.0 * proof.margin_m;
+}
+
+CollisionResult Validity::first_collision(const Config& c) const {
+  return check_collision(model_, c);
+}
+
+CollisionResult Validity::first_collision(const std::array<ArmPoints, 2>& arms,
+                                          const Pose& object) const {
+  return check_collision(model_, arms, object);
+}
+
+bool Validity::are_arms_free(const std::array<ArmPoints, 2>& arms, const Segment& bar_axis,
+                             bool arm1_known_clear) const {
+  return check_collision(model_, arms, bar_axis, true, arm1_known_clear).free;
+}
+
+bool Validity::is_bar_free(const Pose& object, double margin_m) const {
+  return check_bar_collision(model_, object, margin_m).free;
+}
+
+bool Validity::is_bar_free(const Segment& bar_axis) const {
+  return check_bar_collision(model_, bar_axis).free;
+}
+
+bool Validity::is_arm_clear_of_scene(int arm, const ArmPoints& points) const {
+  return arm_clear_of_scene(model_, arm, points);
+}
+
+bool Validity::is_arm_clear_of_bar(int arm, const ArmPoints& points,
+                                   const Segment& bar_axis) const {
+  return arm_clear_of_bar(model_, arm, points, bar_axis);
+}
+
+bool Validity::are_arms_clear_of_each_other(const std::array<ArmPoints, 2>& arms) const {
+  return arms_clear_of_each_other(model_, arms);
+}
+
+double Validity::two_link_clearance(const std::array<Vec2, 2>& elbow,
+                                    const std::array<Vec2, 2>& effector,
+                                    const ClearanceRange& range) const {
+  assert(scene->arms[0].links.size() == 2 && scene->arms[1].links.size() == 2);
+  const TwoLinkArms& m = two_link_;
+  const std::array<LinkSegment, 2> arm0{
+      LinkSegment{m.base[0], elbow[0] - m.base[0], m.inv_l1sq[0]},
+      LinkSegment{elbow[0], effector[0] - elbow[0], m.inv_l2sq[0]}};
+  const std::array<LinkSegment, 2> arm1{
+      LinkSegment{m.base[1], elbow[1] - m.base[1], m.inv_l1sq[1]},
+      LinkSegment{elbow[1], effector[1] - elbow[1], m.inv_l2sq[1]}};
+  const double limit = range.cap_m + m.radii;
+  const double touch = std::max(0.0, range.floor_m + m.radii);
+  double best2 = limit * limit;
+  for (const LinkSegment& s : arm0) {
+    for (const LinkSegment& t : arm1) {
+      if (box_gap_sq(s, t) >= best2) continue;
+      best2 = std::min(best2, links_sq(s, t));
+      if (best2 <= touch * touch) return range.floor_m;
+    }
+  }
+  return std::min(std::sqrt(best2) - m.radii, range.cap_m);
+}
+
+double Validity::two_link_clearance(const TwoLinkDirections& d, const ClearanceRange& range) const {
+  const TwoLinkArms& m = two_link_;
+  const Vec2 e0 = m.base[0] + m.l1[0] * d.link1[0];
+  const Vec2 e1 = m.base[1] + m.l1[1] * d.link1[1];
+  return two_link_clearance({e0, e1}, {e0 + m.l2[0] * d.link2[0], e1 + m.l2[1] * d.link2[1]},
+                            range);
+}
+
+bool Validity::two_link_motion_clear(const TwoLinkDirections& a, double ca,
+                                     const TwoLinkDirections& b, double cb, double travel_m,
+                                     int depth, const ClearanceRange& range) const {
+  if (ca + cb > travel_m) return true;
+  if (depth == 0) return false;
+  const TwoLinkDirections h = halfway(a, b);
+  const double ch = two_link_clearance(h, range);
+  if (ch <= range.floor_m) return false;
+  return two_link_motion_clear(a, ca, h, ch, 0.5 * travel_m, depth - 1, range) &&
+         two_link_motion_clear(h, ch, b, cb, 0.5 * travel_m, depth - 1, range);
 }
 
 }  // namespace dualarm

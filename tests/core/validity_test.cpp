@@ -138,7 +138,7 @@ void check_refusal(const Validity& v, const Config& a, const Config& b) {
     c.object = {std::lerp(a.object.x, b.object.x, proof.t),
                 std::lerp(a.object.y, b.object.y, proof.t),
                 std::lerp(a.object.theta, b.object.theta, proof.t)};
-    CHECK_FALSE(check_collision(v.model, c).free);
+    CHECK_FALSE(v.first_collision(c).free);
   } else {
     CHECK(proof.verdict == MotionVerdict::NotProven);
     CHECK(proof.clearance_m < 1e-6);

@@ -79,6 +79,20 @@ struct ArmsProbe {
   double clearance = 0.0;  // m, arms above: their links' distance less their radii and epsilon
 };
 
+/// Two 2-link arms by the directions of their links (unit vectors, absolute): the form in which
+/// Planner 1 moves them.
+struct TwoLinkDirections {
+  std::array<Vec2, 2> link1{};
+  std::array<Vec2, 2> link2{};
+};
+
+/// The range of the arms' fast clearance: at or below floor_m the arms count as touching (the
+/// answer is floor_m), and no answer exceeds cap_m (pairs of links farther apart are culled).
+struct ClearanceRange {
+  double floor_m = 0.0;  // m
+  double cap_m = 0.0;    // m
+};
+
 /// Configuration validity: collision model of the scene plus joint limits.
 struct Validity {
   explicit Validity(const Scene& scene, SamplingSettings sampling = {}, ProofSettings proof = {});
@@ -114,10 +128,68 @@ struct Validity {
   bool proves_motion_free(const Config& a, double clearance_a, const Config& b,
                           double clearance_b) const;
 
+  /// The first colliding pair of `c` in check_collision's order, or free; joint limits are not
+  /// tested (is_free is this and within_joint_limits).
+  CollisionResult first_collision(const Config& c) const;
+  /// The same with the arms' joint points computed.
+  CollisionResult first_collision(const std::array<ArmPoints, 2>& arms, const Pose& object) const;
+  /// Whether the arms at `arms` are free with the bar on `bar_axis`, for callers that test many
+  /// arms at one bar pose: the bar's own pairs are taken as free (is_bar_free said so), and arm
+  /// 1's with the wall and the obstacles too when `arm1_known_clear` (is_arm_clear_of_scene).
+  bool are_arms_free(const std::array<ArmPoints, 2>& arms, const Segment& bar_axis,
+                     bool arm1_known_clear) const;
+
+  /// Whether the bar at `object`, its radius grown by `margin_m`, is clear of the wall and the
+  /// obstacles: its own pairs of is_free (margin 0), which no arm changes.
+  bool is_bar_free(const Pose& object, double margin_m = 0.0) const;
+  /// The same with the bar's segment given.
+  bool is_bar_free(const Segment& bar_axis) const;
+  /// Whether arm `arm`'s links at `points` are clear of the wall and the obstacles (layer "same").
+  bool is_arm_clear_of_scene(int arm, const ArmPoints& points) const;
+  /// Whether arm `arm`'s links at `points` are clear of the bar on `bar_axis` (layer "same", the
+  /// gripping tip exempt).
+  bool is_arm_clear_of_bar(int arm, const ArmPoints& points, const Segment& bar_axis) const;
+  /// Whether the two arms' links are clear of each other. With the bar's pairs and each arm's
+  /// pairs with the scene and the bar, they are all the pairs of is_free in layer "same".
+  bool are_arms_clear_of_each_other(const std::array<ArmPoints, 2>& arms) const;
+
+  /// The fast path for two 2-link arms above the bar (Planner 1's grasp types): m, the distance
+  /// between the arms' links, their bases to `elbow` to `effector`, less the arms' radii, within
+  /// `range`. Where it exceeds kContactEpsilon the arms are apart for first_collision too (the
+  /// test agrees with it on many configurations); it differs from probe_arms's clearance by the
+  /// contact epsilon and rounding, and computes no square root below the floor.
+  double two_link_clearance(const std::array<Vec2, 2>& elbow, const std::array<Vec2, 2>& effector,
+                            const ClearanceRange& range) const;
+  /// The same with the arms' links given by their directions.
+  double two_link_clearance(const TwoLinkDirections& d, const ClearanceRange& range) const;
+  /// Whether the straight joint motion a -> b of two 2-link arms (fixed bar, arms above), of
+  /// clearances ca and cb (two_link_clearance) and along which the arms' link points travel at
+  /// most `travel_m` (summed over the arms), keeps the arms apart: in the first part t of it every
+  /// point travels at most t * travel_m, so it does when ca + cb > travel_m; otherwise its two
+  /// halves are tested the same way from the clearance halfway (each link's direction there is
+  /// the bisector of its ends'), `depth` times. A motion with a clearance at or below the floor
+  /// is not proven.
+  bool two_link_motion_clear(const TwoLinkDirections& a, double ca, const TwoLinkDirections& b,
+                             double cb, double travel_m, int depth,
+                             const ClearanceRange& range) const;
+
   const Scene* scene;
-  CollisionModel model;
   SamplingSettings sampling;
   ProofSettings proof;
+
+ private:
+  // What two_link_clearance needs of the arms, when both have two links.
+  struct TwoLinkArms {
+    std::array<Vec2, 2> base{};
+    std::array<double, 2> l1{};        // m
+    std::array<double, 2> l2{};        // m
+    std::array<double, 2> inv_l1sq{};  // 1/m^2
+    std::array<double, 2> inv_l2sq{};  // 1/m^2
+    double radii = 0.0;                // m, sum of the two arms' radii
+  };
+
+  CollisionModel model_;
+  TwoLinkArms two_link_{};
 };
 
 }  // namespace dualarm
