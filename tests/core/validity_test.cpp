@@ -614,4 +614,112 @@ TEST_CASE("a proof stops at a graze below its floor and within its budget", "[va
   }
 }
 
+namespace {
+
+// Elbows and effectors of both 2-link arms of `c`, and their links' directions.
+struct TwoLinkPoints {
+  std::array<Vec2, 2> elbow{};
+  std::array<Vec2, 2> effector{};
+  TwoLinkDirections directions{};
+};
+
+TwoLinkPoints two_link_points(const Scene& scene, const Config& c) {
+  TwoLinkPoints out;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Arm& arm = scene.arms[i];
+    const ArmPoints p = forward_kinematics(arm, c.arms[i]);
+    out.elbow[i] = p.p[1];
+    out.effector[i] = p.effector();
+    out.directions.link1[i] = (p.p[1] - arm.base) / arm.links[0];
+    out.directions.link2[i] = (p.effector() - p.p[1]) / arm.links[1];
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the two-link fast path never finds the arms apart where the exact model has them touch",
+          "[validity]") {
+  const Scene scene = parse_scene(kAboveScene);
+  const Validity v(scene);
+  const ClearanceRange wide{0.0, 100.0};
+  SplitMix rng{23};
+  int apart = 0;
+  int touching = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    Config c = scene.start;
+    for (auto& arm : c.arms) {
+      for (double& q : arm) q = rng.uniform(-kPi, kPi);
+    }
+    const TwoLinkPoints p = two_link_points(scene, c);
+    const double fast = v.two_link_clearance(p.elbow, p.effector, wide);
+    const bool exact_free = v.first_collision(c).free;
+    INFO("trial " << trial << ", fast clearance " << fast);
+    if (fast > kContactEpsilon) CHECK(exact_free);
+    if (exact_free) CHECK(fast > 0.0);
+    // the same distance as the exact model's, which is less the contact epsilon too
+    if (fast > 0.0) {
+      CHECK_THAT(fast,
+                 Catch::Matchers::WithinAbs(v.probe_arms(c).clearance + kContactEpsilon, 1e-12));
+      // and the same from the links' directions
+      CHECK_THAT(v.two_link_clearance(p.directions, wide), Catch::Matchers::WithinAbs(fast, 1e-12));
+    } else {
+      CHECK(fast == 0.0);
+    }
+    (exact_free ? apart : touching) += 1;
+  }
+  CHECK(apart > 500);
+  CHECK(touching > 500);
+}
+
+TEST_CASE("the two-link fast path answers within its floor and its cap", "[validity]") {
+  const Scene scene = parse_scene(kAboveScene);
+  const Validity v(scene);
+  // 2 m apart less the radii: 1.8 m of clearance
+  const TwoLinkPoints p = two_link_points(scene, arms_at(scene, {kPi, 0.0}, {kPi / 2.0, 0.0}));
+  CHECK_THAT(v.two_link_clearance(p.elbow, p.effector, {0.0, 100.0}),
+             Catch::Matchers::WithinAbs(1.8, 1e-12));
+  CHECK(v.two_link_clearance(p.elbow, p.effector, {0.0, 1.0}) == 1.0);
+  CHECK(v.two_link_clearance(p.elbow, p.effector, {2.0, 3.0}) == 2.0);
+}
+
+TEST_CASE("every motion the two-link fast path keeps apart, the exact proof finds free",
+          "[validity]") {
+  const Scene scene = parse_scene(kAboveScene);
+  const Validity v(scene);
+  const ClearanceRange range{0.0, 100.0};
+  SplitMix rng{29};
+  int proven = 0;
+  int halved = 0;  // proven only by testing halves
+  for (int trial = 0; trial < 600; ++trial) {
+    Config a = scene.start;
+    for (auto& arm : a.arms) {
+      for (double& q : arm) q = rng.uniform(-kPi, kPi);
+    }
+    Config b = a;
+    for (auto& arm : b.arms) {
+      for (double& q : arm) q += rng.uniform(-0.4, 0.4);
+    }
+    if (!v.is_free(a) || !v.is_free(b)) continue;
+    // the bound on the travel of the arms' link points, summed over the arms
+    double travel = 0.0;
+    for (std::size_t i = 0; i < 2; ++i) {
+      const double turn1 = std::abs(b.arms[i][0] - a.arms[i][0]);
+      const double turn2 = turn1 + std::abs(b.arms[i][1] - a.arms[i][1]);
+      travel += scene.arms[i].links[0] * turn1 + scene.arms[i].links[1] * turn2;
+    }
+    const TwoLinkPoints pa = two_link_points(scene, a);
+    const TwoLinkPoints pb = two_link_points(scene, b);
+    const double ca = v.two_link_clearance(pa.elbow, pa.effector, range);
+    const double cb = v.two_link_clearance(pb.elbow, pb.effector, range);
+    if (!v.two_link_motion_clear(pa.directions, ca, pb.directions, cb, travel, 3, range)) continue;
+    ++proven;
+    if (!(ca + cb > travel)) ++halved;
+    INFO("trial " << trial);
+    CHECK(v.prove_motion(a, b).verdict == MotionVerdict::Free);
+  }
+  CHECK(proven > 50);
+  CHECK(halved > 5);
+}
+
 }  // namespace dualarm
