@@ -7,9 +7,13 @@
 #include <cassert>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace dualarm {
 namespace {
@@ -106,181 +110,208 @@ CgraspGrid refuse(CgraspGrid g, std::string message) {
   return g;
 }
 
-}  // namespace
-
-std::array<double, 2> CgraspGrid::arm2_angles(long cell) const {
-  const long base_cells = static_cast<long>(n) * n * n;
-  const long base = stored(cell % base_cells);
-  const bool minus = cell >= base_cells;
-  const std::size_t at =
-      3 * static_cast<std::size_t>(CgraspCells::rank(data->base_bits, data->base_rank, base));
-  const double q1 = data->arm2[at + (minus ? 1 : 0)];
-  const double c = data->arm2[at + 2];
-  return {q1, minus ? -c : c};
-}
-
-CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array<int, 2> pairing,
-                        const CgraspSettings& settings, PlanContext& context) {
-  CgraspGrid g;
-  g.pairing = pairing;
+// Why the scene or the settings cannot have a C_grasp grid, if they cannot.
+std::optional<std::string> unusable(const Scene& scene, std::array<int, 2> pairing,
+                                    const CgraspSettings& settings) {
   if (scene.arms_layer != ArmsLayer::Same) {
-    return refuse(g, "C_grasp needs the arms in the bar's plane (arms_layer \"same\")");
+    return "C_grasp needs the arms in the bar's plane (arms_layer \"same\")";
   }
   for (const Arm& arm : scene.arms) {
     if (arm.joints() != 2) {
-      return refuse(g, "C_grasp needs two 2-link arms; arm '" + arm.name + "' has " +
-                           std::to_string(arm.joints()) + " links");
+      return "C_grasp needs two 2-link arms; arm '" + arm.name + "' has " +
+             std::to_string(arm.joints()) + " links";
     }
   }
   if (!(pairing == std::array<int, 2>{0, 1} || pairing == std::array<int, 2>{1, 0})) {
-    return refuse(g, "grasp pairing must be {0, 1} or {1, 0}");
+    return "grasp pairing must be {0, 1} or {1, 0}";
   }
   if (settings.cells_per_turn < 4 || settings.cells_per_turn > 4096) {
-    return refuse(g, "cells_per_turn must be between 4 and 4096, not " +
-                         std::to_string(settings.cells_per_turn));
+    return "cells_per_turn must be between 4 and 4096, not " +
+           std::to_string(settings.cells_per_turn);
   }
   const double n3 = 2.0 * std::pow(static_cast<double>(settings.cells_per_turn), 3.0);
   if (!(n3 <= static_cast<double>(settings.max_cells))) {
-    return refuse(g, "a C_grasp grid of " + std::to_string(settings.cells_per_turn) +
-                         " cells per turn has more than max_cells (" +
-                         std::to_string(settings.max_cells) + ") cells");
+    return "a C_grasp grid of " + std::to_string(settings.cells_per_turn) +
+           " cells per turn has more than max_cells (" + std::to_string(settings.max_cells) +
+           ") cells";
   }
   // 1.5 * cells must index the arm-2 table with a 32-bit long (wasm), whatever max_cells says
   if (n3 > kMaxCells) {
-    return refuse(g, "a C_grasp grid of " + std::to_string(settings.cells_per_turn) +
-                         " cells per turn has more cells than can be indexed (2^30)");
+    return "a C_grasp grid of " + std::to_string(settings.cells_per_turn) +
+           " cells per turn has more cells than can be indexed (2^30)";
   }
   if (!(settings.closeness_increments > 0.0 && std::isfinite(settings.closeness_increments))) {
-    return refuse(g, "closeness_increments must be a positive number");
+    return std::string("closeness_increments must be a positive number");
   }
   if (!(settings.glue_increments >= 0.0 && std::isfinite(settings.glue_increments))) {
-    return refuse(g, "glue_increments must be a number >= 0");
+    return std::string("glue_increments must be a number >= 0");
   }
-  assert(validity.scene == &scene);
+  return std::nullopt;
+}
 
-  const int n = settings.cells_per_turn;
-  g.n = n;
-  g.step = kTwoPi / n;
-  g.closeness_rad = settings.closeness_increments * g.step;
-  g.glue_rad = settings.glue_increments * g.step;
-  const long base_cells = static_cast<long>(n) * n * n;
-  auto storage = std::make_shared<CgraspCells>();
-  CgraspCells& d = *storage;
-  g.data = storage;  // read through g as it fills (psi_shift is 0)
-  d.state.assign(static_cast<std::size_t>(2 * base_cells), CellState::Blocked);
-  const std::size_t blocks = static_cast<std::size_t>((2 * base_cells + 63) / 64);
-  const std::size_t base_blocks = static_cast<std::size_t>((base_cells + 63) / 64);
-  d.base_bits.assign(base_blocks, 0);
+// False, with the grid's status saying so, when the context says stop.
+bool keep_going(CgraspGrid& g, PlanContext& context, double fraction, const char* phase,
+                const char* message) {
+  if (context.keep_going(fraction, phase)) return true;
+  g.status = context.stop_status();
+  g.message = message;
+  return false;
+}
 
-  const double t0 = context.elapsed_ms();
-  const Arm& arm1 = scene.arms[0];
-  const Arm& arm2 = scene.arms[1];
+constexpr const char* kStoppedTesting = "stopped while testing the C_grasp cells";
+constexpr const char* kStoppedGrouping = "stopped while grouping the C_grasp cells";
+
+// Tests the cells of the grid being built, slice by slice: a slice (i, j) is arm 1's joint
+// angles, its cells k the bar's angle psi, each with arm 2's two IK branches.
+struct CellTester {
+  const Scene& scene;
+  const Validity& validity;
+  const CgraspGrid& g;
+  CgraspCells& d;
+  std::array<int, 2> pairing;
+  long base_cells = 0;
   std::array<ArmPoints, 2> points{};
   // ik_2link's reach, with its default tolerance
-  const double reach_inner = std::abs(arm2.links[0] - arm2.links[1]) - 1e-12;
-  const double reach_outer = arm2.links[0] + arm2.links[1] + 1e-12;
+  double reach_inner = 0.0;
+  double reach_outer = 0.0;
+
+  void mark_unreachable(long base) {
+    d.state[static_cast<std::size_t>(base)] = CellState::Unreachable;
+    d.state[static_cast<std::size_t>(base_cells + base)] = CellState::Unreachable;
+  }
+
+  void test_slice(int i, int j, long& collision_checks) {
+    const Arm& arm1 = scene.arms[0];
+    const int n = g.n;
+    const std::array<double, 2> q1{held_joint_angle(arm1, 0, grid_angle(g, i)),
+                                   held_joint_angle(arm1, 1, grid_angle(g, j))};
+    if (!joints_within_limits(arm1, q1)) return;  // the slice stays blocked
+    forward_kinematics(arm1, q1, points[0]);      // shared by the whole slice
+    const double phi = q1[0] + q1[1];
+    // Arm 1 against the wall and the obstacles does not depend on psi or arm 2: tested once
+    // for the slice, which is blocked without further tests when it collides.
+    const bool arm1_blocked = !validity.is_arm_clear_of_scene(0, points[0]);
+    for (int k = 0; k < n; ++k) {
+      const long base = (static_cast<long>(i) * n + j) * n + k;
+      test_cell(base, phi + grid_angle(g, k), arm1_blocked, collision_checks);
+    }
+  }
+
+  // The cell `base` of both branches, the bar at angle theta.
+  void test_cell(long base, double theta, bool arm1_blocked, long& collision_checks) {
+    const Arm& arm2 = scene.arms[1];
+    // one sine and cosine of the bar's angle serve its pose, its axis and arm 2's target
+    double st = 0.0;
+    double ct = 0.0;
+    const Pose pose = bar_pose(scene.object, pairing[0], points[0].effector(), theta, st, ct);
+    const Vec2 target = grasp_point(scene.object, pose, pairing[1], st, ct);
+    // ik_2link's own test of reach, before its trigonometry: a cell out of reach is
+    // unreachable, one whose arm 1 or bar collides is blocked without solving arm 2
+    const double reach = (target - arm2.base).norm();
+    if (!(reach >= reach_inner && reach <= reach_outer)) {
+      mark_unreachable(base);
+      return;
+    }
+    // the bar's own pairs, once for both branches
+    const Segment axis = bar_segment(scene.object, pose, st, ct);
+    if (arm1_blocked || !validity.is_bar_free(axis)) return;
+    const Ik2Result ik = ik_2link(arm2.base, arm2.links[0], arm2.links[1], target);
+    if (ik.count == 0) {  // not after the test above; kept for safety
+      mark_unreachable(base);
+      return;
+    }
+    bool any_free = false;
+    for (int b = 0; b < 2; ++b) {
+      const Ik2& s = ik.solutions[static_cast<std::size_t>(b)];
+      const std::array<double, 2> q2{held_joint_angle(arm2, 0, s.q1),
+                                     held_joint_angle(arm2, 1, s.q2)};
+      if (!joints_within_limits(arm2, q2)) continue;
+      forward_kinematics(arm2, q2, points[1]);
+      ++collision_checks;
+      if (validity.are_arms_free(points, axis, true)) {
+        d.state[static_cast<std::size_t>(b * base_cells + base)] = CellState::Free;
+        any_free = true;
+      }
+    }
+    if (any_free) {  // bases come in increasing order: the arm-2 table stays in rank order
+      d.base_bits[static_cast<std::size_t>(base >> 6)] |= std::uint64_t{1} << (base & 63);
+      d.arm2.push_back(static_cast<float>(ik.solutions[0].q1));
+      d.arm2.push_back(static_cast<float>(ik.solutions[1].q1));
+      d.arm2.push_back(static_cast<float>(ik.solutions[0].q2));
+    }
+  }
+};
+
+// Every cell's state, and the bases with a free cell (their arm-2 angles stored in order).
+bool test_cells(const Scene& scene, const Validity& validity, std::array<int, 2> pairing,
+                CgraspGrid& g, CgraspCells& d, PlanContext& context) {
+  const int n = g.n;
+  const long base_cells = static_cast<long>(n) * n * n;
+  d.state.assign(static_cast<std::size_t>(2 * base_cells), CellState::Blocked);
+  d.base_bits.assign(static_cast<std::size_t>((base_cells + 63) / 64), 0);
+  const Arm& arm2 = scene.arms[1];
+  CellTester tester{scene,
+                    validity,
+                    g,
+                    d,
+                    pairing,
+                    base_cells,
+                    {},
+                    std::abs(arm2.links[0] - arm2.links[1]) - 1e-12,
+                    arm2.links[0] + arm2.links[1] + 1e-12};
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       const double fraction = 0.8 * static_cast<double>(i * n + j) / static_cast<double>(n * n);
-      if (!context.keep_going(fraction, "cgrasp grid")) {
-        g.status = context.stop_status();
-        g.message = "stopped while testing the C_grasp cells";
-        return g;
-      }
-      const std::array<double, 2> q1{held_joint_angle(arm1, 0, grid_angle(g, i)),
-                                     held_joint_angle(arm1, 1, grid_angle(g, j))};
-      if (!joints_within_limits(arm1, q1)) continue;  // the slice stays blocked
-      forward_kinematics(arm1, q1, points[0]);        // shared by the whole slice
-      const double phi = q1[0] + q1[1];
-      // Arm 1 against the wall and the obstacles does not depend on psi or arm 2: tested once
-      // for the slice, which is blocked without further tests when it collides.
-      const bool arm1_blocked = !validity.is_arm_clear_of_scene(0, points[0]);
-      for (int k = 0; k < n; ++k) {
-        const long base = (static_cast<long>(i) * n + j) * n + k;
-        // one sine and cosine of the bar's angle serve its pose, its axis and arm 2's target
-        double st = 0.0;
-        double ct = 0.0;
-        const Pose pose = bar_pose(scene.object, pairing[0], points[0].effector(),
-                                   phi + grid_angle(g, k), st, ct);
-        const Vec2 target = grasp_point(scene.object, pose, pairing[1], st, ct);
-        // ik_2link's own test of reach, before its trigonometry: a cell out of reach is
-        // unreachable, one whose arm 1 or bar collides is blocked without solving arm 2
-        const double reach = (target - arm2.base).norm();
-        if (!(reach >= reach_inner && reach <= reach_outer)) {
-          d.state[static_cast<std::size_t>(base)] = CellState::Unreachable;
-          d.state[static_cast<std::size_t>(base_cells + base)] = CellState::Unreachable;
-          continue;
-        }
-        // the bar's own pairs, once for both branches
-        const Segment axis = bar_segment(scene.object, pose, st, ct);
-        if (arm1_blocked || !validity.is_bar_free(axis)) continue;
-        const Ik2Result ik = ik_2link(arm2.base, arm2.links[0], arm2.links[1], target);
-        if (ik.count == 0) {  // not after the test above; kept for safety
-          d.state[static_cast<std::size_t>(base)] = CellState::Unreachable;
-          d.state[static_cast<std::size_t>(base_cells + base)] = CellState::Unreachable;
-          continue;
-        }
-        bool any_free = false;
-        for (int b = 0; b < 2; ++b) {
-          const Ik2& s = ik.solutions[static_cast<std::size_t>(b)];
-          const std::array<double, 2> q2{held_joint_angle(arm2, 0, s.q1),
-                                         held_joint_angle(arm2, 1, s.q2)};
-          if (!joints_within_limits(arm2, q2)) continue;
-          forward_kinematics(arm2, q2, points[1]);
-          ++g.collision_checks;
-          if (validity.are_arms_free(points, axis, true)) {
-            d.state[static_cast<std::size_t>(b * base_cells + base)] = CellState::Free;
-            any_free = true;
-          }
-        }
-        if (any_free) {  // bases come in increasing order: the arm-2 table stays in rank order
-          d.base_bits[static_cast<std::size_t>(base >> 6)] |= std::uint64_t{1} << (base & 63);
-          d.arm2.push_back(static_cast<float>(ik.solutions[0].q1));
-          d.arm2.push_back(static_cast<float>(ik.solutions[1].q1));
-          d.arm2.push_back(static_cast<float>(ik.solutions[0].q2));
-        }
-      }
+      if (!keep_going(g, context, fraction, "cgrasp grid", kStoppedTesting)) return false;
+      tester.test_slice(i, j, g.collision_checks);
     }
   }
-  // the ranks of the bits, block by block
-  d.base_rank.assign(base_blocks, 0);
-  for (std::size_t b = 1; b < base_blocks; ++b) {
-    d.base_rank[b] = d.base_rank[b - 1] + CgraspCells::ones(d.base_bits[b - 1]);
+  return true;
+}
+
+// The ranks of the bits, block by block.
+std::vector<std::uint32_t> block_ranks(const std::vector<std::uint64_t>& bits) {
+  std::vector<std::uint32_t> rank(bits.size(), 0);
+  for (std::size_t b = 1; b < bits.size(); ++b) {
+    rank[b] = rank[b - 1] + CgraspCells::ones(bits[b - 1]);
   }
-  d.free_bits.assign(blocks, 0);
-  for (long c = 0; c < 2 * base_cells; ++c) {
-    if ((c & kCellsPerPoll) == 0 && !context.keep_going(0.8, "cgrasp grid")) {
-      g.status = context.stop_status();
-      g.message = "stopped while testing the C_grasp cells";
-      return g;
+  return rank;
+}
+
+// The ranks of the bases, the bits of the free cells and their ranks, and the cells' counts.
+bool index_cells(CgraspGrid& g, CgraspCells& d, PlanContext& context) {
+  const long cells = static_cast<long>(d.state.size());
+  d.base_rank = block_ranks(d.base_bits);
+  d.free_bits.assign(static_cast<std::size_t>((cells + 63) / 64), 0);
+  for (long c = 0; c < cells; ++c) {
+    if ((c & kCellsPerPoll) == 0 && !keep_going(g, context, 0.8, "cgrasp grid", kStoppedTesting)) {
+      return false;
     }
     if (d.state[static_cast<std::size_t>(c)] == CellState::Free) {
       d.free_bits[static_cast<std::size_t>(c >> 6)] |= std::uint64_t{1} << (c & 63);
     }
   }
-  d.free_rank.assign(blocks, 0);
-  for (std::size_t b = 1; b < blocks; ++b) {
-    d.free_rank[b] = d.free_rank[b - 1] + CgraspCells::ones(d.free_bits[b - 1]);
-  }
+  d.free_rank = block_ranks(d.free_bits);
   for (const CellState s : d.state) {
     if (s == CellState::Free) ++g.free_cells;
     if (s == CellState::Blocked) ++g.blocked_cells;
     if (s == CellState::Unreachable) ++g.unreachable_cells;
   }
-  const double t1 = context.elapsed_ms();
-  g.grid_ms = t1 - t0;
+  return true;
+}
 
-  // Union-find over the free cells, each joined to its +1 neighbour along every axis (in both
-  // sub-grids) and, from branch 0, to its own base cell in branch 1.
-  // The forest is over the free cells alone, numbered in cell order (their rank): the smaller
-  // number becomes the root, so a component's root is its first cell, as over all cells.
+// Union-find over the free cells, each joined to its +1 neighbour along every axis (in both
+// sub-grids) and, from branch 0, to its own base cell in branch 1.
+// The forest is over the free cells alone, numbered in cell order (their rank): the smaller
+// number becomes the root, so a component's root is its first cell, as over all cells.
+bool join_neighbours(CgraspGrid& g, const CgraspCells& d, std::vector<std::int32_t>& parent,
+                     PlanContext& context) {
+  const int n = g.n;
+  const long base_cells = static_cast<long>(n) * n * n;
   auto is_free = [&](long c) { return d.state[static_cast<std::size_t>(c)] == CellState::Free; };
   auto number = [&](long c) {
     return static_cast<std::int32_t>(CgraspCells::rank(d.free_bits, d.free_rank, c));
   };
-  const std::int32_t free_count = static_cast<std::int32_t>(g.free_cells);
-  std::vector<std::int32_t> parent(static_cast<std::size_t>(free_count));
-  for (std::int32_t x = 0; x < free_count; ++x) parent[static_cast<std::size_t>(x)] = x;
   auto join = [&](long a, long c) { unite(parent, number(a), number(c)); };
   // Arm 2's angles of a cell from its base cell and branch, and whether it is in the glue: the
   // same as close_and_glued, with the indices known (no divisions in the loop).
@@ -292,11 +323,7 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
   for (int b = 0; b < 2; ++b) {
     for (int i = 0; i < n; ++i) {
       const double fraction = 0.8 + 0.2 * static_cast<double>(b * n + i) / (2.0 * n);
-      if (!context.keep_going(fraction, "cgrasp components")) {
-        g.status = context.stop_status();
-        g.message = "stopped while grouping the C_grasp cells";
-        return g;
-      }
+      if (!keep_going(g, context, fraction, "cgrasp components", kStoppedGrouping)) return false;
       for (int j = 0; j < n; ++j) {
         for (int k = 0; k < n; ++k) {
           const long base_a = (static_cast<long>(i) * n + j) * n + k;
@@ -327,14 +354,21 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
       }
     }
   }
-  // Ids in order of each component's first cell.
+  return true;
+}
+
+// The free cells' components, with ids in order of each component's first cell.
+bool group_components(CgraspGrid& g, CgraspCells& d, PlanContext& context) {
+  const std::int32_t free_count = static_cast<std::int32_t>(g.free_cells);
+  std::vector<std::int32_t> parent(static_cast<std::size_t>(free_count));
+  for (std::int32_t x = 0; x < free_count; ++x) parent[static_cast<std::size_t>(x)] = x;
+  if (!join_neighbours(g, d, parent, context)) return false;
   std::vector<std::int32_t> label(static_cast<std::size_t>(free_count), -1);
   d.free_component.assign(static_cast<std::size_t>(free_count), -1);
   for (std::int32_t x = 0; x < free_count; ++x) {  // the free cells in cell order
-    if ((x & kCellsPerPoll) == 0 && !context.keep_going(1.0, "cgrasp components")) {
-      g.status = context.stop_status();
-      g.message = "stopped while grouping the C_grasp cells";
-      return g;
+    if ((x & kCellsPerPoll) == 0 &&
+        !keep_going(g, context, 1.0, "cgrasp components", kStoppedGrouping)) {
+      return false;
     }
     std::int32_t& root = label[static_cast<std::size_t>(find_root(parent, x))];
     if (root < 0) {
@@ -344,6 +378,45 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
     d.free_component[static_cast<std::size_t>(x)] = root;
     ++g.component_sizes[static_cast<std::size_t>(root)];
   }
+  return true;
+}
+
+}  // namespace
+
+std::array<double, 2> CgraspGrid::arm2_angles(long cell) const {
+  const long base_cells = static_cast<long>(n) * n * n;
+  const long base = stored(cell % base_cells);
+  const bool minus = cell >= base_cells;
+  const std::size_t at =
+      3 * static_cast<std::size_t>(CgraspCells::rank(data->base_bits, data->base_rank, base));
+  const double q1 = data->arm2[at + (minus ? 1 : 0)];
+  const double c = data->arm2[at + 2];
+  return {q1, minus ? -c : c};
+}
+
+CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array<int, 2> pairing,
+                        const CgraspSettings& settings, PlanContext& context) {
+  CgraspGrid g;
+  g.pairing = pairing;
+  if (const auto why = unusable(scene, pairing, settings)) return refuse(g, *why);
+  assert(validity.scene == &scene);
+
+  const int n = settings.cells_per_turn;
+  g.n = n;
+  g.step = kTwoPi / n;
+  g.closeness_rad = settings.closeness_increments * g.step;
+  g.glue_rad = settings.glue_increments * g.step;
+  auto storage = std::make_shared<CgraspCells>();
+  CgraspCells& d = *storage;
+  g.data = storage;  // read through g as it fills (psi_shift is 0)
+
+  const double t0 = context.elapsed_ms();
+  if (!test_cells(scene, validity, pairing, g, d, context)) return g;
+  if (!index_cells(g, d, context)) return g;
+  const double t1 = context.elapsed_ms();
+  g.grid_ms = t1 - t0;
+
+  if (!group_components(g, d, context)) return g;
   g.components_ms = context.elapsed_ms() - t1;
   g.status = PlanStatus::Solved;
   return g;
