@@ -259,6 +259,118 @@ std::vector<std::uint8_t> inside_slice(const Scene& scene, const Axis& ax, const
   return base;
 }
 
+// Builds the grid's slices, one orientation of the bar each: the walls and the obstacles' grown
+// sweeps mark the cells, then each cell's status follows from its marks, or from the exact test
+// within the bands.
+struct SliceBuilder {
+  const Scene& scene;
+  const Validity& validity;
+  const BarGrid& g;
+  Axis ax;
+  Axis ay;
+  double r = 0.0;                      // m, the bar's radius grown by the margin
+  double band = 0.0;                   // m, half-width of the band around every boundary
+  double rho_out = 0.0;                // m, the sweeps grown by r + band hold every colliding cell
+  double rho_in = -1.0;                // m, those grown by r - band only colliding ones (< 0: none)
+  bool grow_inner = false;             // rho_in is used; else the sweep shrunk by the band
+  std::vector<double> row_y{};         // m, the rows' centres
+  std::vector<std::uint8_t> inside{};  // inside_slice
+  std::vector<std::uint8_t> unsure_row{};  // per row: some cell of it is in a band
+  std::vector<std::uint8_t> wall_row{};    // the walls' marks, the same in every row
+  long exact_checks = 0;
+
+  // The walls: both ends of the bar at half-axis h, grown by r, stay inside the workspace; the
+  // same columns are out in every row.
+  void mark_walls(std::uint8_t* st, const Vec2& h) {
+    const Aabb& ws = scene.workspace;
+    const double x_lo = ws.lo.x() + r + std::abs(h.x());
+    const double x_hi = ws.hi.x() - r - std::abs(h.x());
+    const double y_lo = ws.lo.y() + r + std::abs(h.y());
+    const double y_hi = ws.hi.y() - r - std::abs(h.y());
+    std::fill(wall_row.begin(), wall_row.end(), 0);
+    mark(wall_row.data(), ax, make_span(-kInf, x_lo - band), kHit);
+    mark(wall_row.data(), ax, make_span(x_hi + band, kInf), kHit);
+    bool wall_unsure = mark(wall_row.data(), ax, make_span(x_lo - band, x_lo + band), kUnsure);
+    wall_unsure =
+        mark(wall_row.data(), ax, make_span(x_hi - band, x_hi + band), kUnsure) || wall_unsure;
+    for (int j = 0; j < ay.n; ++j) {
+      const double y = row_y[static_cast<std::size_t>(j)];
+      std::uint8_t* row = st + static_cast<std::size_t>(j) * ax.n;
+      const std::uint8_t* in = inside.data() + static_cast<std::size_t>(j) * ax.n;
+      std::uint8_t extra = 0;
+      if (y < y_lo - band || y > y_hi + band) {
+        extra = kHit;
+      } else if (y < y_lo + band || y > y_hi - band) {
+        extra = kUnsure;
+      }
+      for (int i = 0; i < ax.n; ++i)
+        row[i] = static_cast<std::uint8_t>(in[i] | wall_row[i] | extra);
+      unsure_row[static_cast<std::size_t>(j)] = wall_unsure || extra == kUnsure ? 1 : 0;
+    }
+  }
+
+  // The obstacles: per edge, the rows its grown sweep reaches, one interval each. False when
+  // `poll` said stop.
+  bool mark_obstacles(std::uint8_t* st, const Vec2& h, Poll& poll) {
+    for (const Obstacle& o : scene.obstacles) {
+      const std::size_t n = o.polygon.size();
+      for (std::size_t e = 0; e < n; ++e) {
+        const Sweep sw = make_sweep(o.polygon[e], o.polygon[(e + 1) % n], h);
+        int j0 = 0;
+        int j1 = -1;
+        cells_in(ay, sw.y_lo - rho_out, sw.y_hi + rho_out, j0, j1);
+        // One row more each way: rows the rounding might have dropped are free anyway.
+        j0 = std::max(j0 - 1, 0);
+        j1 = std::min(j1 + 1, ay.n - 1);
+        if (poll.stop_after(1 + std::max(j1 - j0 + 1, 0))) return false;
+        for (int j = j0; j <= j1; ++j) {
+          const double y = row_y[static_cast<std::size_t>(j)];
+          Span out;
+          Span in;
+          grown_spans(sw, rho_out, rho_in, y, out, in);
+          if (out.empty()) continue;
+          if (!grow_inner) in = shrunk_span(sw, band, y);
+          std::uint8_t* row = st + static_cast<std::size_t>(j) * ax.n;
+          bool unsure = false;
+          if (in.empty()) {
+            unsure = mark(row, ax, out, kUnsure);
+          } else {
+            mark(row, ax, in, kHit);
+            unsure = mark(row, ax, make_span(out.lo, in.lo), kUnsure);
+            unsure = mark(row, ax, make_span(in.hi, out.hi), kUnsure) || unsure;
+          }
+          if (unsure) unsure_row[static_cast<std::size_t>(j)] = 1;
+        }
+      }
+    }
+    return true;
+  }
+
+  // Settles slice k: a mark of its own decides, except in the bands, where the exact test does. A
+  // midpoint inside an obstacle counts only away from every edge's band, where the scanline is
+  // exact. False when `poll` said stop.
+  bool settle(std::uint8_t* st, int k, double margin_m, Poll& poll) {
+    for (int j = 0; j < ay.n; ++j) {
+      std::uint8_t* row = st + static_cast<std::size_t>(j) * ax.n;
+      if (unsure_row[static_cast<std::size_t>(j)] == 0) {
+        for (int i = 0; i < ax.n; ++i) row[i] = row[i] == 0 ? 1 : 0;
+        continue;
+      }
+      for (int i = 0; i < ax.n; ++i) {
+        const std::uint8_t m = row[i];
+        if ((m & kHit) == 0 && (m & kUnsure) != 0) {
+          if (poll.stop_after(kWorkPerExactCheck)) return false;
+          ++exact_checks;
+          row[i] = validity.is_bar_free(g.pose(i, j, k), margin_m) ? 1 : 0;
+        } else {
+          row[i] = m == 0 ? 1 : 0;
+        }
+      }
+    }
+    return true;
+  }
+};
+
 }  // namespace
 
 Pose BarGrid::pose(int i, int j, int k) const {
@@ -290,33 +402,32 @@ BarGrid build_bar_grid(const Scene& scene, const BarGridSpec& spec,
   g.dtheta = kTwoPi / spec.ntheta;
   const int nx = spec.nx;
   const int ny = spec.ny;
-  const Axis ax{ws.lo.x(), 1.0 / g.dx, nx};
-  const Axis ay{ws.lo.y(), 1.0 / g.dy, ny};
   const std::size_t slice = static_cast<std::size_t>(nx) * ny;
-  // the memory is reserved at once and filled slice by slice, between polls: at 512 x 512 x 720
-  // its first touch alone (188 MB of page faults) took a few hundred milliseconds
+  // the memory is reserved at once and filled slice by slice, between polls, so that its first
+  // touch does not delay a stop
   g.free.reserve(slice * static_cast<std::size_t>(spec.ntheta));
 
-  const double r = scene.object.radius + spec.margin_m;
+  const Validity validity(scene);
+  SliceBuilder b{scene, validity, g, {ws.lo.x(), 1.0 / g.dx, nx}, {ws.lo.y(), 1.0 / g.dy, ny}};
+  b.r = scene.object.radius + spec.margin_m;
   const double size = scene.diagonal() + ws.lo.cwiseAbs().maxCoeff() + ws.hi.cwiseAbs().maxCoeff();
-  const double band = kBandPerMetre * size;
-  const double rho_out = r + band;
+  b.band = kBandPerMetre * size;
+  b.rho_out = b.r + b.band;
   // Cells in the sweep grown by r - band collide for sure; a bar thinner than that has no such
   // set, and the sweep shrunk by the band (the segment crossing the edge) takes its place.
-  const bool grow_inner = r >= 2.0 * band;
-  const double rho_in = grow_inner ? r - band : -1.0;
+  b.grow_inner = b.r >= 2.0 * b.band;
+  b.rho_in = b.grow_inner ? b.r - b.band : -1.0;
 
-  std::vector<double> row_y(static_cast<std::size_t>(ny));
-  for (int j = 0; j < ny; ++j) row_y[static_cast<std::size_t>(j)] = g.pose(0, j, 0).y;
+  b.row_y.resize(static_cast<std::size_t>(ny));
+  for (int j = 0; j < ny; ++j) b.row_y[static_cast<std::size_t>(j)] = g.pose(0, j, 0).y;
   Poll poll(keep_going);
-  const std::vector<std::uint8_t> base = inside_slice(scene, ax, ay, row_y, poll);
-  if (base.empty()) {
+  b.inside = inside_slice(scene, b.ax, b.ay, b.row_y, poll);
+  if (b.inside.empty()) {
     g.stopped = true;
     return g;
   }
-  const Validity validity(scene);
-  std::vector<std::uint8_t> unsure_row(static_cast<std::size_t>(ny));
-  std::vector<std::uint8_t> wall_row(static_cast<std::size_t>(nx));
+  b.unsure_row.resize(static_cast<std::size_t>(ny));
+  b.wall_row.resize(static_cast<std::size_t>(nx));
 
   for (int k = 0; k < spec.ntheta; ++k) {
     if (keep_going && !keep_going()) {
@@ -329,93 +440,13 @@ BarGrid build_bar_grid(const Scene& scene, const BarGridSpec& spec,
     dm::sincos(g.pose(0, 0, k).theta, sn, cs);
     const Vec2 h = 0.5 * scene.object.length * Vec2{cs, sn};
     std::uint8_t* st = g.free.data() + static_cast<std::size_t>(k) * slice;
-
-    // Walls: both ends of the bar, grown by r, stay inside the workspace; the same columns are
-    // out in every row.
-    const double x_lo = ws.lo.x() + r + std::abs(h.x());
-    const double x_hi = ws.hi.x() - r - std::abs(h.x());
-    const double y_lo = ws.lo.y() + r + std::abs(h.y());
-    const double y_hi = ws.hi.y() - r - std::abs(h.y());
-    std::fill(wall_row.begin(), wall_row.end(), 0);
-    mark(wall_row.data(), ax, make_span(-kInf, x_lo - band), kHit);
-    mark(wall_row.data(), ax, make_span(x_hi + band, kInf), kHit);
-    bool wall_unsure = mark(wall_row.data(), ax, make_span(x_lo - band, x_lo + band), kUnsure);
-    wall_unsure =
-        mark(wall_row.data(), ax, make_span(x_hi - band, x_hi + band), kUnsure) || wall_unsure;
-    for (int j = 0; j < ny; ++j) {
-      const double y = row_y[static_cast<std::size_t>(j)];
-      std::uint8_t* row = st + static_cast<std::size_t>(j) * nx;
-      const std::uint8_t* inside = base.data() + static_cast<std::size_t>(j) * nx;
-      std::uint8_t extra = 0;
-      if (y < y_lo - band || y > y_hi + band) {
-        extra = kHit;
-      } else if (y < y_lo + band || y > y_hi - band) {
-        extra = kUnsure;
-      }
-      for (int i = 0; i < nx; ++i)
-        row[i] = static_cast<std::uint8_t>(inside[i] | wall_row[i] | extra);
-      unsure_row[static_cast<std::size_t>(j)] = wall_unsure || extra == kUnsure ? 1 : 0;
-    }
-
-    // Obstacles: per edge, the rows its grown sweep reaches, one interval each.
-    for (const Obstacle& o : scene.obstacles) {
-      const std::size_t n = o.polygon.size();
-      for (std::size_t e = 0; e < n; ++e) {
-        const Sweep sw = make_sweep(o.polygon[e], o.polygon[(e + 1) % n], h);
-        int j0 = 0;
-        int j1 = -1;
-        cells_in(ay, sw.y_lo - rho_out, sw.y_hi + rho_out, j0, j1);
-        // One row more each way: rows the rounding might have dropped are free anyway.
-        j0 = std::max(j0 - 1, 0);
-        j1 = std::min(j1 + 1, ny - 1);
-        if (poll.stop_after(1 + std::max(j1 - j0 + 1, 0))) {
-          g.stopped = true;
-          return g;
-        }
-        for (int j = j0; j <= j1; ++j) {
-          const double y = row_y[static_cast<std::size_t>(j)];
-          Span out;
-          Span in;
-          grown_spans(sw, rho_out, rho_in, y, out, in);
-          if (out.empty()) continue;
-          if (!grow_inner) in = shrunk_span(sw, band, y);
-          std::uint8_t* row = st + static_cast<std::size_t>(j) * nx;
-          bool unsure = false;
-          if (in.empty()) {
-            unsure = mark(row, ax, out, kUnsure);
-          } else {
-            mark(row, ax, in, kHit);
-            unsure = mark(row, ax, make_span(out.lo, in.lo), kUnsure);
-            unsure = mark(row, ax, make_span(in.hi, out.hi), kUnsure) || unsure;
-          }
-          if (unsure) unsure_row[static_cast<std::size_t>(j)] = 1;
-        }
-      }
-    }
-
-    // Settle: a mark of its own decides, except in the bands, where the exact test does. A midpoint
-    // inside an obstacle counts only away from every edge's band, where the scanline is exact.
-    for (int j = 0; j < ny; ++j) {
-      std::uint8_t* row = st + static_cast<std::size_t>(j) * nx;
-      if (unsure_row[static_cast<std::size_t>(j)] == 0) {
-        for (int i = 0; i < nx; ++i) row[i] = row[i] == 0 ? 1 : 0;
-        continue;
-      }
-      for (int i = 0; i < nx; ++i) {
-        const std::uint8_t m = row[i];
-        if ((m & kHit) == 0 && (m & kUnsure) != 0) {
-          if (poll.stop_after(kWorkPerExactCheck)) {
-            g.stopped = true;
-            return g;
-          }
-          ++g.exact_checks;
-          row[i] = validity.is_bar_free(g.pose(i, j, k), spec.margin_m) ? 1 : 0;
-        } else {
-          row[i] = m == 0 ? 1 : 0;
-        }
-      }
+    b.mark_walls(st, h);
+    if (!b.mark_obstacles(st, h, poll) || !b.settle(st, k, spec.margin_m, poll)) {
+      g.stopped = true;
+      break;
     }
   }
+  g.exact_checks = b.exact_checks;
   return g;
 }
 

@@ -45,7 +45,7 @@ struct BarGrid {
 
 /// Builds the occupancy slice by slice: for each orientation and row, the x-intervals where the
 /// bar meets an obstacle or a wall, computed exactly; cells near an interval end are settled by
-/// the exact collision test (check_bar_collision), so every cell agrees with the exact model at
+/// the exact collision test (Validity::is_bar_free), so every cell agrees with the exact model at
 /// its pose. `keep_going`, when given, is asked before each slice and after every few thousand
 /// rows or exact tests within one (a millisecond or two of work); false stops the build.
 BarGrid build_bar_grid(const Scene& scene, const BarGridSpec& spec,
