@@ -83,6 +83,25 @@ void solve_point(const Scene& scene, const Chain3Grid& g, const Chain3Coords& c,
   }
 }
 
+// Calls visit(k, b, q) for each phi index k and branch b (0: elbow +1) whose joint values q of
+// `arm` reach `target` within the stops, in scan order, counting the others in `unreachable`.
+// False when visit returned false, which ends the scan.
+template <class Visit>
+bool for_each_branch(const Arm& arm, const Vec2& target, const Chain3Grid& grid, long& unreachable,
+                     Visit&& visit) {
+  for (int k = 0; k < grid.n; ++k) {
+    const ArmSolve s = solve_arm(arm, target, grid_angle(grid, k));
+    for (std::size_t b = 0; b < 2; ++b) {
+      if (!s.reached || !s.within[b]) {
+        ++unreachable;
+        continue;
+      }
+      if (!visit(k, b, s.q[b])) return false;
+    }
+  }
+  return true;
+}
+
 bool in_glue(const Chain3Grid& g, const ArmSolve& a) {
   return a.elbow_abs <= g.glue_rad + kAngleSlack || a.elbow_abs >= kPi - g.glue_rad - kAngleSlack;
 }
@@ -337,27 +356,20 @@ Chain3Scan chain3_scan_arm(const Scene& scene, const Validity& validity, const C
   }
   const Vec2 target = grasp_point(scene.object, c.object, grasp_index);
   Config work = c;
-  for (int k = 0; k < grid.n; ++k) {
-    const ArmSolve s = solve_arm(scene.arms[a], target, grid_angle(grid, k));
-    for (std::size_t b = 0; b < 2; ++b) {
-      if (!s.reached || !s.within[b]) {
-        ++scan.unreachable;
-        continue;
-      }
-      set_arm(work, a, s.q[b]);
-      ++scan.tested;
-      if (!validity.is_free(work)) continue;
-      Chain3Found f;
-      f.iphi = {-1, -1};
-      f.elbow = {0, 0};
-      f.iphi[a] = k;
-      f.elbow[a] = b == 0 ? +1 : -1;
-      f.config = work;
-      scan.found.push_back(std::move(f));
-      if (static_cast<long>(scan.found.size()) >= max_found) return scan;
-    }
-  }
-  scan.complete = true;
+  scan.complete = for_each_branch(scene.arms[a], target, grid, scan.unreachable,
+                                  [&](int k, std::size_t b, const std::array<double, 3>& q) {
+                                    set_arm(work, a, q);
+                                    ++scan.tested;
+                                    if (!validity.is_free(work)) return true;
+                                    Chain3Found f;
+                                    f.iphi = {-1, -1};
+                                    f.elbow = {0, 0};
+                                    f.iphi[a] = k;
+                                    f.elbow[a] = b == 0 ? +1 : -1;
+                                    f.config = work;
+                                    scan.found.push_back(std::move(f));
+                                    return static_cast<long>(scan.found.size()) < max_found;
+                                  });
   return scan;
 }
 
@@ -388,21 +400,16 @@ Chain3Scan chain3_scan_pair(const Scene& scene, const Validity& validity, const 
   std::array<std::vector<Entry>, 2> entries;
   for (std::size_t i = 0; i < 2; ++i) {
     const Vec2 target = grasp_point(scene.object, pose, pairing[i], s, co);
-    for (int k = 0; k < grid.n; ++k) {
-      const ArmSolve sol = solve_arm(scene.arms[i], target, grid_angle(grid, k));
-      for (std::size_t b = 0; b < 2; ++b) {
-        if (!sol.reached || !sol.within[b]) {
-          ++scan.unreachable;
-          continue;
-        }
-        Entry e{k, b == 0 ? +1 : -1, sol.q[b]};
-        forward_kinematics(scene.arms[i], e.q, e.points);
-        const int arm = static_cast<int>(i);
-        e.clear = validity.is_arm_clear_of_scene(arm, e.points) &&
-                  validity.is_arm_clear_of_bar(arm, e.points, bar);
-        entries[i].push_back(e);
-      }
-    }
+    for_each_branch(scene.arms[i], target, grid, scan.unreachable,
+                    [&](int k, std::size_t b, const std::array<double, 3>& q) {
+                      Entry e{k, b == 0 ? +1 : -1, q};
+                      forward_kinematics(scene.arms[i], e.q, e.points);
+                      const int arm = static_cast<int>(i);
+                      e.clear = validity.is_arm_clear_of_scene(arm, e.points) &&
+                                validity.is_arm_clear_of_bar(arm, e.points, bar);
+                      entries[i].push_back(e);
+                      return true;
+                    });
   }
   Config work;
   work.object = pose;
