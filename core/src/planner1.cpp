@@ -151,14 +151,15 @@ struct ArmsModel {
   std::array<Vec2, 2> base{};
   std::array<double, 2> l1{};
   std::array<double, 2> l2{};
-  std::array<double, 2> inner2{};      // m^2, squared inner radius of the reachable annulus
-  std::array<double, 2> outer2{};      // m^2, squared outer radius
-  const Validity* validity = nullptr;  // its fast path measures the arms' clearance
-  double min_clearance = 0.0;          // m, kept between the arms at a grasp configuration
-  double close2 = 0.0;                 // m^2, squared largest elbow motion of one step
-  double max_chord = 0.0;      // chord on the unit circle of the largest link turn of one step
-  double clearance_cap = 0.0;  // m, more than both arms' largest travel in one step
+  std::array<double, 2> inner2{};  // m^2, squared inner radius of the reachable annulus
+  std::array<double, 2> outer2{};  // m^2, squared outer radius
+  double min_clearance = 0.0;      // m, kept between the arms at a grasp configuration
+  double close2 = 0.0;             // m^2, squared largest elbow motion of one step
+  double max_chord = 0.0;          // chord on the unit circle of the largest link turn of one step
+  double clearance_cap = 0.0;      // m, more than both arms' largest travel in one step
   std::array<Vec2, 2> grasp_local{};  // m, grasp points in the bar frame
+  // the validity whose fast path measures the arms' clearance
+  const Validity* validity = nullptr;
 };
 
 // An upper bound of the angle between two unit vectors a chord c apart: 2 asin(c / 2) <=

@@ -1,6 +1,7 @@
 #pragma once
-/// The one validity seam of the planners and the path checker: is this configuration free, is
-/// this straight motion free over its whole length.
+/// The one validity seam of the planners and the path checker, and their only door to the
+/// collision model: is this configuration free, which pair collides first, is this straight
+/// motion free over its whole length, how far apart are the arms.
 
 #include "dualarm/collision.h"
 #include "dualarm/scene.h"
