@@ -672,6 +672,26 @@ TEST_CASE("the two-link fast path never finds the arms apart where the exact mod
   CHECK(touching > 500);
 }
 
+TEST_CASE("the two-link fast path agrees with the exact model on both sides of contact",
+          "[validity]") {
+  const Scene scene = parse_scene(kAboveScene);
+  const Validity v(scene);
+  // the left arm straight up along x = 4, the right one straight, its tip `gap` beyond the
+  // radii from the left arm's links
+  for (const double gap : {-1e-3, -1e-9, 0.0, 0.5e-9, 0.9e-9, 1.1e-9, 2e-9, 1e-8, 1e-3}) {
+    const double alpha = std::acos((-2.0 + 0.2 + gap) / 4.0);
+    const Config c = arms_at(scene, {kPi / 2.0, 0.0}, {alpha, 0.0});
+    const TwoLinkPoints p = two_link_points(scene, c);
+    const double fast = v.two_link_clearance(p.elbow, p.effector, {kContactEpsilon, 100.0});
+    const bool exact_free = v.first_collision(c).free;
+    INFO("gap " << gap << ", fast clearance " << fast);
+    CHECK(exact_free == (gap > kContactEpsilon));
+    CHECK((fast > kContactEpsilon) == exact_free);
+    if (std::abs(gap) > 1e-6)
+      CHECK_THAT(fast, Catch::Matchers::WithinAbs(std::max(gap, kContactEpsilon), 1e-12));
+  }
+}
+
 TEST_CASE("the two-link fast path answers within its floor and its cap", "[validity]") {
   const Scene scene = parse_scene(kAboveScene);
   const Validity v(scene);
