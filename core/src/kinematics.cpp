@@ -82,19 +82,102 @@ Ik2Result ik_2link(const Vec2& base, double l1, double l2, const Vec2& target,
   return result;
 }
 
-Ik3Result ik_3link(const Arm& arm, const Vec2& target, double phi3, double singular_tol_rad) {
-  Ik3Result result;
-  if (arm.joints() != 3) return result;
-  const Vec2 wrist = target - arm.links[2] * Vec2{dm::cos(phi3), dm::sin(phi3)};
+Redundancy redundancy_of(std::span<const double> q) {
+  assert(q.size() >= 2 && q.size() <= static_cast<std::size_t>(kMaxLinks));
+  Redundancy r;
+  r.count = static_cast<int>(q.size()) - 2;
+  double phi = q[0] + q[1];
+  for (std::size_t k = 2; k < q.size(); ++k) {
+    phi += q[k];
+    r.phi[k - 2] = phi;
+  }
+  return r;
+}
+
+double last_link_angle(std::span<const double> q) {
+  assert(!q.empty());
+  double phi = q[0];
+  for (std::size_t k = 1; k < q.size(); ++k) phi += q[k];
+  return phi;
+}
+
+IkSolutions ik_redundant(const Arm& arm, const Vec2& target, const Redundancy& r,
+                         double singular_tol_rad) {
+  assert(r.count == arm.joints() - 2);
+  IkSolutions result;
+  // the wrist: the target less links n..3, from the effector back
+  Vec2 wrist = target;
+  for (int k = r.count - 1; k >= 0; --k) {
+    const double phi = r.phi[static_cast<std::size_t>(k)];
+    wrist = wrist - arm.links[static_cast<std::size_t>(k) + 2] * Vec2{dm::cos(phi), dm::sin(phi)};
+  }
   const Ik2Result two = ik_2link(arm.base, arm.links[0], arm.links[1], wrist, singular_tol_rad);
   if (two.count == 0) return result;
+  result.joints = arm.joints();
   for (std::size_t i = 0; i < 2; ++i) {
     const Ik2& s = two.solutions[i];
-    result.solutions[i] = {s.q1, s.q2, wrap_angle(phi3 - s.q1 - s.q2)};
-    result.elbow[i] = s.elbow;
+    std::array<double, kMaxLinks>& q = result.q[i];
+    q[0] = s.q1;
+    q[1] = s.q2;
+    for (int k = 0; k < r.count; ++k) {
+      const auto j = static_cast<std::size_t>(k);
+      q[j + 2] = k == 0 ? wrap_angle(r.phi[0] - s.q1 - s.q2) : wrap_angle(r.phi[j] - r.phi[j - 1]);
+    }
   }
   result.count = two.count;
   result.near_singular = two.near_singular;
+  return result;
+}
+
+std::size_t nearest_branch(const IkSolutions& ik, std::span<const double> ref) {
+  assert(ik.count == 2 && ref.size() >= static_cast<std::size_t>(ik.joints));
+  double best = 0.0;
+  std::size_t chosen = 0;
+  for (std::size_t k = 0; k < 2; ++k) {
+    double d = 0.0;
+    for (std::size_t j = 0; j < static_cast<std::size_t>(ik.joints); ++j) {
+      d += std::abs(wrap_angle(ik.q[k][j] - ref[j]));
+    }
+    if (k == 0 || d < best) {
+      best = d;
+      chosen = k;
+    }
+  }
+  return chosen;
+}
+
+void joints_near(const IkSolutions& ik, std::size_t branch, const Redundancy& r,
+                 std::span<const double> ref, std::vector<double>& out) {
+  const auto n = static_cast<std::size_t>(ik.joints);
+  const std::array<double, kMaxLinks>& s = ik.q[branch];
+  out.resize(n);
+  out[0] = nearest_equivalent(s[0], ref[0]);
+  out[1] = nearest_equivalent(s[1], ref[1]);
+  // the further joints take up the rounding, so that the links' angles are the ones asked for
+  for (std::size_t j = 2; j < n; ++j) {
+    out[j] = j == 2 ? r.phi[0] - out[0] - out[1] : r.phi[j - 2] - r.phi[j - 3];
+  }
+}
+
+bool arm_on_point(const Arm& arm, const Vec2& target, const Redundancy& r,
+                  std::span<const double> ref, std::vector<double>& out) {
+  const IkSolutions ik = ik_redundant(arm, target, r);
+  if (ik.count == 0) return false;
+  joints_near(ik, nearest_branch(ik, ref), r, ref, out);
+  return joints_within_limits(arm, out);
+}
+
+Ik3Result ik_3link(const Arm& arm, const Vec2& target, double phi3, double singular_tol_rad) {
+  Ik3Result result;
+  if (arm.joints() != 3) return result;
+  Redundancy r;
+  r.count = 1;
+  r.phi[0] = phi3;
+  const IkSolutions ik = ik_redundant(arm, target, r, singular_tol_rad);
+  if (ik.count == 0) return result;
+  for (std::size_t i = 0; i < 2; ++i) result.solutions[i] = {ik.q[i][0], ik.q[i][1], ik.q[i][2]};
+  result.count = ik.count;
+  result.near_singular = ik.near_singular;
   return result;
 }
 

@@ -246,3 +246,105 @@ TEST_CASE("nearest_equivalent moves an angle by whole turns towards the referenc
     REQUIRE_THAT(std::remainder(n - a, kTwoPi), WithinAbs(0.0, 1e-12));
   }
 }
+
+TEST_CASE("redundancy parameters are the absolute angles of links 3..n", "[kinematics]") {
+  const std::vector<double> q{0.3, -0.2, 0.5, 1.0, -0.25};
+  const Redundancy r = redundancy_of(q);
+  REQUIRE(r.count == 3);
+  CHECK(r.phi[0] == 0.3 + -0.2 + 0.5);
+  CHECK(r.phi[1] == 0.3 + -0.2 + 0.5 + 1.0);
+  CHECK(r.phi[2] == 0.3 + -0.2 + 0.5 + 1.0 + -0.25);
+  CHECK(last_link_angle(q) == r.phi[2]);
+  CHECK(redundancy_of(std::vector<double>{0.1, 0.2}).count == 0);
+  CHECK(last_link_angle(std::vector<double>{0.1, 0.2}) == 0.1 + 0.2);
+}
+
+TEST_CASE("n-link IK puts the effector on the target with links 3..n at the given angles",
+          "[kinematics]") {
+  const int links = GENERATE(2, 3, 4, 5, 6, 7, 8);
+  std::vector<double> lengths{2.0, 1.5};
+  for (int k = 2; k < links; ++k) lengths.push_back(0.8 / (links - 2));
+  const Arm arm = make_arm({1, 1}, lengths);
+  TestRandom rng{static_cast<std::uint64_t>(links)};
+  int reached = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec2 target{rng.uniform(-3, 5), rng.uniform(-3, 5)};
+    Redundancy r;
+    r.count = links - 2;
+    for (int k = 0; k < r.count; ++k) r.phi[static_cast<std::size_t>(k)] = rng.uniform(-7, 7);
+    const IkSolutions ik = ik_redundant(arm, target, r);
+    if (ik.count == 0) continue;
+    ++reached;
+    REQUIRE(ik.joints == links);
+    for (std::size_t b = 0; b < 2; ++b) {
+      const std::vector<double> q(ik.q[b].begin(), ik.q[b].begin() + links);
+      const Vec2 e = effector_point(arm, q);
+      REQUIRE_THAT(e.x(), WithinAbs(target.x(), 1e-9));
+      REQUIRE_THAT(e.y(), WithinAbs(target.y(), 1e-9));
+      const Redundancy got = redundancy_of(q);
+      for (int k = 0; k < r.count; ++k) {
+        const auto j = static_cast<std::size_t>(k);
+        REQUIRE_THAT(std::remainder(got.phi[j] - r.phi[j], kTwoPi), WithinAbs(0.0, 1e-9));
+      }
+      // joints_near keeps the point and the angles, its joints near the reference
+      std::vector<double> near;
+      const std::vector<double> ref(static_cast<std::size_t>(links), 20.0);
+      joints_near(ik, b, r, ref, near);
+      const Vec2 en = effector_point(arm, near);
+      REQUIRE_THAT(en.x(), WithinAbs(target.x(), 1e-9));
+      REQUIRE_THAT(en.y(), WithinAbs(target.y(), 1e-9));
+      REQUIRE(std::abs(near[0] - 20.0) <= kPi + 1e-12);
+      REQUIRE(std::abs(near[1] - 20.0) <= kPi + 1e-12);
+    }
+  }
+  CHECK(reached > 20);
+}
+
+TEST_CASE("3-link IK is n-link IK with the last link's angle as redundancy", "[kinematics]") {
+  const Arm arm = make_arm({0, 0}, {2.0, 1.5, 0.7});
+  TestRandom rng{11};
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec2 target{rng.uniform(-4, 4), rng.uniform(-4, 4)};
+    const double phi = rng.uniform(-4, 4);
+    Redundancy r;
+    r.count = 1;
+    r.phi[0] = phi;
+    const Ik3Result three = ik_3link(arm, target, phi);
+    const IkSolutions n = ik_redundant(arm, target, r);
+    REQUIRE(three.count == n.count);
+    for (std::size_t b = 0; b < static_cast<std::size_t>(n.count); ++b) {
+      for (std::size_t j = 0; j < 3; ++j) REQUIRE(three.solutions[b][j] == n.q[b][j]);
+    }
+  }
+}
+
+TEST_CASE("the nearest branch is the one nearer the reference modulo 2 pi, the first on a tie",
+          "[kinematics]") {
+  const Arm arm = make_arm({0, 0}, {2.0, 1.5});
+  const IkSolutions ik = ik_redundant(arm, {2.5, 1.0}, Redundancy{});
+  REQUIRE(ik.count == 2);
+  const std::array<double, 2> up{ik.q[0][0] + kTwoPi, ik.q[0][1] - 0.01};
+  const std::array<double, 2> down{ik.q[1][0] - kTwoPi, ik.q[1][1] + 0.01};
+  CHECK(nearest_branch(ik, up) == 0);
+  CHECK(nearest_branch(ik, down) == 1);
+  // halfway between the two branches' joints: equally near both
+  IkSolutions tie = ik;
+  tie.q[1] = tie.q[0];
+  CHECK(nearest_branch(tie, down) == 0);
+}
+
+TEST_CASE("an arm tracking a point is refused outside its joint limits", "[kinematics]") {
+  Arm arm = make_arm({0, 0}, {2.0, 1.5, 0.5});
+  const Vec2 target{2.0, 1.5};
+  Redundancy r;
+  r.count = 1;
+  r.phi[0] = 0.5 * kPi;
+  const std::vector<double> ref{0.0, 0.0, 0.0};
+  std::vector<double> q;
+  REQUIRE(arm_on_point(arm, target, r, ref, q));
+  CHECK_THAT((effector_point(arm, q) - target).norm(), WithinAbs(0.0, 1e-12));
+  CHECK(q[2] == r.phi[0] - q[0] - q[1]);  // the last joint takes up the rounding
+  arm.limits[1] = JointLimit{true, q[1] + 0.1, q[1] + 0.2};
+  CHECK_FALSE(arm_on_point(arm, target, r, ref, q));
+  CHECK_FALSE(arm_on_point(arm, {10.0, 0.0}, r, ref, q));
+}

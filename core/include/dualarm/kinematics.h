@@ -4,6 +4,7 @@
 #include "dualarm/scene.h"
 
 #include <array>
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -54,6 +55,51 @@ struct Ik3Result {
   bool near_singular = false;
 };
 Ik3Result ik_3link(const Arm& arm, const Vec2& target, double phi3, double singular_tol_rad = 1e-9);
+
+/// The redundancy parameters of an n-link arm: the absolute angles of links 3..n (none for 2
+/// links). With the effector's point they fix the arm up to its elbow branch: links 3..n hang
+/// back from the effector at these angles, and links 1 and 2 reach the wrist by 2-link IK.
+struct Redundancy {
+  int count = 0;                            // n - 2
+  std::array<double, kMaxLinks - 2> phi{};  // rad, phi[k] for link k + 3, not reduced
+};
+
+/// phi_k = q1 + ... + qk for links 3..n, summed from the base as forward_kinematics does.
+Redundancy redundancy_of(std::span<const double> q);
+/// The absolute angle of the last link, q1 + ... + qn summed from the base.
+double last_link_angle(std::span<const double> q);
+
+/// The solutions of an n-link arm reaching a point with given redundancy parameters.
+struct IkSolutions {
+  int count = 0;   // 0 unreachable, otherwise 2 (the two elbow branches, equal when singular)
+  int joints = 0;  // n
+  // rad, per branch ([0] elbow +1, [1] elbow -1): q1 and q2 as ik_2link gives them, q3..qn in
+  // (-pi, pi]
+  std::array<std::array<double, kMaxLinks>, 2> q{};
+  bool near_singular = false;  // links 1 and 2 within singular_tol of aligned
+};
+
+/// Inverse kinematics of an n-link arm whose effector reaches `target` with links 3..n at the
+/// absolute angles `r`: the wrist is the target less those links, then 2-link IK (default reach
+/// tolerance). `r.count` must be the arm's joints less 2.
+IkSolutions ik_redundant(const Arm& arm, const Vec2& target, const Redundancy& r,
+                         double singular_tol_rad = 1e-9);
+
+/// The branch of `ik` nearest `ref`: the least sum over the joints of |q_j - ref_j| modulo
+/// 2 pi; the first on a tie.
+std::size_t nearest_branch(const IkSolutions& ik, std::span<const double> ref);
+
+/// Branch `branch` of `ik` as joint values near `ref`: q1 and q2 the equivalents nearest ref's,
+/// each further joint the difference of its link's angle in `r` and the one before (q3 =
+/// phi3 - q1 - q2), so that the last links keep the angles asked for.
+void joints_near(const IkSolutions& ik, std::size_t branch, const Redundancy& r,
+                 std::span<const double> ref, std::vector<double>& out);
+
+/// An arm tracking a point: its effector on `target`, links 3..n at `r`, on the branch nearest
+/// `ref` (joints_near). False when unreachable or outside the joint limits (`out` may be
+/// written then).
+bool arm_on_point(const Arm& arm, const Vec2& target, const Redundancy& r,
+                  std::span<const double> ref, std::vector<double>& out);
 
 /// A grasp configuration of both 2-link arms at a bar pose: arm i's effector on grasp point
 /// pairing[i].
