@@ -5,6 +5,7 @@ add_library(dualarm_core STATIC
   src/api_trajectory.cpp
   src/bar_grid.cpp
   src/cgrasp.cpp
+  src/closed_chain.cpp
   src/chain3.cpp
   src/check.cpp
   src/collision.cpp

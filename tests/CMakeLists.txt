@@ -5,6 +5,7 @@ set(DUALARM_TEST_SOURCES
   core/bar_grid_test.cpp
   core/cgrasp_test.cpp
   core/chain3_test.cpp
+  core/closed_chain_test.cpp
   core/check_test.cpp
   core/detmath_test.cpp
   core/collision_test.cpp

@@ -1,6 +1,7 @@
 #include "dualarm/planner3.h"
 
 #include "dualarm/bar_grid.h"
+#include "dualarm/closed_chain.h"
 #include "dualarm/collision.h"
 #include "dualarm/detmath.h"
 #include "dualarm/geometry.h"
@@ -24,9 +25,6 @@
 namespace dualarm {
 namespace {
 
-using detail::kDensifyFraction;
-using detail::kMaxDensifyDepth;
-using detail::kMaxRefineDepth;
 // Weight of the grid distance to the goal pose in the bar's potential: it only breaks the ties of
 // NF1's whole cells, so that the goal's grid point is the one global minimum.
 constexpr double kTieWeight = 1e-3;
@@ -75,10 +73,6 @@ std::optional<std::string> bad_settings(const Planner3Settings& s) {
 
 using detail::unwrapped_near;
 
-double last_link_angle(const std::vector<double>& q) {
-  return q[0] + q[1] + q[2];
-}
-
 double joint_travel(const Config& a, const Config& b) {
   double d = 0.0;
   for (std::size_t i = 0; i < 2; ++i) {
@@ -86,101 +80,6 @@ double joint_travel(const Config& a, const Config& b) {
   }
   return d;
 }
-
-// The closed chain's motions between two grasp configurations of one pairing, as the checker
-// samples them: every waypoint solved exactly (bar pose and each last link's angle interpolated,
-// then each arm by inverse kinematics, on the branch nearest the joints' interpolation), added
-// until the straight motion between waypoints keeps closure and is free.
-struct ChainMotion {
-  const Scene& scene;
-  const Validity& validity;
-  std::array<int, 2> pairing;
-
-  // Arm i with its effector on `target` and its last link at `phi`, the branch nearest `ref`.
-  bool solve_arm(std::size_t i, const Vec2& target, double phi, const std::vector<double>& ref,
-                 std::vector<double>& out) const {
-    const Arm& arm = scene.arms[i];
-    const Ik3Result ik = ik_3link(arm, target, phi);
-    if (ik.count == 0) return false;
-    double best = 0.0;
-    int chosen = -1;
-    for (int k = 0; k < 2; ++k) {
-      const auto& s = ik.solutions[static_cast<std::size_t>(k)];
-      double d = 0.0;
-      for (std::size_t j = 0; j < 3; ++j) d += std::abs(wrap_angle(s[j] - ref[j]));
-      if (chosen < 0 || d < best) {
-        best = d;
-        chosen = k;
-      }
-    }
-    const auto& s = ik.solutions[static_cast<std::size_t>(chosen)];
-    out.resize(3);
-    for (std::size_t j = 0; j < 3; ++j) out[j] = nearest_equivalent(s[j], ref[j]);
-    // the last joint takes up the rounding, so that phi is exact
-    out[2] = phi - out[0] - out[1];
-    return joints_within_limits(arm, out);
-  }
-
-  bool midpoint(const Config& a, const Config& b, Config& out) const {
-    out.object = {std::lerp(a.object.x, b.object.x, 0.5), std::lerp(a.object.y, b.object.y, 0.5),
-                  std::lerp(a.object.theta, b.object.theta, 0.5)};
-    for (std::size_t i = 0; i < 2; ++i) {
-      std::vector<double> ref(3);
-      for (std::size_t j = 0; j < 3; ++j) ref[j] = std::lerp(a.arms[i][j], b.arms[i][j], 0.5);
-      const double phi = std::lerp(last_link_angle(a.arms[i]), last_link_angle(b.arms[i]), 0.5);
-      const Vec2 g = grasp_point(scene.object, out.object, pairing[i]);
-      if (!solve_arm(i, g, phi, ref, out.arms[i])) return false;
-    }
-    return true;
-  }
-
-  // `c` with each effector drawn back along its last link by three quarters of the checker's
-  // tolerance at waypoints (grasp_tolerance): with thin bodies the tip exemption is
-  // shorter than the effector's stray between waypoints, and the gap must be covered first.
-  Config drawn_back(const Config& c) const {
-    const double gap = 0.75 * grasp_tolerance(scene);
-    Config out = c;
-    for (std::size_t i = 0; i < 2; ++i) {
-      const double phi = last_link_angle(c.arms[i]);
-      double s = 0.0;
-      double co = 0.0;
-      dm::sincos(phi, s, co);
-      const Vec2 target = grasp_point(scene.object, c.object, pairing[i]) - gap * Vec2{co, s};
-      std::vector<double> q;
-      if (solve_arm(i, target, phi, c.arms[i], q)) out.arms[i] = std::move(q);
-    }
-    return out;
-  }
-
-  // Appends the motion from out.back() to `exact` (drawn back unless `draw_back` is false): free
-  // and closed within the checker's tolerance, or false with `out` as it may have grown.
-  bool append(const Config& exact, std::vector<Config>& out, int depth = 0,
-              bool draw_back = true) const {
-    const Config a = out.back();
-    const Config b = draw_back ? drawn_back(exact) : exact;
-    const double tol = gripper_length(scene);
-    if (detail::closure_deviation(scene, a, b, pairing) > kDensifyFraction * tol) {
-      Config mid;
-      if (depth >= kMaxDensifyDepth || !midpoint(a, b, mid)) return false;
-      return append(mid, out, depth + 1) && append(exact, out, depth + 1, draw_back);
-    }
-    if (!validity.is_motion_free(a, b)) {
-      // halving the step quarters the effectors' stray (see drawn_back); a motion blocked by an
-      // obstacle usually has its halfway point blocked too, which ends the refinement
-      Config mid;
-      if (depth >= kMaxRefineDepth || !midpoint(a, b, mid) || !validity.is_free(mid)) return false;
-      return append(mid, out, depth + 1) && append(exact, out, depth + 1, draw_back);
-    }
-    out.push_back(b);
-    return true;
-  }
-
-  // Whether the transfer step from `a` (a waypoint, drawn back or exact) to `b` is possible.
-  bool step_free(const Config& a, const Config& b, std::vector<Config>& scratch) const {
-    scratch.assign(1, a);
-    return append(b, scratch);
-  }
-};
 
 // bar_potential CobjNf1: NF1 over the closed chain's (ix, iy, itheta) points, in steps
 // (kUnreachedSteps where the bar is blocked or cut off), with a blocked border around each slice.
@@ -469,7 +368,9 @@ class Search {
            c.itheta == potential_.goal[2];
   }
 
-  ChainMotion motion(std::array<int, 2> pairing) const { return {scene_, validity_, pairing}; }
+  // The closed chain's motions of one pairing, every waypoint solved exactly
+  // (ChainHalfway::BarLed).
+  ClosedChain motion(std::array<int, 2> pairing) const { return {scene_, validity_, pairing}; }
 
   Step make_step(const Chain3Coords& c, const Config& config) const {
     Step s;
@@ -727,13 +628,14 @@ class Search {
 
   // The configuration with each moving arm's effector on its target, its last link at the angle
   // it has in `c`, on the branch nearest `c`: where a transit that has arrived ends.
-  bool goal_near(const TransitAim& aim, const Config& c, std::array<int, 2> pairing,
+  // (The pairing held after the transit does not change the arms' inverse kinematics.)
+  bool goal_near(const TransitAim& aim, const Config& c, std::array<int, 2> /*pairing*/,
                  Config& out) const {
     out = c;
-    const ChainMotion m = motion(pairing);
     for (std::size_t i = 0; i < 2; ++i) {
       if (!aim.moving[i]) continue;
-      if (!m.solve_arm(i, aim.target[i], last_link_angle(c.arms[i]), c.arms[i], out.arms[i])) {
+      if (!arm_on_point(scene_.arms[i], aim.target[i], redundancy_of(c.arms[i]), c.arms[i],
+                        out.arms[i])) {
         return false;
       }
     }
@@ -1156,7 +1058,7 @@ class Search {
     if (!ok) return false;
     // the transfer before it ends exactly at m, the one after it begins exactly at its end
     std::vector<Config> scratch{m.drawn};
-    if (!motion(m.coords.pairing).append(m.exact, scratch, 0, false)) return false;
+    if (!motion(m.coords.pairing).append(m.exact, scratch, ChainEnd::Exact)) return false;
     Step s;
     s.coords = end;
     s.exact = t.waypoints.back();
@@ -1175,7 +1077,7 @@ class Search {
   // two-arm transit to the scene's goal configuration.
   bool finish() {
     const Step& at = path.back();
-    const ChainMotion m = motion(at.coords.pairing);
+    const ClosedChain m = motion(at.coords.pairing);
     // the last links' angles of `at`, else the nearest others within 3 steps: the exact pose is
     // up to half a step from the grid's, where the same angles may touch an obstacle
     std::vector<std::array<int, 2>> offsets;
@@ -1195,12 +1097,13 @@ class Search {
       bool solved = true;
       for (std::size_t i = 0; i < 2 && solved; ++i) {
         const Vec2 g = grasp_point(scene_.object, c.object, at.coords.pairing[i]);
-        const double phi = last_link_angle(at.exact.arms[i]) + off[i] * grid_.step_rad;
-        solved = m.solve_arm(i, g, phi, at.exact.arms[i], c.arms[i]);
+        Redundancy r = redundancy_of(at.exact.arms[i]);
+        r.phi[0] += off[i] * grid_.step_rad;
+        solved = arm_on_point(scene_.arms[i], g, r, at.exact.arms[i], c.arms[i]);
       }
       if (!solved || !validity_.is_free(c)) continue;
       scratch.assign(1, at.drawn);
-      if (m.append(c, scratch) && m.append(c, scratch, 0, false)) {
+      if (m.append(c, scratch) && m.append(c, scratch, ChainEnd::Exact)) {
         reached = true;
         break;
       }
@@ -1443,7 +1346,7 @@ void smooth_transit(const Validity& validity, std::vector<Config>& w, int trials
 
 // Random shortcuts of a transfer's points (exact configurations of one pairing): the closed
 // chain's motion between two of them replaces the points between when it is possible.
-void smooth_transfer(const ChainMotion& m, std::vector<Config>& pts, int trials, Random& rng,
+void smooth_transfer(const ClosedChain& m, std::vector<Config>& pts, int trials, Random& rng,
                      PlanContext& context) {
   std::vector<Config> scratch;
   smooth_path(pts, trials, rng, context, [&](std::size_t i, std::size_t j) {
@@ -1452,14 +1355,14 @@ void smooth_transfer(const ChainMotion& m, std::vector<Config>& pts, int trials,
 }
 
 // The transfer's waypoints through `pts` (exact, one pairing): exact at both ends, drawn back
-// between, densified by ChainMotion.
-bool transfer_waypoints(const ChainMotion& m, const std::vector<Config>& pts,
+// between, densified by the closed chain.
+bool transfer_waypoints(const ClosedChain& m, const std::vector<Config>& pts,
                         std::vector<Config>& out) {
   out.assign(1, pts.front());
   for (std::size_t k = 0; k < pts.size(); ++k) {
     if (!m.append(pts[k], out)) return false;
   }
-  return m.append(pts.back(), out, 0, false);
+  return m.append(pts.back(), out, ChainEnd::Exact);
 }
 
 // NF1 over the bar's configuration grid: breadth-first steps from the goal's point through the
@@ -1681,7 +1584,7 @@ Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanCon
   };
   auto add_transfer = [&](std::vector<Config> pts, std::array<int, 2> pairing) {
     if (pts.size() < 2) return true;
-    const ChainMotion m{scene, validity, pairing};
+    const ClosedChain m{scene, validity, pairing};
     before += travel(pts);
     smooth_transfer(m, pts, settings.smoothing_trials, rng, context);
     after += travel(pts);
