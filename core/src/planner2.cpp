@@ -1,6 +1,7 @@
 #include "dualarm/planner2.h"
 
 #include "dualarm/check.h"
+#include "dualarm/closed_chain.h"
 #include "dualarm/detmath.h"
 #include "dualarm/kinematics.h"
 #include "dualarm/random.h"
@@ -23,10 +24,6 @@
 
 namespace dualarm {
 namespace {
-
-using detail::kDensifyFraction;
-using detail::kMaxDensifyDepth;
-using detail::kMaxRefineDepth;
 
 // Built by +=: GCC 12 warns falsely (-Wrestrict) on a literal + a string temporary.
 std::string pose_text(const Pose& p) {
@@ -70,185 +67,13 @@ using detail::same_arm;
 using detail::same_joints;
 using detail::unwrapped_near;
 
-// The closed chain of one pairing: straight motions between its configurations, densified by
-// inverse kinematics until the effectors stay on their grasp points, each tested by Validity.
-struct Chain {
-  const Scene& scene;
-  const Validity& validity;
-  std::array<int, 2> pairing;
-
-  double deviation(const Config& a, const Config& b) const {
-    return detail::closure_deviation(scene, a, b, pairing);
-  }
-
-  // The configuration halfway, led by one arm: its joints and the passive angle at its contact
-  // halfway, the bar where they put it, the other arm by inverse kinematics, the solution nearest
-  // halfway between its joints. Arm 1 leads unless the other arm cannot reach (near its straight
-  // posture the bar's pose halfway may be out of its reach), then arm 2.
-  bool midpoint(const Config& a, const Config& b, Config& out) const {
-    return midpoint_led(a, b, 0, out) || midpoint_led(a, b, 1, out);
-  }
-
-  bool midpoint_led(const Config& a, const Config& b, std::size_t lead, Config& out) const {
-    const std::size_t follow = 1 - lead;
-    const double q1 = std::lerp(a.arms[lead][0], b.arms[lead][0], 0.5);
-    const double q2 = std::lerp(a.arms[lead][1], b.arms[lead][1], 0.5);
-    const double psi_a = a.object.theta - a.arms[lead][0] - a.arms[lead][1];
-    const double psi_b = b.object.theta - b.arms[lead][0] - b.arms[lead][1];
-    const double theta = q1 + q2 + std::lerp(psi_a, psi_b, 0.5);
-    const std::array<double, 2> q{q1, q2};
-    const Vec2 e = effector_point(scene.arms[lead], q);
-    const Vec2& p = scene.object.grasp_points[static_cast<std::size_t>(pairing[lead])];
-    double s = 0.0;
-    double c = 0.0;
-    dm::sincos(theta, s, c);
-    out.object = {e.x() - (c * p.x() - s * p.y()), e.y() - (s * p.x() + c * p.y()), theta};
-    out.arms[lead] = {q1, q2};
-    const Arm& other = scene.arms[follow];
-    const Ik2Result ik = ik_2link(other.base, other.links[0], other.links[1],
-                                  grasp_point(scene.object, out.object, pairing[follow]));
-    if (ik.count == 0) return false;
-    const std::array<double, 2> ref{std::lerp(a.arms[follow][0], b.arms[follow][0], 0.5),
-                                    std::lerp(a.arms[follow][1], b.arms[follow][1], 0.5)};
-    double best = 0.0;
-    int chosen = -1;
-    for (int k = 0; k < 2; ++k) {
-      const Ik2& sol = ik.solutions[static_cast<std::size_t>(k)];
-      const double d =
-          std::abs(wrap_angle(sol.q1 - ref[0])) + std::abs(wrap_angle(sol.q2 - ref[1]));
-      if (chosen < 0 || d < best) {
-        best = d;
-        chosen = k;
-      }
-    }
-    const Ik2& sol = ik.solutions[static_cast<std::size_t>(chosen)];
-    out.arms[follow] = {nearest_equivalent(sol.q1, ref[0]), nearest_equivalent(sol.q2, ref[1])};
-    return true;
-  }
-
-  // Where arm 2 changes elbow branch between a and b (across the glue), the configuration between
-  // them with arm 2 exactly straight: arm 1 halfway, the bar turned about arm 1's contact until
-  // arm 2's grasp point is at its full reach. With the bar fixed, the effector would have to
-  // leave the grasp point to change branch; through this configuration it need not. (Folded,
-  // the other place the branches meet, a joint without stop is unwrapped and does not change
-  // sign, and a stop keeps a limited elbow from folding.)
-  bool through_glue(const Config& a, const Config& b, Config& out) const {
-    const double qa = a.arms[1][1];
-    const double qb = b.arms[1][1];
-    if (!(qa * qb < 0.0) || std::abs(qa) > 0.5 * kPi || std::abs(qb) > 0.5 * kPi) return false;
-    const Arm& arm1 = scene.arms[0];
-    const Arm& arm2 = scene.arms[1];
-    const std::array<double, 2> q{std::lerp(a.arms[0][0], b.arms[0][0], 0.5),
-                                  std::lerp(a.arms[0][1], b.arms[0][1], 0.5)};
-    const double psi_a = a.object.theta - a.arms[0][0] - a.arms[0][1];
-    const double psi_b = b.object.theta - b.arms[0][0] - b.arms[0][1];
-    const double theta_mid = q[0] + q[1] + std::lerp(psi_a, psi_b, 0.5);
-    const Vec2 e1 = effector_point(arm1, q);
-    const Vec2 local = scene.object.grasp_points[static_cast<std::size_t>(pairing[1])] -
-                       scene.object.grasp_points[static_cast<std::size_t>(pairing[0])];
-    const double r = local.norm();
-    const double rho = arm2.links[0] + arm2.links[1];
-    // circle (e1, r) against circle (base 2, rho)
-    const Vec2 d = arm2.base - e1;
-    const double dist = d.norm();
-    if (!(dist > 0.0) || dist > r + rho || dist < std::abs(r - rho)) return false;
-    const double along = (dist * dist + r * r - rho * rho) / (2.0 * dist);
-    const double h = std::sqrt(std::max(0.0, r * r - along * along));
-    const Vec2 u = d / dist;
-    const Vec2 n{-u.y(), u.x()};
-    const double local_angle = dm::atan2(local.y(), local.x());
-    bool found = false;
-    double best = 0.0;
-    for (const double side : {1.0, -1.0}) {
-      const Vec2 x = e1 + along * u + side * h * n;
-      const double theta =
-          nearest_equivalent(dm::atan2(x.y() - e1.y(), x.x() - e1.x()) - local_angle, theta_mid);
-      if (!found || std::abs(theta - theta_mid) < best) {
-        found = true;
-        best = std::abs(theta - theta_mid);
-        const Vec2& p = scene.object.grasp_points[static_cast<std::size_t>(pairing[0])];
-        double s = 0.0;
-        double c = 0.0;
-        dm::sincos(theta, s, c);
-        out.object = {e1.x() - (c * p.x() - s * p.y()), e1.y() - (s * p.x() + c * p.y()), theta};
-      }
-    }
-    // no more than a few increments of the bar's turn: else it is not a crossing of the glue
-    if (!(best <= 0.25)) return false;
-    out.arms[0] = {q[0], q[1]};
-    const Ik2Result ik = ik_2link(arm2.base, arm2.links[0], arm2.links[1],
-                                  grasp_point(scene.object, out.object, pairing[1]), 1e-9, 1e-9);
-    if (ik.count == 0) return false;
-    const std::array<double, 2> ref{std::lerp(a.arms[1][0], b.arms[1][0], 0.5),
-                                    std::lerp(a.arms[1][1], b.arms[1][1], 0.5)};
-    // straight exactly, so that neither half crosses the glue again
-    out.arms[1] = {nearest_equivalent(ik.solutions[0].q1, ref[0]), 0.0};
-    return true;
-  }
-
-  // `c` with each effector drawn back along its last link by three quarters of the checker's
-  // tolerance at waypoints (grasp_tolerance), so that the stray of the straight motion to the
-  // next waypoint must first cover that gap before a thin link crosses the bar.
-  Config drawn_back(const Config& c) const {
-    const double gap = 0.75 * grasp_tolerance(scene);
-    Config out = c;
-    for (std::size_t i = 0; i < 2; ++i) {
-      // arm 2 exactly straight is the glue's crossing (through_glue): it stays exact
-      if (c.arms[i][1] == 0.0) continue;
-      const Arm& arm = scene.arms[i];
-      const double phi = c.arms[i][0] + c.arms[i][1];
-      double s = 0.0;
-      double co = 0.0;
-      dm::sincos(phi, s, co);
-      const Vec2 target = grasp_point(scene.object, c.object, pairing[i]) - gap * Vec2{co, s};
-      const Ik2Result ik = ik_2link(arm.base, arm.links[0], arm.links[1], target);
-      if (ik.count == 0) continue;
-      const int k = c.arms[i][1] >= 0.0 ? 0 : 1;  // the same elbow
-      const Ik2& sol = ik.solutions[static_cast<std::size_t>(k)];
-      const std::vector<double> q{nearest_equivalent(sol.q1, c.arms[i][0]),
-                                  nearest_equivalent(sol.q2, c.arms[i][1])};
-      bool within = true;  // a joint at its stop stays exact rather than step past it
-      for (std::size_t j = 0; j < 2 && j < arm.limits.size(); ++j) {
-        const JointLimit& l = arm.limits[j];
-        within = within && (!l.limited || (l.lo <= q[j] && q[j] <= l.hi));
-      }
-      if (within) out.arms[i] = q;
-    }
-    return out;
-  }
-
-  // Appends the motion from out.back() to `b` (unwrapped near it by the caller): free and closed
-  // within the checker's tolerance, or false with `out` as it may have grown.
-  bool append(const Config& exact, std::vector<Config>& out, int depth = 0,
-              bool draw_back = true) const {
-    const Config a = out.back();
-    const Config b = draw_back ? drawn_back(exact) : exact;
-    if (Config glue; depth < kMaxDensifyDepth && through_glue(a, b, glue)) {
-      return validity.is_free(glue) && append(glue, out, depth + 1) &&
-             append(exact, out, depth + 1, draw_back);
-    }
-    const double tol = gripper_length(scene);
-    const double d = deviation(a, b);
-    if (d > kDensifyFraction * tol) {
-      Config mid;
-      if (depth >= kMaxDensifyDepth || !midpoint(a, b, mid)) return false;
-      return append(mid, out, depth + 1) && append(exact, out, depth + 1, draw_back);
-    }
-    if (!validity.is_motion_free(a, b)) {
-      // The effectors stray from the bar's line between waypoints by the square of the step, and
-      // with thin bodies the tip exemption is shorter than that stray: a halfway configuration,
-      // itself exact, halves the step and quarters the stray. A motion blocked by an obstacle
-      // usually has its halfway point blocked too, which ends the refinement.
-      Config mid;
-      if (depth >= kMaxRefineDepth || !midpoint(a, b, mid) || !validity.is_free(mid)) {
-        return false;
-      }
-      return append(mid, out, depth + 1) && append(exact, out, depth + 1, draw_back);
-    }
-    out.push_back(b);
-    return true;
-  }
-};
+// The closed chain of one pairing, its halfway configurations led by an arm as the grid's cells
+// are (ChainHalfway::ArmLed).
+ClosedChain chain_of(const Scene& scene, const Validity& validity, std::array<int, 2> pairing) {
+  ClosedChainSettings settings;
+  settings.halfway = ChainHalfway::ArmLed;
+  return {scene, validity, pairing, settings};
+}
 
 // Node ids of the manipulation graph: the components of grid 0, then those of grid 1.
 struct Graph {
@@ -379,8 +204,8 @@ class Search {
   std::vector<Anchor> start_anchors;
   std::vector<Anchor> goal_anchors;
 
-  Chain chain(int grid) const {
-    return Chain{scene_, validity_, graph_.grids[static_cast<std::size_t>(grid)].pairing};
+  ClosedChain chain(int grid) const {
+    return chain_of(scene_, validity_, graph_.grids[static_cast<std::size_t>(grid)].pairing);
   }
 
   // The grasp configurations of both pairings at a bar pose that are free, map to a component,
@@ -454,23 +279,12 @@ class Search {
   bool exact_jump(int grid, Config& y) const {
     const Arm& arm2 = scene_.arms[1];
     const int point = graph_.grids[static_cast<std::size_t>(grid)].pairing[1];
-    const Ik2Result ik = ik_2link(arm2.base, arm2.links[0], arm2.links[1],
-                                  grasp_point(scene_.object, y.object, point));
+    const IkSolutions ik =
+        ik_redundant(arm2, grasp_point(scene_.object, y.object, point), Redundancy{});
     if (ik.count == 0) return false;
     const std::array<double, 2> near{wrap_angle(y.arms[1][0]), wrap_angle(y.arms[1][1])};
-    int chosen = 0;
-    double best = 0.0;
-    for (int k = 0; k < 2; ++k) {
-      const Ik2& sol = ik.solutions[static_cast<std::size_t>(k)];
-      const double d =
-          std::abs(wrap_angle(sol.q1 - near[0])) + std::abs(wrap_angle(sol.q2 - near[1]));
-      if (k == 0 || d < best) {
-        best = d;
-        chosen = k;
-      }
-    }
-    const Ik2& sol = ik.solutions[static_cast<std::size_t>(chosen)];
-    y.arms[1] = {held_joint_angle(arm2, 0, sol.q1), held_joint_angle(arm2, 1, sol.q2)};
+    const std::array<double, kMaxLinks>& sol = ik.q[nearest_branch(ik, near)];
+    y.arms[1] = {held_joint_angle(arm2, 0, sol[0]), held_joint_angle(arm2, 1, sol[1])};
     return true;
   }
 
@@ -758,9 +572,9 @@ struct TransferResult {
 // already the last waypoint) to `exit_cell`, then on to `exit` when given (an exact configuration
 // off the grid). Best-first search by the grid distance over the cells' adjacency, lazily: the
 // steps are taken as free until the path is found, then each is tested as a closed motion (see
-// Chain); the first blocked step is struck out and the search runs again. Most steps between
+// ClosedChain); the first blocked step is struck out and the search runs again. Most steps between
 // adjacent free cells are free, so few are tested.
-TransferResult transfer(const Scene& scene, const Chain& chain, const CgraspGrid& grid,
+TransferResult transfer(const Scene& scene, const ClosedChain& chain, const CgraspGrid& grid,
                         long entry_cell, long exit_cell, const Config* exit, long max_expansions,
                         PlanContext& context, std::vector<Config>& out) {
   TransferResult result;
@@ -784,8 +598,7 @@ TransferResult transfer(const Scene& scene, const Chain& chain, const CgraspGrid
     reached = unwrapped_near(reached, from, scene);
     if (good.count({a, b}) != 0) return true;
     ++result.steps_tested;
-    scratch.assign(1, from);
-    if (chain.append(reached, scratch)) {
+    if (chain.step_free(from, reached, scratch)) {
       good.insert({a, b});
       return true;
     }
@@ -847,9 +660,11 @@ TransferResult transfer(const Scene& scene, const Chain& chain, const CgraspGrid
       Config to;
       cgrasp_config(scene, grid, cells[m], to);
       const bool end = exit == nullptr && m + 1 == cells.size();
-      if (!chain.append(unwrapped_near(to, out.back(), scene), out, 0, !end)) return result;
+      const ChainEnd last = end ? ChainEnd::Exact : ChainEnd::DrawnBack;
+      if (!chain.append(unwrapped_near(to, out.back(), scene), out, last)) return result;
     }
-    if (exit != nullptr && !chain.append(unwrapped_near(*exit, out.back(), scene), out, 0, false)) {
+    if (exit != nullptr &&
+        !chain.append(unwrapped_near(*exit, out.back(), scene), out, ChainEnd::Exact)) {
       return result;
     }
     result.found = true;
@@ -1032,8 +847,8 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
     seg.pairing = grid.pairing;
     seg.waypoints.push_back(arms_now);
     const TransferResult r =
-        transfer(scene, Chain{scene, validity, grid.pairing}, grid, in.entry.cell, exit_cell, exit,
-                 settings.max_transfer_expansions, context, seg.waypoints);
+        transfer(scene, chain_of(scene, validity, grid.pairing), grid, in.entry.cell, exit_cell,
+                 exit, settings.max_transfer_expansions, context, seg.waypoints);
     transfer_expansions += r.expanded;
     if (!r.found) {
       plan.stats["transfer_expansions"] = static_cast<double>(transfer_expansions);
