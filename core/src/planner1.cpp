@@ -2,6 +2,7 @@
 
 #include "dualarm/bar_grid.h"
 #include "dualarm/check.h"
+#include "dualarm/closed_chain.h"
 #include "dualarm/detmath.h"
 #include "dualarm/kinematics.h"
 #include "dualarm/transit.h"
@@ -49,10 +50,6 @@ bool has_type(TypeMask mask, int type) {
 
 // A grasp point nearer than this to a base of equal links leaves the shoulder angle undefined.
 constexpr double kMinReach = 1e-9;  // m
-// The checker's closure tolerance between waypoints is the gripper length; densified motions aim
-// for a quarter of it, leaving room for the checker's own sampling between our test points.
-constexpr double kClosureFraction = 0.25;
-constexpr int kMaxDensifyDepth = 8;  // at most 2^8 pieces per grid step
 
 using detail::number_text;
 
@@ -1021,28 +1018,32 @@ std::vector<Run> runs_with_room(const ArmsModel& m, const std::vector<TypeMask>&
   return runs;
 }
 
-// Appends the motion a -> b of a transfer (a already in `out`), with IK midpoints inserted where
-// the effectors would stray from their grasp points.
-void append_transfer_motion(const Scene& scene, const ArmsModel& m, const Config& a,
-                            const Config& b, int type, int depth, std::vector<Config>& out) {
-  const double tolerance = kClosureFraction * gripper_length(scene);
-  if (depth < kMaxDensifyDepth &&
-      detail::closure_deviation(scene, a, b, pairing_of(type)) > tolerance) {
-    const Pose mid{std::lerp(a.object.x, b.object.x, 0.5), std::lerp(a.object.y, b.object.y, 0.5),
-                   std::lerp(a.object.theta, b.object.theta, 0.5)};
+// The closed chain of a grasp type along the bar path: its halfway configurations from the
+// type's elbow points (grasp_joints), as the grid's are. Its motions are not tested: the grid's
+// steps are proven free by the arms' clearance (motion_clear), the arms above cannot touch the
+// bar (so nothing is drawn back), and the checker certifies the plan.
+ClosedChain transfer_chain(const Scene& scene, const ArmsModel& m, const Validity& validity,
+                           int type) {
+  ClosedChainSettings settings;
+  settings.halfway = ChainHalfway::Custom;
+  // a quarter of the gripper length, leaving room for the checker's own sampling between
+  settings.closure_fraction = 0.25;
+  settings.max_densify_depth = 8;  // at most 2^8 pieces per grid step
+  settings.check_motions = false;
+  settings.refuse_open = false;
+  settings.draw_back = false;
+  auto solve = [&m, type](const Config& a, const Config& b, Config& mid) {
+    const Pose pose = halfway_pose(a, b);
     GraspSet set;
-    compute_grasp_set(m, mid, set);
+    compute_grasp_set(m, pose, set);
     const std::size_t j0 = static_cast<std::size_t>(held_point(type, 0));
     const std::size_t j1 = static_cast<std::size_t>(held_point(type, 1));
-    if (set.reachable[0][j0] && set.reachable[1][j1]) {
-      const ArmJoints qa = joints_of(a);
-      const Config c = make_config(grasp_joints(m, set, type, &qa), mid);
-      append_transfer_motion(scene, m, a, c, type, depth + 1, out);
-      append_transfer_motion(scene, m, c, b, type, depth + 1, out);
-      return;
-    }
-  }
-  out.push_back(b);
+    if (!set.reachable[0][j0] || !set.reachable[1][j1]) return false;
+    const ArmJoints qa = joints_of(a);
+    mid = make_config(grasp_joints(m, set, type, &qa), pose);
+    return true;
+  };
+  return {scene, validity, pairing_of(type), settings, solve};
 }
 
 // What building the segments along the runs found.
@@ -1125,12 +1126,12 @@ Assembly assemble(const Scene& scene, const ArmsModel& arms, const Validity& val
     seg.kind = SegmentKind::Transfer;
     seg.pairing = pairing_of(run.type);
     seg.waypoints.push_back(arms_now);
+    const ClosedChain chain = transfer_chain(scene, arms, validity, run.type);
     for (int i = run.from + 1; i <= run.to; ++i) {
-      const Config& prev = seg.waypoints.back();
-      const ArmJoints ref = joints_of(prev);
+      const ArmJoints ref = joints_of(seg.waypoints.back());
       const std::size_t ii = static_cast<std::size_t>(i);
       const Config c = make_config(grasp_joints(arms, sets[ii], run.type, &ref), poses[ii]);
-      append_transfer_motion(scene, arms, prev, c, run.type, 0, seg.waypoints);
+      chain.append(c, seg.waypoints);  // never refused: refuse_open and check_motions are off
     }
     arms_now = seg.waypoints.back();
     segments.push_back(std::move(seg));

@@ -57,24 +57,6 @@ Config unwrapped_near(Config c, const Config& ref, const Scene& scene) {
   return c;
 }
 
-double closure_deviation(const Scene& scene, const Config& a, const Config& b,
-                         std::array<int, 2> pairing) {
-  double worst = 0.0;
-  for (double t : {0.25, 0.5, 0.75}) {
-    const Pose pose{std::lerp(a.object.x, b.object.x, t), std::lerp(a.object.y, b.object.y, t),
-                    std::lerp(a.object.theta, b.object.theta, t)};
-    for (std::size_t i = 0; i < 2; ++i) {
-      std::array<double, kMaxLinks> q{};
-      const std::size_t n = a.arms[i].size();
-      for (std::size_t j = 0; j < n; ++j) q[j] = std::lerp(a.arms[i][j], b.arms[i][j], t);
-      const Vec2 e = effector_point(scene.arms[i], std::span<const double>(q.data(), n));
-      const Vec2 g = grasp_point(scene.object, pose, pairing[i]);
-      worst = std::max(worst, (e - g).norm());
-    }
-  }
-  return worst;
-}
-
 TransitSettings transit_settings(double step_rad, long max_expansions, bool shortcuts) {
   TransitSettings t;
   t.step_rad = step_rad;

@@ -16,15 +16,6 @@
 
 namespace dualarm::detail {
 
-// How the closed chain's transfers are densified (Planners 2 and 3): waypoints are added until the
-// straight motion strays from closure by at most this fraction of the checker's tolerance between
-// waypoints (the gripper length), so that the samples between them stay inside it and the last
-// links keep clear of the bar,
-inline constexpr double kDensifyFraction = 0.4;
-inline constexpr int kMaxDensifyDepth = 14;
-// and a step whose straight motion is blocked is halved at most this many times.
-inline constexpr int kMaxRefineDepth = 12;
-
 /// A number for a person's sentence: "1e-06", "0.25", "60".
 std::string number_text(double v);
 
@@ -39,11 +30,6 @@ Config unwrapped_near(Config c, const Config& ref, const Scene& scene);
 bool same_arm(const Config& a, const Config& b, std::size_t arm);
 /// The same for both arms.
 bool same_joints(const Config& a, const Config& b);
-
-/// The largest distance between an effector and its grasp point (arm i holds pairing[i]) along
-/// the straight motion a -> b, at a quarter, half and three quarters of the way.
-double closure_deviation(const Scene& scene, const Config& a, const Config& b,
-                         std::array<int, 2> pairing);
 
 /// Transit search settings from a planner's three.
 TransitSettings transit_settings(double step_rad, long max_expansions, bool shortcuts);
