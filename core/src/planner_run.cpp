@@ -4,10 +4,8 @@
 #include "dualarm/geometry.h"
 #include "dualarm/kinematics.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <span>
 #include <utility>
 
 namespace dualarm::detail {

@@ -9,7 +9,6 @@
 #include "dualarm/transit.h"
 #include "dualarm/validity.h"
 
-#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
