@@ -12,6 +12,38 @@
 
 namespace dualarm {
 
+namespace {
+
+// Arm `lead` halfway (ChainHalfway::ArmLed): its joints halfway between a's and b's, and the bar's
+// angle that keeps the passive angle at its contact halfway.
+struct LeadHalfway {
+  std::array<double, 2> q{};  // rad
+  double theta = 0.0;         // rad
+  Vec2 effector{};            // m
+};
+
+LeadHalfway lead_halfway(const Scene& scene, const Config& a, const Config& b, std::size_t lead) {
+  LeadHalfway h;
+  h.q = {std::lerp(a.arms[lead][0], b.arms[lead][0], 0.5),
+         std::lerp(a.arms[lead][1], b.arms[lead][1], 0.5)};
+  const double psi_a = a.object.theta - a.arms[lead][0] - a.arms[lead][1];
+  const double psi_b = b.object.theta - b.arms[lead][0] - b.arms[lead][1];
+  h.theta = h.q[0] + h.q[1] + std::lerp(psi_a, psi_b, 0.5);
+  h.effector = effector_point(scene.arms[lead], h.q);
+  return h;
+}
+
+// The bar's pose at angle `theta` with grasp point `point` on `contact`.
+Pose bar_held_at(const Bar& bar, int point, const Vec2& contact, double theta) {
+  const Vec2& p = bar.grasp_points[static_cast<std::size_t>(point)];
+  double s = 0.0;
+  double c = 0.0;
+  dm::sincos(theta, s, c);
+  return {contact.x() - (c * p.x() - s * p.y()), contact.y() - (s * p.x() + c * p.y()), theta};
+}
+
+}  // namespace
+
 double closure_deviation(const Scene& scene, const Config& a, const Config& b,
                          std::array<int, 2> pairing) {
   double worst = 0.0;
@@ -118,19 +150,9 @@ bool ClosedChain::halfway_arm_led(const Config& a, const Config& b, std::size_t 
                                   Config& mid) const {
   assert(scene.arms[0].joints() == 2 && scene.arms[1].joints() == 2);
   const std::size_t follow = 1 - lead;
-  const double q1 = std::lerp(a.arms[lead][0], b.arms[lead][0], 0.5);
-  const double q2 = std::lerp(a.arms[lead][1], b.arms[lead][1], 0.5);
-  const double psi_a = a.object.theta - a.arms[lead][0] - a.arms[lead][1];
-  const double psi_b = b.object.theta - b.arms[lead][0] - b.arms[lead][1];
-  const double theta = q1 + q2 + std::lerp(psi_a, psi_b, 0.5);
-  const std::array<double, 2> q{q1, q2};
-  const Vec2 e = effector_point(scene.arms[lead], q);
-  const Vec2& p = scene.object.grasp_points[static_cast<std::size_t>(pairing[lead])];
-  double s = 0.0;
-  double c = 0.0;
-  dm::sincos(theta, s, c);
-  mid.object = {e.x() - (c * p.x() - s * p.y()), e.y() - (s * p.x() + c * p.y()), theta};
-  mid.arms[lead] = {q1, q2};
+  const LeadHalfway h = lead_halfway(scene, a, b, lead);
+  mid.object = bar_held_at(scene.object, pairing[lead], h.effector, h.theta);
+  mid.arms[lead] = {h.q[0], h.q[1]};
   const Redundancy none;
   const IkSolutions ik = ik_redundant(scene.arms[follow],
                                       grasp_point(scene.object, mid.object, pairing[follow]), none);
@@ -151,14 +173,10 @@ bool ClosedChain::through_glue(const Config& a, const Config& b, Config& out) co
   const double qa = a.arms[1][1];
   const double qb = b.arms[1][1];
   if (!(qa * qb < 0.0) || std::abs(qa) > 0.5 * kPi || std::abs(qb) > 0.5 * kPi) return false;
-  const Arm& arm1 = scene.arms[0];
   const Arm& arm2 = scene.arms[1];
-  const std::array<double, 2> q{std::lerp(a.arms[0][0], b.arms[0][0], 0.5),
-                                std::lerp(a.arms[0][1], b.arms[0][1], 0.5)};
-  const double psi_a = a.object.theta - a.arms[0][0] - a.arms[0][1];
-  const double psi_b = b.object.theta - b.arms[0][0] - b.arms[0][1];
-  const double theta_mid = q[0] + q[1] + std::lerp(psi_a, psi_b, 0.5);
-  const Vec2 e1 = effector_point(arm1, q);
+  const LeadHalfway lead = lead_halfway(scene, a, b, 0);
+  const double theta_mid = lead.theta;
+  const Vec2 e1 = lead.effector;
   const Vec2 local = scene.object.grasp_points[static_cast<std::size_t>(pairing[1])] -
                      scene.object.grasp_points[static_cast<std::size_t>(pairing[0])];
   const double r = local.norm();
@@ -181,16 +199,12 @@ bool ClosedChain::through_glue(const Config& a, const Config& b, Config& out) co
     if (!found || std::abs(theta - theta_mid) < best) {
       found = true;
       best = std::abs(theta - theta_mid);
-      const Vec2& p = scene.object.grasp_points[static_cast<std::size_t>(pairing[0])];
-      double s = 0.0;
-      double c = 0.0;
-      dm::sincos(theta, s, c);
-      out.object = {e1.x() - (c * p.x() - s * p.y()), e1.y() - (s * p.x() + c * p.y()), theta};
+      out.object = bar_held_at(scene.object, pairing[0], e1, theta);
     }
   }
   // no more than a few increments of the bar's turn: else it is not a crossing of the glue
   if (!(best <= 0.25)) return false;
-  out.arms[0] = {q[0], q[1]};
+  out.arms[0] = {lead.q[0], lead.q[1]};
   const Ik2Result ik = ik_2link(arm2.base, arm2.links[0], arm2.links[1],
                                 grasp_point(scene.object, out.object, pairing[1]), 1e-9, 1e-9);
   if (ik.count == 0) return false;
