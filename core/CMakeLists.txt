@@ -26,6 +26,7 @@ add_library(dualarm_core STATIC
   src/scene_io.cpp
   src/scene_gen.cpp
   src/svg_text.cpp
+  src/text.cpp
   src/trajectory.cpp
   src/trajectory_io.cpp
   src/transit.cpp

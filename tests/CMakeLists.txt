@@ -20,6 +20,7 @@ set(DUALARM_TEST_SOURCES
   core/scene_io_test.cpp
   core/scene_gen_test.cpp
   core/scenes_test.cpp
+  core/text_test.cpp
   core/trajectory_test.cpp
   core/trajectory_io_test.cpp
   core/transit_test.cpp
@@ -33,6 +34,8 @@ add_executable(dualarm_tests ${DUALARM_TEST_SOURCES})
 target_precompile_headers(dualarm_tests PRIVATE <catch2/catch.hpp> <nlohmann/json.hpp>)
 set_source_files_properties(core/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_link_libraries(dualarm_tests PRIVATE dualarm_core dualarm_warnings)
+# the core's internal headers, for the tests of its internal modules
+target_include_directories(dualarm_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_compile_definitions(dualarm_tests PRIVATE DUALARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(NOT EMSCRIPTEN)

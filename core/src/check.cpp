@@ -5,6 +5,8 @@
 #include "dualarm/kinematics.h"
 #include "dualarm/validity.h"
 
+#include "text.h"
+
 #include <algorithm>
 #include <array>
 #include <cassert>
@@ -49,11 +51,7 @@ struct CheckRun {
   std::array<Stretch, 2> closure{};
 };
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+using detail::number_text;
 
 std::string arm_name(const Scene& scene, int i) {
   const std::string& name = scene.arms[static_cast<std::size_t>(i)].name;
@@ -73,7 +71,7 @@ std::string segment_name(const Plan& plan, int s) {
 std::string where(int waypoint, double t) {
   if (t == 0.0) return "at waypoint " + std::to_string(waypoint);
   return "between waypoints " + std::to_string(waypoint) + " and " + std::to_string(waypoint + 1) +
-         " (t = " + num(t) + ")";
+         " (t = " + number_text(t) + ")";
 }
 
 bool full(const CheckRun& run) {
@@ -110,9 +108,9 @@ std::optional<std::string> value_difference(const std::string& what, const char*
   const double d = wrap ? wrap_angle(got - want) : got - want;
   if (std::abs(d) <= tol) return std::nullopt;
   const std::string u = std::string(" ") + unit;
-  return what + " is " + num(got) + u + " but " + ref_name + " has " + num(want) + u +
-         " (difference " + num(std::abs(d)) + u + (wrap ? " modulo 2 pi" : "") + note +
-         ", tolerance " + num(tol) + u + ")";
+  return what + " is " + number_text(got) + u + " but " + ref_name + " has " + number_text(want) +
+         u + " (difference " + number_text(std::abs(d)) + u + (wrap ? " modulo 2 pi" : "") + note +
+         ", tolerance " + number_text(tol) + u + ")";
 }
 
 std::optional<std::string> pose_difference(const Pose& got, const Pose& want, double tol,
@@ -210,7 +208,7 @@ void check_scene_shape(CheckRun& run) {
     add(run, "structure", -1, -1, 0.0,
         "the scene's workspace has no extent, so the sampling step (a fraction of its diagonal) "
         "is " +
-            num(run.travel_step) + " m");
+            number_text(run.travel_step) + " m");
   }
 }
 
@@ -269,8 +267,8 @@ void check_structure(CheckRun& run) {
       if (!(steps <= static_cast<double>(run.settings.max_samples_per_motion))) {
         add(run, "structure", s, w, 0.0,
             name + " moves from waypoint " + std::to_string(w) + " to " + std::to_string(w + 1) +
-                " in one straight motion that needs " + num(steps) + " samples (more than " +
-                std::to_string(run.settings.max_samples_per_motion) + ")");
+                " in one straight motion that needs " + number_text(steps) +
+                " samples (more than " + std::to_string(run.settings.max_samples_per_motion) + ")");
       }
     }
   }
@@ -286,8 +284,9 @@ void check_grasp_at_waypoint(CheckRun& run, const char* rule, Stretch& stretch, 
   }
   if (!begins_stretch(stretch, {arm, g, 0, 0, 0, 0})) return;
   add(run, rule, s, w, 0.0,
-      segment_name(run.plan, s) + " waypoint " + std::to_string(w) + ": " + who + "is " + num(d) +
-          " m from " + grasp_name(g) + " (tolerance " + num(run.grasp_tol) +
+      segment_name(run.plan, s) + " waypoint " + std::to_string(w) + ": " + who + "is " +
+          number_text(d) + " m from " + grasp_name(g) + " (tolerance " +
+          number_text(run.grasp_tol) +
           " m, the least of 1e-6 of the workspace diagonal and 1e-4 m)");
 }
 
@@ -392,8 +391,9 @@ void check_limits(CheckRun& run, int s, int w) {
   add(run, "joint-limit", s, w, 0.0,
       segment_name(run.plan, s) + " " + where(w, 0.0) + ": " + arm_name(scene, arm) + " joint " +
           std::to_string(joint + 1) + " is " +
-          num(c.arms[static_cast<std::size_t>(arm)][static_cast<std::size_t>(joint)]) +
-          " rad, outside its limits [" + num(lim.lo) + ", " + num(lim.hi) + "] rad");
+          number_text(c.arms[static_cast<std::size_t>(arm)][static_cast<std::size_t>(joint)]) +
+          " rad, outside its limits [" + number_text(lim.lo) + ", " + number_text(lim.hi) +
+          "] rad");
 }
 
 // The first sample k / n (of the spec's density, k from `k0`) before `t_hit` that collides, or
@@ -447,7 +447,7 @@ void check_motion_collision(CheckRun& run, int s, int w, bool test_first) {
         add(run, "collision", s, at_w, at_t,
             segment_name(run.plan, s) + " " + where(at_w, at_t) + ": " +
                 describe_collision(scene, r) + " collide (they come within " +
-                num(kContactEpsilon) + " m)");
+                number_text(kContactEpsilon) + " m)");
       }
       // a stretch goes on into the next motion only when this one ends colliding
       interpolate(a, b, 1.0, run.sample);
@@ -461,12 +461,13 @@ void check_motion_collision(CheckRun& run, int s, int w, bool test_first) {
       run.collision.open = false;
       add(run, "collision", s, w, proof.t,
           segment_name(run.plan, s) + " between waypoints " + std::to_string(w) + " and " +
-              std::to_string(w + 1) + " (t = " + num(proof.t) + " to " + num(proof.t_end) +
-              "): not proven free of collision: the clearance of " +
+              std::to_string(w + 1) + " (t = " + number_text(proof.t) + " to " +
+              number_text(proof.t_end) + "): not proven free of collision: the clearance of " +
               kClearanceNames[static_cast<std::size_t>(proof.group)] + " is " +
-              num(proof.clearance_m) + " m at the ends of that stretch, less than the travel of " +
+              number_text(proof.clearance_m) +
+              " m at the ends of that stretch, less than the travel of " +
               "its bodies over it (the proof refuses a stretch unproven below " +
-              num(run.validity.proof.min_travel_m) + " m of travel or after " +
+              number_text(run.validity.proof.min_travel_m) + " m of travel or after " +
               std::to_string(run.validity.proof.max_evaluations) + " configurations)");
       return;
   }
@@ -495,8 +496,9 @@ void check_motion_closure(CheckRun& run, int s, int w) {
         continue;
       add(run, "closure", s, w, t,
           segment_name(run.plan, s) + " " + where(w, t) + ": " + "the effector of " +
-              arm_name(scene, static_cast<int>(i)) + " is " + num(d) + " m from " + grasp_name(g) +
-              " (tolerance " + num(run.closure_tol) + " m, the gripper length)");
+              arm_name(scene, static_cast<int>(i)) + " is " + number_text(d) + " m from " +
+              grasp_name(g) + " (tolerance " + number_text(run.closure_tol) +
+              " m, the gripper length)");
       done[i] = true;
       if (full(run)) return;
     }

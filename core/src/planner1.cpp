@@ -69,16 +69,7 @@ std::string arm_label(const Scene& scene, int i) {
   return label;
 }
 
-std::string pose_text(const Pose& p) {
-  std::string s = "(";
-  s += number_text(p.x);
-  s += ", ";
-  s += number_text(p.y);
-  s += ", ";
-  s += number_text(p.theta);
-  s += ")";
-  return s;
-}
+using detail::pose_text;
 
 // The paper's two assumptions, and the 2-link arms its inverse kinematics needs.
 std::optional<std::string> broken_assumption(const Scene& scene) {

@@ -28,17 +28,7 @@ using detail::kDensifyFraction;
 using detail::kMaxDensifyDepth;
 using detail::kMaxRefineDepth;
 
-// Built by +=: GCC 12 warns falsely (-Wrestrict) on a literal + a string temporary.
-std::string pose_text(const Pose& p) {
-  std::string s = "(";
-  s += detail::number_text(p.x);
-  s += ", ";
-  s += detail::number_text(p.y);
-  s += ", ";
-  s += detail::number_text(p.theta * 180.0 / kPi);
-  s += " deg)";
-  return s;
-}
+using detail::pose_text;
 
 std::optional<std::string> broken_assumption(const Scene& scene) {
   if (scene.arms_layer != ArmsLayer::Same) {

@@ -6,17 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <span>
 #include <utility>
 
 namespace dualarm::detail {
-
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 int count_regrasps(const std::vector<PlanSegment>& segments) {
   int transfers_seen = 0;
@@ -105,7 +98,7 @@ Plan PlanRun::stopped(const char* phase) {
   if (status == PlanStatus::Cancelled) {
     m = std::string("cancelled during the ") + phase;
   } else {
-    m = "the time limit of ";  // by +=: see pose_text in planner2.cpp
+    m = "the time limit of ";  // by +=: see pose_text in text.cpp
     m += number_text(context_.time_limit_s());
     m += " s was reached during the ";
     m += phase;

@@ -9,6 +9,8 @@
 #include "dualarm/transit.h"
 #include "dualarm/validity.h"
 
+#include "text.h"
+
 #include <array>
 #include <cstddef>
 #include <string>
@@ -24,9 +26,6 @@ inline constexpr double kDensifyFraction = 0.4;
 inline constexpr int kMaxDensifyDepth = 14;
 // and a step whose straight motion is blocked is halved at most this many times.
 inline constexpr int kMaxRefineDepth = 12;
-
-/// A number for a person's sentence: "1e-06", "0.25", "60".
-std::string number_text(double v);
 
 /// Transits between the first and the last transfer (the plan format's `regrasps`).
 int count_regrasps(const std::vector<PlanSegment>& segments);

@@ -4,10 +4,10 @@
 
 #include "json_util.h"
 #include "svg_text.h"
+#include "text.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 #include <string_view>
 
@@ -34,9 +34,7 @@ std::string num(double v) {
 
 // Lengths in metres for labels: short and exact enough.
 std::string metres(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", std::isfinite(v) ? v : 0.0);
-  return buf;
+  return detail::number_text(std::isfinite(v) ? v : 0.0);
 }
 
 // Workspace metres to panel pixels, y up.

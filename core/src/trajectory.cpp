@@ -4,11 +4,12 @@
 #include "dualarm/kinematics.h"
 #include "dualarm/scene_io.h"
 
+#include "text.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -18,6 +19,7 @@
 namespace dualarm {
 namespace {
 
+using detail::number_text;
 using Vec = std::vector<double>;
 
 constexpr double kCollinearRad = 1e-6;      // a corner flatter than this needs no arc
@@ -38,12 +40,6 @@ constexpr double kDeviationFloorFraction = 1.0 / 64.0;  // halving below this go
 constexpr int kMaxLocalRelaxations = 24;
 constexpr double kChordSlowing = 1.25;  // shorter chords between samples, for the checker
 constexpr int kMaxChordSlowings = 4;    // per segment, then its blends are halved all at once
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 [[noreturn]] void fail(const char* path, std::string message) {
   throw InputError({InputIssue{path, std::move(message)}});
@@ -737,7 +733,7 @@ bool sample_segment(Run& run, std::size_t s, const Path& path, const Profile& pr
   }
   const double budget = static_cast<double>(run.settings.max_samples - samples_before);
   if (!(wanted <= budget) || !(static_cast<double>(k_count) <= budget)) {
-    fail("trajectory", segment_name(run.plan, s) + " needs " + num(std::max(wanted, 1.0)) +
+    fail("trajectory", segment_name(run.plan, s) + " needs " + number_text(std::max(wanted, 1.0)) +
                            " samples, more than the " + std::to_string(run.settings.max_samples) +
                            " allowed (max_samples) in all");
   }
@@ -970,7 +966,7 @@ void time_segment(Run& run, std::size_t s, long samples_before) {
       }
       if (attempt >= kMaxRescales) {
         fail("trajectory", segment_name(run.plan, s) + " still exceeds the joint limits after " +
-                               std::to_string(kMaxRescales) + " slowings (by " + num(need) +
+                               std::to_string(kMaxRescales) + " slowings (by " + number_text(need) +
                                " at sample " + std::to_string(use.sample) + ")");
       }
       tm.sigma = tm.scale * need * kRescaleMargin;
@@ -980,14 +976,15 @@ void time_segment(Run& run, std::size_t s, long samples_before) {
 
 void check_settings(const TrajectorySettings& s) {
   if (!(s.rate_hz >= 1.0 && s.rate_hz <= 10000.0)) {
-    fail("settings", "rate_hz is " + num(s.rate_hz) + "; it must be from 1 to 10000");
+    fail("settings", "rate_hz is " + number_text(s.rate_hz) + "; it must be from 1 to 10000");
   }
   if (!(s.blend_deviation >= 0.0 && s.blend_deviation <= 1.0)) {
-    fail("settings", "blend_deviation is " + num(s.blend_deviation) + "; it must be from 0 to 1");
+    fail("settings",
+         "blend_deviation is " + number_text(s.blend_deviation) + "; it must be from 0 to 1");
   }
   if (!(s.limit_fraction > 0.0 && s.limit_fraction <= 1.0)) {
-    fail("settings",
-         "limit_fraction is " + num(s.limit_fraction) + "; it must be more than 0 and at most 1");
+    fail("settings", "limit_fraction is " + number_text(s.limit_fraction) +
+                         "; it must be more than 0 and at most 1");
   }
   if (s.max_samples < 2) {
     fail("settings", "max_samples is " + std::to_string(s.max_samples) + "; it must be at least 2");
