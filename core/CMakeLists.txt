@@ -28,6 +28,11 @@ add_library(dualarm_core STATIC
   src/svg_text.cpp
   src/text.cpp
   src/trajectory.cpp
+  src/trajectory_certify.cpp
+  src/trajectory_closure.cpp
+  src/trajectory_path.cpp
+  src/trajectory_profile.cpp
+  src/trajectory_sampling.cpp
   src/trajectory_io.cpp
   src/transit.cpp
   src/validity.cpp
