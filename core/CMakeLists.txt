@@ -30,10 +30,13 @@ add_library(dualarm_core STATIC
   src/trajectory.cpp
   src/trajectory_certify.cpp
   src/trajectory_closure.cpp
+  src/trajectory_columns.cpp
+  src/trajectory_io.cpp
+  src/trajectory_mapping.cpp
   src/trajectory_path.cpp
+  src/trajectory_plot.cpp
   src/trajectory_profile.cpp
   src/trajectory_sampling.cpp
-  src/trajectory_io.cpp
   src/transit.cpp
   src/validity.cpp
   src/workspace_potential.cpp
