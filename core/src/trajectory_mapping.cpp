@@ -30,15 +30,13 @@ InputError in_mapping(std::vector<InputIssue> issues) {
   return InputError(std::move(issues));
 }
 
-// The joints of one real arm, read into `out`; false when something was wrong.
-bool read_arm_mapping(const Json& value, const std::string& path, const Scene& scene,
-                      Issues& issues, int& scene_arm, ArmMapping& out) {
-  if (!json_util::expect_object(value, path, issues)) return false;
-  const std::size_t errors_before = issues.errors.size();
-  json_util::refuse_unknown_keys(value, path, {"arm", "name", "joints", "map", "hold"}, "keys",
-                                 issues);
+bool is_joint(const ArmMapping& arm, const std::string& name) {
+  return std::find(arm.joints.begin(), arm.joints.end(), name) != arm.joints.end();
+}
 
-  scene_arm = -1;
+// The scene arm that `arm` names, or -1.
+int read_scene_arm(const Json& value, const std::string& path, const Scene& scene, Issues& issues) {
+  int scene_arm = -1;
   if (const Json* arm = json_util::required_member(value, "arm", path, issues)) {
     const std::string arm_path = path + ".arm";
     if (const auto name = json_util::read_string(*arm, arm_path, issues, 1, kMaxNameChars)) {
@@ -54,143 +52,172 @@ bool read_arm_mapping(const Json& value, const std::string& path, const Scene& s
       }
     }
   }
+  return scene_arm;
+}
+
+// The real arm's joints, in the controller's order, each named once; false when they are not.
+bool read_joints(const Json& value, const std::string& path, Issues& issues, ArmMapping& out) {
+  const Json* joints = json_util::required_member(value, "joints", path, issues);
+  if (joints == nullptr) return false;
+  const std::string joints_path = path + ".joints";
+  const Json::array_t* list =
+      json_util::read_array(*joints, joints_path, issues, 1, kMaxRealJoints, "joint names");
+  if (list == nullptr) return false;
+  bool joints_ok = true;
+  for (std::size_t k = 0; k < list->size(); ++k) {
+    const std::string joint_path = json_util::index_path(joints_path, k);
+    auto name = json_util::read_string((*list)[k], joint_path, issues, 1, kMaxNameChars);
+    if (!name) {
+      joints_ok = false;
+      continue;
+    }
+    if (is_joint(out, *name)) {
+      add_error(issues, joint_path, "names joint " + json_util::quote(*name) + " twice");
+      joints_ok = false;
+    }
+    out.joints.push_back(std::move(*name));
+  }
+  return joints_ok;
+}
+
+// What one map entry asks of the other entries and the real arm's joints.
+struct MapCheck {
+  int planar_joints = kMaxLinks;  // of the scene arm (kMaxLinks when it is not known)
+  bool joints_ok = false;         // the real arm's joints were read whole
+  std::vector<bool> seen;         // per planar joint: mapped already
+  std::set<std::string> driven;   // the real joints mapped so far
+};
+
+// One entry of `map`: real = sign * planar + offset.
+JointMapping read_map_entry(const Json& entry, const std::string& entry_path, const ArmMapping& out,
+                            Issues& issues, MapCheck& check) {
+  json_util::refuse_unknown_keys(entry, entry_path, {"planar", "joint", "sign", "offset"}, "keys",
+                                 issues);
+  JointMapping m;
+  if (const Json* planar = json_util::required_member(entry, "planar", entry_path, issues)) {
+    const auto p = json_util::read_integer(*planar, entry_path + ".planar", issues, 0,
+                                           check.planar_joints - 1);
+    if (p) {
+      m.planar = static_cast<int>(*p);
+      if (check.seen[static_cast<std::size_t>(*p)]) {
+        add_error(issues, entry_path + ".planar",
+                  "planar joint " + std::to_string(*p) + " is mapped twice");
+      }
+      check.seen[static_cast<std::size_t>(*p)] = true;
+    }
+  }
+  if (const Json* joint = json_util::required_member(entry, "joint", entry_path, issues)) {
+    const std::string joint_path = entry_path + ".joint";
+    if (auto name = json_util::read_string(*joint, joint_path, issues, 1, kMaxNameChars)) {
+      if (check.joints_ok && !is_joint(out, *name)) {
+        add_error(issues, joint_path,
+                  "names no joint of " + json_util::quote(out.name) + " (got " +
+                      json_util::quote(*name) + ")");
+      } else if (!check.driven.insert(*name).second) {
+        add_error(issues, joint_path, "joint " + json_util::quote(*name) + " is driven twice");
+      }
+      m.joint = std::move(*name);
+    }
+  }
+  if (const Json* sign = json_util::required_member(entry, "sign", entry_path, issues)) {
+    const std::string sign_path = entry_path + ".sign";
+    if (const auto x = json_util::read_number(*sign, sign_path, issues)) {
+      if (*x == 1.0 || *x == -1.0) {
+        m.sign = *x;
+      } else {
+        add_error(issues, sign_path,
+                  "must be 1 or -1 (got " + json_util::format_value(*sign) + ")");
+      }
+    }
+  }
+  if (const Json* offset = json_util::optional_member(entry, "offset")) {
+    if (const auto x = json_util::read_number(*offset, entry_path + ".offset", issues)) {
+      m.offset = *x;
+    }
+  }
+  return m;
+}
+
+// `map`: one entry per planar joint of the scene arm, each driving a real joint once.
+void read_map(const Json& value, const std::string& path, const Scene& scene, int scene_arm,
+              Issues& issues, ArmMapping& out, MapCheck& check) {
+  const Json* map = json_util::required_member(value, "map", path, issues);
+  if (map == nullptr) return;
+  const std::string map_path = path + ".map";
+  const Json::array_t* list = json_util::read_array(*map, map_path, issues, 1,
+                                                    static_cast<std::size_t>(kMaxLinks), "entries");
+  if (list == nullptr) return;
+  check.seen.assign(static_cast<std::size_t>(kMaxLinks), false);
+  for (std::size_t k = 0; k < list->size(); ++k) {
+    const Json& entry = (*list)[k];
+    const std::string entry_path = json_util::index_path(map_path, k);
+    if (!json_util::expect_object(entry, entry_path, issues)) continue;
+    out.mapped.push_back(read_map_entry(entry, entry_path, out, issues, check));
+  }
+  if (scene_arm < 0) return;
+  for (int p = 0; p < check.planar_joints; ++p) {
+    if (!check.seen[static_cast<std::size_t>(p)]) {
+      add_error(issues, map_path,
+                "planar joint " + std::to_string(p) + " of arm " +
+                    json_util::quote(scene.arms[static_cast<std::size_t>(scene_arm)].name) +
+                    " is not mapped (every one of its " + std::to_string(check.planar_joints) +
+                    " joints must be)");
+    }
+  }
+}
+
+// `hold`: the other joints, at fixed values, in the document's order.
+std::vector<std::pair<std::string, double>> read_hold(const Json& value, const std::string& path,
+                                                      const ArmMapping& out, const MapCheck& check,
+                                                      Issues& issues) {
+  std::vector<std::pair<std::string, double>> held;
+  const Json* hold = json_util::optional_member(value, "hold");
+  const std::string hold_path = path + ".hold";
+  if (hold == nullptr || !json_util::expect_object(*hold, hold_path, issues)) return held;
+  for (auto it = hold->begin(); it != hold->end(); ++it) {
+    const std::string joint_path = json_util::key_path(hold_path, it.key());
+    const auto x = json_util::read_number(it.value(), joint_path, issues);
+    if (check.joints_ok && !is_joint(out, it.key())) {
+      add_error(
+          issues, joint_path,
+          "names no joint of " + json_util::quote(out.name) + " (its joints are listed in joints)");
+    } else if (check.driven.count(it.key()) > 0) {
+      add_error(issues, joint_path,
+                "joint " + json_util::quote(it.key()) + " is both driven by map and held");
+    }
+    if (x) held.emplace_back(it.key(), *x);
+  }
+  return held;
+}
+
+// The joints of one real arm, read into `out`; false when something was wrong.
+bool read_arm_mapping(const Json& value, const std::string& path, const Scene& scene,
+                      Issues& issues, int& scene_arm, ArmMapping& out) {
+  if (!json_util::expect_object(value, path, issues)) return false;
+  const std::size_t errors_before = issues.errors.size();
+  json_util::refuse_unknown_keys(value, path, {"arm", "name", "joints", "map", "hold"}, "keys",
+                                 issues);
+  scene_arm = read_scene_arm(value, path, scene, issues);
   if (const Json* name = json_util::required_member(value, "name", path, issues)) {
     if (auto text = json_util::read_string(*name, path + ".name", issues, 1, kMaxNameChars)) {
       out.name = std::move(*text);
     }
   }
-
-  // the real arm's joints, in the controller's order, each named once
-  bool joints_ok = false;
-  if (const Json* joints = json_util::required_member(value, "joints", path, issues)) {
-    const std::string joints_path = path + ".joints";
-    const Json::array_t* list =
-        json_util::read_array(*joints, joints_path, issues, 1, kMaxRealJoints, "joint names");
-    if (list != nullptr) {
-      joints_ok = true;
-      for (std::size_t k = 0; k < list->size(); ++k) {
-        const std::string joint_path = json_util::index_path(joints_path, k);
-        auto name = json_util::read_string((*list)[k], joint_path, issues, 1, kMaxNameChars);
-        if (!name) {
-          joints_ok = false;
-          continue;
-        }
-        if (std::find(out.joints.begin(), out.joints.end(), *name) != out.joints.end()) {
-          add_error(issues, joint_path, "names joint " + json_util::quote(*name) + " twice");
-          joints_ok = false;
-        }
-        out.joints.push_back(std::move(*name));
-      }
-    }
-  }
-  const auto is_joint = [&](const std::string& name) {
-    return std::find(out.joints.begin(), out.joints.end(), name) != out.joints.end();
-  };
-  const int planar_joints =
-      scene_arm >= 0 ? scene.arms[static_cast<std::size_t>(scene_arm)].joints() : kMaxLinks;
-
-  // one entry per planar joint: real = sign * planar + offset
-  std::set<std::string> driven;
-  if (const Json* map = json_util::required_member(value, "map", path, issues)) {
-    const std::string map_path = path + ".map";
-    const Json::array_t* list = json_util::read_array(
-        *map, map_path, issues, 1, static_cast<std::size_t>(kMaxLinks), "entries");
-    if (list != nullptr) {
-      std::vector<bool> seen(static_cast<std::size_t>(kMaxLinks), false);
-      for (std::size_t k = 0; k < list->size(); ++k) {
-        const Json& entry = (*list)[k];
-        const std::string entry_path = json_util::index_path(map_path, k);
-        if (!json_util::expect_object(entry, entry_path, issues)) continue;
-        json_util::refuse_unknown_keys(entry, entry_path, {"planar", "joint", "sign", "offset"},
-                                       "keys", issues);
-        JointMapping m;
-        if (const Json* planar = json_util::required_member(entry, "planar", entry_path, issues)) {
-          const auto p = json_util::read_integer(*planar, entry_path + ".planar", issues, 0,
-                                                 planar_joints - 1);
-          if (p) {
-            m.planar = static_cast<int>(*p);
-            if (seen[static_cast<std::size_t>(*p)]) {
-              add_error(issues, entry_path + ".planar",
-                        "planar joint " + std::to_string(*p) + " is mapped twice");
-            }
-            seen[static_cast<std::size_t>(*p)] = true;
-          }
-        }
-        if (const Json* joint = json_util::required_member(entry, "joint", entry_path, issues)) {
-          const std::string joint_path = entry_path + ".joint";
-          if (auto name = json_util::read_string(*joint, joint_path, issues, 1, kMaxNameChars)) {
-            if (joints_ok && !is_joint(*name)) {
-              add_error(issues, joint_path,
-                        "names no joint of " + json_util::quote(out.name) + " (got " +
-                            json_util::quote(*name) + ")");
-            } else if (!driven.insert(*name).second) {
-              add_error(issues, joint_path,
-                        "joint " + json_util::quote(*name) + " is driven twice");
-            }
-            m.joint = std::move(*name);
-          }
-        }
-        if (const Json* sign = json_util::required_member(entry, "sign", entry_path, issues)) {
-          const std::string sign_path = entry_path + ".sign";
-          if (const auto s = json_util::read_number(*sign, sign_path, issues)) {
-            if (*s == 1.0 || *s == -1.0) {
-              m.sign = *s;
-            } else {
-              add_error(issues, sign_path,
-                        "must be 1 or -1 (got " + json_util::format_value(*sign) + ")");
-            }
-          }
-        }
-        if (const Json* offset = json_util::optional_member(entry, "offset")) {
-          if (const auto x = json_util::read_number(*offset, entry_path + ".offset", issues)) {
-            m.offset = *x;
-          }
-        }
-        out.mapped.push_back(std::move(m));
-      }
-      if (scene_arm >= 0) {
-        for (int p = 0; p < planar_joints; ++p) {
-          if (!seen[static_cast<std::size_t>(p)]) {
-            add_error(issues, map_path,
-                      "planar joint " + std::to_string(p) + " of arm " +
-                          json_util::quote(scene.arms[static_cast<std::size_t>(scene_arm)].name) +
-                          " is not mapped (every one of its " + std::to_string(planar_joints) +
-                          " joints must be)");
-          }
-        }
-      }
-    }
-  }
-
-  // the other joints, at fixed values
-  std::vector<std::pair<std::string, double>> held;
-  if (const Json* hold = json_util::optional_member(value, "hold")) {
-    const std::string hold_path = path + ".hold";
-    if (json_util::expect_object(*hold, hold_path, issues)) {
-      for (auto it = hold->begin(); it != hold->end(); ++it) {
-        const std::string joint_path = json_util::key_path(hold_path, it.key());
-        const auto x = json_util::read_number(it.value(), joint_path, issues);
-        if (joints_ok && !is_joint(it.key())) {
-          add_error(issues, joint_path,
-                    "names no joint of " + json_util::quote(out.name) +
-                        " (its joints are listed "
-                        "in joints)");
-        } else if (driven.count(it.key()) > 0) {
-          add_error(issues, joint_path,
-                    "joint " + json_util::quote(it.key()) + " is both driven by map and held");
-        }
-        if (x) held.emplace_back(it.key(), *x);
-      }
-    }
-  }
+  MapCheck check;
+  check.joints_ok = read_joints(value, path, issues, out);
+  if (scene_arm >= 0)
+    check.planar_joints = scene.arms[static_cast<std::size_t>(scene_arm)].joints();
+  read_map(value, path, scene, scene_arm, issues, out, check);
+  const std::vector<std::pair<std::string, double>> held =
+      read_hold(value, path, out, check, issues);
   // every real joint driven or held, held ones kept in the controller's order
-  if (joints_ok) {
+  if (check.joints_ok) {
     for (const std::string& joint : out.joints) {
       const auto h = std::find_if(held.begin(), held.end(),
                                   [&](const auto& entry) { return entry.first == joint; });
       if (h != held.end()) {
         out.held.push_back(*h);
-      } else if (driven.count(joint) == 0) {
+      } else if (check.driven.count(joint) == 0) {
         add_error(issues, path + ".joints",
                   "joint " + json_util::quote(joint) + " is neither driven by map nor held");
       }

@@ -205,23 +205,31 @@ void event_lines(std::string& svg, const Plot& plot, const std::vector<EventMark
   }
 }
 
-}  // namespace
+// Where the plot's parts go: the rows of joints under the title and the event labels, two
+// columns (position, velocity).
+struct Layout {
+  double duration = 1.0;  // s, of the time axis
+  double top = 0.0;       // px, the first row's top
+  double row_px = 0.0;
+  double column_x[2] = {0.0, 0.0};
+  double height = 0.0;  // px, of the whole plot
+};
 
-std::string render_trajectory_svg(const Scene& scene, const Trajectory& trajectory) {
-  const double duration = trajectory.duration > 0.0 ? trajectory.duration : 1.0;
-  const std::vector<EventMark> marks = event_marks(scene, trajectory);
+Layout layout_of(const Scene& scene, const Trajectory& trajectory) {
+  Layout l;
+  l.duration = trajectory.duration > 0.0 ? trajectory.duration : 1.0;
   const int joints = scene.arms[0].joints() + scene.arms[1].joints();
-  const double row_px = kRowLabelPx + kPlotHeightPx + kTickLabelPx + kRowGapPx;
-  const double top = kMarginPx + kTitlePx + kSubtitlePx + kEventBandPx;
-  const double height = top + joints * row_px + kFooterPx + kMarginPx;
-  const double column_x[2] = {kMarginPx + kAxisPx,
-                              kMarginPx + kAxisPx + kPlotWidthPx + kColumnGapPx + kAxisPx};
+  l.row_px = kRowLabelPx + kPlotHeightPx + kTickLabelPx + kRowGapPx;
+  l.top = kMarginPx + kTitlePx + kSubtitlePx + kEventBandPx;
+  l.height = l.top + joints * l.row_px + kFooterPx + kMarginPx;
+  l.column_x[0] = kMarginPx + kAxisPx;
+  l.column_x[1] = kMarginPx + kAxisPx + kPlotWidthPx + kColumnGapPx + kAxisPx;
+  return l;
+}
 
-  std::vector<double> times;
-  times.reserve(trajectory.samples.size());
-  for (const TrajectorySample& s : trajectory.samples) times.push_back(s.time);
-
-  std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+// The document's head, its background, the title and the line under it.
+void plot_head(std::string& svg, const Trajectory& trajectory, double height) {
+  svg += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(kSvgWidth) + "\" height=\"" +
          num(height) + "\" viewBox=\"0 0 " + num(kSvgWidth) + " " + num(height) +
          "\" font-family=\"sans-serif\">\n";
@@ -237,77 +245,100 @@ std::string render_trajectory_svg(const Scene& scene, const Trajectory& trajecto
   svg += "<text class=\"subtitle\" x=\"" + num(kMarginPx) + "\" y=\"" +
          num(kMarginPx + kTitlePx + 12.0) + "\" font-size=\"12\" fill=\"#555555\">" + line +
          "</text>\n";
+}
 
-  // the events' labels, once, above both columns
+// The events' labels, once, above both columns.
+void event_labels(std::string& svg, const Layout& layout, const std::vector<EventMark>& marks) {
   for (const EventMark& m : marks) {
     svg += "<g class=\"event-label\">";
-    for (const double x0 : column_x) {
-      const Plot plot{x0, top, duration, {}};
+    for (const double x0 : layout.column_x) {
+      const Plot plot{x0, layout.top, layout.duration, {}};
       const double x = plot.x(m.time);
-      const double y = top - 4.0;
+      const double y = layout.top - 4.0;
       svg += "<text x=\"" + num(x + 3.0) + "\" y=\"" + num(y) + "\" transform=\"rotate(-90 " +
              num(x + 3.0) + " " + num(y) + ")\" font-size=\"10\" fill=\"#2a9d4b\">" +
              xml_text(m.label) + "</text>";
     }
     svg += "</g>\n";
   }
+}
 
+// One joint's row: its position and its velocity over time, its limits dashed, the events marked.
+void joint_row(std::string& svg, const Scene& scene, const Trajectory& trajectory,
+               const std::vector<double>& times, const std::vector<EventMark>& marks,
+               const Layout& layout, std::size_t arm, int j, int row) {
+  const Arm& a = scene.arms[arm];
+  const auto joint = static_cast<std::size_t>(j);
+  std::vector<double> q;
+  std::vector<double> v;
+  q.reserve(times.size());
+  v.reserve(times.size());
+  Range qr{0.0, 0.0};
+  Range vr{0.0, 0.0};
+  for (std::size_t k = 0; k < trajectory.samples.size(); ++k) {
+    const TrajectorySample& s = trajectory.samples[k];
+    q.push_back(entry_or_zero(s.config.arms[arm], joint));
+    v.push_back(entry_or_zero(s.velocity[arm], joint));
+    qr = k == 0 ? Range{q.back(), q.back()}
+                : Range{std::min(qr.lo, q.back()), std::max(qr.hi, q.back())};
+    vr = {std::min(vr.lo, v.back()), std::max(vr.hi, v.back())};
+  }
+  const JointLimit limit = joint < a.limits.size() ? a.limits[joint] : JointLimit{};
+  if (limit.limited) qr = {std::min(qr.lo, limit.lo), std::max(qr.hi, limit.hi)};
+  const double vmax = joint < a.max_velocity.size() ? a.max_velocity[joint] : 0.0;
+  vr = {std::min(vr.lo, -vmax), std::max(vr.hi, vmax)};
+
+  const double y0 = layout.top + row * layout.row_px + kRowLabelPx;
+  const Plot position{layout.column_x[0], y0, layout.duration, padded(qr, 0.05, 0.1)};
+  const Plot velocity{layout.column_x[1], y0, layout.duration, padded(vr, 0.08, 0.1)};
+  svg += "<g class=\"joint\" data-arm=\"" + std::to_string(arm) + "\" data-joint=\"" +
+         std::to_string(j) + "\">\n";
+  svg += "<text class=\"joint-name\" x=\"" + num(kMarginPx) + "\" y=\"" + num(y0 - 7.0) +
+         "\" font-size=\"12\" font-weight=\"bold\" fill=\"" + kArmColors[arm] + "\">" +
+         xml_text(scene_arm_label(scene, arm)) + " joint " + std::to_string(j + 1) +
+         (limit.limited ? "" : " (no stop)") + "</text>\n";
+  // the stops, or without them the range the joint covers; +-max_velocity
+  plot_frame(
+      svg, position, "position (rad)",
+      limit.limited ? std::vector<double>{limit.lo, limit.hi} : std::vector<double>{qr.lo, qr.hi});
+  plot_frame(svg, velocity, "velocity (rad/s)", {-vmax, vmax});
+  if (limit.limited) {
+    dashed_level(svg, position, limit.lo, "lo");
+    dashed_level(svg, position, limit.hi, "hi");
+  }
+  dashed_level(svg, velocity, -vmax, "-max_velocity");
+  dashed_level(svg, velocity, vmax, "max_velocity");
+  event_lines(svg, position, marks);
+  event_lines(svg, velocity, marks);
+  svg += "<polyline class=\"position\" fill=\"none\" stroke=\"" + std::string(kArmColors[arm]) +
+         "\" stroke-width=\"1.5\" points=\"" + polyline_points(position, times, q) + "\"/>\n";
+  svg += "<polyline class=\"velocity\" fill=\"none\" stroke=\"" + std::string(kArmColors[arm]) +
+         "\" stroke-width=\"1.5\" points=\"" + polyline_points(velocity, times, v) + "\"/>\n";
+  svg += "</g>\n";
+}
+
+}  // namespace
+
+std::string render_trajectory_svg(const Scene& scene, const Trajectory& trajectory) {
+  const Layout layout = layout_of(scene, trajectory);
+  const std::vector<EventMark> marks = event_marks(scene, trajectory);
+  std::vector<double> times;
+  times.reserve(trajectory.samples.size());
+  for (const TrajectorySample& s : trajectory.samples) times.push_back(s.time);
+
+  std::string svg;
+  plot_head(svg, trajectory, layout.height);
+  event_labels(svg, layout, marks);
   int row = 0;
   for (std::size_t arm = 0; arm < 2; ++arm) {
-    const Arm& a = scene.arms[arm];
-    for (int j = 0; j < a.joints(); ++j, ++row) {
-      const auto joint = static_cast<std::size_t>(j);
-      std::vector<double> q;
-      std::vector<double> v;
-      q.reserve(times.size());
-      v.reserve(times.size());
-      Range qr{0.0, 0.0};
-      Range vr{0.0, 0.0};
-      for (std::size_t k = 0; k < trajectory.samples.size(); ++k) {
-        const TrajectorySample& s = trajectory.samples[k];
-        q.push_back(entry_or_zero(s.config.arms[arm], joint));
-        v.push_back(entry_or_zero(s.velocity[arm], joint));
-        qr = k == 0 ? Range{q.back(), q.back()}
-                    : Range{std::min(qr.lo, q.back()), std::max(qr.hi, q.back())};
-        vr = {std::min(vr.lo, v.back()), std::max(vr.hi, v.back())};
-      }
-      const JointLimit limit = joint < a.limits.size() ? a.limits[joint] : JointLimit{};
-      if (limit.limited) qr = {std::min(qr.lo, limit.lo), std::max(qr.hi, limit.hi)};
-      const double vmax = joint < a.max_velocity.size() ? a.max_velocity[joint] : 0.0;
-      vr = {std::min(vr.lo, -vmax), std::max(vr.hi, vmax)};
-
-      const double y0 = top + row * row_px + kRowLabelPx;
-      const Plot position{column_x[0], y0, duration, padded(qr, 0.05, 0.1)};
-      const Plot velocity{column_x[1], y0, duration, padded(vr, 0.08, 0.1)};
-      svg += "<g class=\"joint\" data-arm=\"" + std::to_string(arm) + "\" data-joint=\"" +
-             std::to_string(j) + "\">\n";
-      svg += "<text class=\"joint-name\" x=\"" + num(kMarginPx) + "\" y=\"" + num(y0 - 7.0) +
-             "\" font-size=\"12\" font-weight=\"bold\" fill=\"" + kArmColors[arm] + "\">" +
-             xml_text(scene_arm_label(scene, arm)) + " joint " + std::to_string(j + 1) +
-             (limit.limited ? "" : " (no stop)") + "</text>\n";
-      // the stops, or without them the range the joint covers; +-max_velocity
-      plot_frame(svg, position, "position (rad)",
-                 limit.limited ? std::vector<double>{limit.lo, limit.hi}
-                               : std::vector<double>{qr.lo, qr.hi});
-      plot_frame(svg, velocity, "velocity (rad/s)", {-vmax, vmax});
-      if (limit.limited) {
-        dashed_level(svg, position, limit.lo, "lo");
-        dashed_level(svg, position, limit.hi, "hi");
-      }
-      dashed_level(svg, velocity, -vmax, "-max_velocity");
-      dashed_level(svg, velocity, vmax, "max_velocity");
-      event_lines(svg, position, marks);
-      event_lines(svg, velocity, marks);
-      svg += "<polyline class=\"position\" fill=\"none\" stroke=\"" + std::string(kArmColors[arm]) +
-             "\" stroke-width=\"1.5\" points=\"" + polyline_points(position, times, q) + "\"/>\n";
-      svg += "<polyline class=\"velocity\" fill=\"none\" stroke=\"" + std::string(kArmColors[arm]) +
-             "\" stroke-width=\"1.5\" points=\"" + polyline_points(velocity, times, v) + "\"/>\n";
-      svg += "</g>\n";
+    for (int j = 0; j < scene.arms[arm].joints(); ++j, ++row) {
+      joint_row(svg, scene, trajectory, times, marks, layout, arm, j, row);
     }
   }
-  for (const double x0 : column_x) {
+  const int joints = scene.arms[0].joints() + scene.arms[1].joints();
+  for (const double x0 : layout.column_x) {
     svg += "<text x=\"" + num(x0 + kPlotWidthPx / 2.0) + "\" y=\"" +
-           num(top + joints * row_px + 12.0) +
+           num(layout.top + joints * layout.row_px + 12.0) +
            "\" text-anchor=\"middle\" font-size=\"11\">time (s)</text>\n";
   }
   svg += "</svg>\n";

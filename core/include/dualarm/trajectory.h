@@ -7,7 +7,7 @@
 /// inverse kinematics so both effectors are on their grasp points, and the resampled trajectory,
 /// read as a plan, must pass the path checker.
 ///
-/// How (core/src/trajectory.cpp):
+/// How (core/src/trajectory*.cpp):
 /// - Each segment of the plan is timed on its own, from rest to rest, in the path vector of both
 ///   arms' joints then the bar's (x, y, theta). Repeated waypoints are dropped.
 /// - Corners: an interior waypoint is blended by a circular arc (Kunz and Stilman, "Time-optimal
