@@ -38,6 +38,7 @@ add_library(dualarm_core STATIC
   src/trajectory_profile.cpp
   src/trajectory_sampling.cpp
   src/transit.cpp
+  src/transit_grid.cpp
   src/validity.cpp
   src/workspace_potential.cpp
 )

@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <string_view>
@@ -371,6 +372,74 @@ TEST_CASE("the same transit twice gives the same waypoints bit for bit", "[trans
   for (std::size_t w = 0; w < a.waypoints.size(); ++w) {
     CHECK(a.waypoints[w].arms == b.waypoints[w].arms);
   }
+}
+
+TEST_CASE("the grid strategy behind the door is the grid search plan_transit runs", "[transit]") {
+  const std::string text = GENERATE(std::string(kCrossing), std::string(kLimited));
+  const Scene scene = parse_scene(text);
+  const Validity v(scene);
+  const TransitResult paper = transit(v, scene.start, scene.goal);
+  const std::array<TransitStrategy, 2> strategies{straight_transit, grid_transit};
+  PlanContext context;
+  const TransitResult r =
+      plan_transit(v, scene.start, scene.goal, grid_only(), strategies, context);
+  REQUIRE(paper.found);
+  REQUIRE(r.found);
+  CHECK(r.expanded == paper.expanded);
+  REQUIRE(r.waypoints.size() == paper.waypoints.size());
+  for (std::size_t w = 0; w < r.waypoints.size(); ++w) {
+    CHECK(r.waypoints[w].arms == paper.waypoints[w].arms);
+  }
+}
+
+TEST_CASE("a strategy of its own is asked after the ones before it fail, and only then",
+          "[transit]") {
+  const Scene scene = parse_scene(kCrossing);
+  const Validity v(scene);
+  int asked = 0;
+  // a stand-in that knows the way: the left arm first, then the right
+  const TransitStrategy in_turn = [&asked](const TransitProblem& p, PlanContext&,
+                                           TransitResult& result) {
+    ++asked;
+    CHECK(p.joints.size() == 4);
+    Config mid = p.from;
+    mid.arms[0] = p.to.arms[0];
+    result.waypoints = {p.from, mid, transit_goal_near(p, mid)};
+    return true;
+  };
+  const std::array<TransitStrategy, 2> strategies{straight_transit, in_turn};
+  PlanContext context;
+  const TransitResult r =
+      plan_transit(v, scene.start, scene.goal, TransitSettings{}, strategies, context);
+  CHECK(asked == 1);
+  CHECK(r.found);
+  CHECK(r.waypoints.size() == 3);
+  CHECK(r.expanded == 0);
+
+  // a free straight motion needs no other strategy
+  Config near = scene.start;
+  near.arms[0] = {-0.6, 0.4};
+  CHECK(plan_transit(v, scene.start, near, TransitSettings{}, strategies, context).found);
+  CHECK(asked == 1);
+  // and a blocked end none at all
+  Config blocked = scene.start;
+  blocked.arms[0] = {0.0, 0.0};  // the left arm through the right one's base
+  REQUIRE_FALSE(v.is_free(blocked));
+  CHECK_FALSE(plan_transit(v, scene.start, blocked, TransitSettings{}, strategies, context).found);
+  CHECK(asked == 1);
+}
+
+TEST_CASE("transit_goal_near turns the joints without stop to the target nearest a configuration",
+          "[transit]") {
+  const Scene scene = parse_scene(kWrap);
+  const Validity v(scene);
+  const TransitSettings settings;
+  const TransitProblem p = transit_problem(v, scene.start, scene.goal, settings);
+  REQUIRE(p.joints.size() == 4);
+  // the shoulder of the left arm from 2.4 rad: -2.4 is nearest as -2.4 + 2 pi
+  const Config goal = transit_goal_near(p, scene.start);
+  CHECK_THAT(goal.arms[0][0], WithinAbs(-2.4 + 2.0 * kPi, 1e-12));
+  CHECK(goal.arms[1] == scene.goal.arms[1]);
 }
 
 }  // namespace dualarm

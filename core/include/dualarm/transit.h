@@ -1,12 +1,19 @@
 #pragma once
-/// Transit paths: the arms move with the bar fixed, by best-first search on a grid over the arms'
-/// joint space (the 4-D C1 x C2 of the paper for two 2-link arms), with exact off-grid ends.
+/// Transits: the arms move from one configuration to another with the bar fixed. One door,
+/// plan_transit, behind which strategies answer the same TransitProblem in turn until one finds a
+/// path: the straight motion, straight shortcuts, and the paper's best-first search on a grid over
+/// the moving arms' joint space (the 4-D C1 x C2 of the paper for two 2-link arms) with exact
+/// off-grid ends. Another strategy (a potential-guided search, a sampling-based planner) is one
+/// more TransitStrategy behind the same door.
 
 #include "dualarm/plan_context.h"
 #include "dualarm/scene.h"
 #include "dualarm/validity.h"
 
 #include <array>
+#include <cstddef>
+#include <functional>
+#include <span>
 #include <vector>
 
 namespace dualarm {
@@ -30,20 +37,67 @@ struct TransitResult {
   long expanded = 0;              // grid nodes expanded
 };
 
-/// Searches a collision-free motion of the arms from `from` to `to` (same bar pose, and the same
-/// values on an arm that does not move) with `validity` deciding every configuration and motion.
-/// First the straight motion (the short way round), then (with `shortcuts`) straight motions with
-/// the wrapping joints either way round, both arms together or one after the other, then
-/// best-first search on the grid from +
-/// n * step_rad of the moving joints, by the sum of the joints' distances to `to`, ties to the
-/// earlier node; a node is tested (free, and a free motion from an expanded neighbour) when it
-/// is first popped, and the goal is joined from a node within one step of it. Collinear grid
-/// steps are merged where the merged motion is free too. Joints without stop wrap,
-/// so the path may take either way round; limited joints stay within their limits. Polls
-/// `context` every expansion: found = false when it stops the search (its stop_status says why),
-/// when max_expansions are spent, when no path exists on the grid, and at once (0 expanded) when
-/// `from` or `to` is not free.
+/// One joint a transit moves: its stops and its two ends.
+struct TransitJoint {
+  std::size_t arm = 0;
+  std::size_t index = 0;  // of the joint in its arm
+  bool limited = false;
+  double lo = 0.0;    // rad
+  double hi = 0.0;    // rad
+  double from = 0.0;  // rad
+  double to = 0.0;    // rad, the target as given
+};
+
+/// The question every strategy answers: move the arms settings.moving names from `from` to `to`
+/// (same bar pose, and the same values on an arm that does not move), `validity` deciding every
+/// configuration and motion. Both ends are free when a strategy is asked.
+struct TransitProblem {
+  const Validity& validity;
+  const Config& from;
+  const Config& to;
+  const TransitSettings& settings;
+  std::vector<TransitJoint> joints;  // the moving joints, arm 0's first, each arm's in order
+};
+
+TransitProblem transit_problem(const Validity& validity, const Config& from, const Config& to,
+                               const TransitSettings& settings);
+
+/// `to` with each moving joint without stop moved by whole turns to the equivalent nearest its
+/// value in `near`, so that the straight motion near -> result takes the short way round.
+Config transit_goal_near(const TransitProblem& problem, const Config& near);
+
+/// A way of answering a TransitProblem: true when it found a path, with result.waypoints as
+/// TransitResult says; it adds the grid nodes it expanded to result.expanded either way. One that
+/// polls the context and is stopped returns false.
+using TransitStrategy = std::function<bool(const TransitProblem&, PlanContext&, TransitResult&)>;
+
+/// The straight motion, the short way round on the joints without stop.
+bool straight_transit(const TransitProblem& problem, PlanContext& context, TransitResult& result);
+
+/// With settings.shortcuts: straight motions with the wrapping joints either way round, both arms
+/// together or one after the other (at most 3 x 2^4 motions, far cheaper than a grid search).
+bool shortcut_transit(const TransitProblem& problem, PlanContext& context, TransitResult& result);
+
+/// The paper's grid search: best-first from `from` + n * step_rad of the moving joints, by the sum
+/// of the joints' distances to `to`, ties to the earlier node; a node is tested (free, and a free
+/// motion from an expanded neighbour) when it is first popped, and the goal is joined from a node
+/// within one step of it. Collinear grid steps are merged where the merged motion is free too.
+/// Joints without stop wrap, so the path may take either way round; limited joints stay within
+/// their limits. Polls `context` every expansion; false when it stops the search, when
+/// max_expansions are spent and when no path exists on the grid. It asks straight_transit's
+/// question only at nodes other than `from`: run it after straight_transit.
+bool grid_transit(const TransitProblem& problem, PlanContext& context, TransitResult& result);
+
+/// Searches a collision-free motion of the arms from `from` to `to` with the paper's strategies in
+/// turn: straight_transit, shortcut_transit (with settings.shortcuts), grid_transit. found =
+/// false when none finds a path, when the context stops the search (its stop_status says why), and
+/// at once (0 expanded) when `from` or `to` is not free.
 TransitResult plan_transit(const Validity& validity, const Config& from, const Config& to,
                            const TransitSettings& settings, PlanContext& context);
+
+/// The same door with other strategies, asked in turn until one finds a path.
+TransitResult plan_transit(const Validity& validity, const Config& from, const Config& to,
+                           const TransitSettings& settings,
+                           std::span<const TransitStrategy> strategies, PlanContext& context);
 
 }  // namespace dualarm
