@@ -23,6 +23,8 @@ set(DUALARM_TEST_SOURCES
   core/text_test.cpp
   core/trajectory_test.cpp
   core/trajectory_io_test.cpp
+  core/trajectory_mapping_test.cpp
+  core/trajectory_plot_test.cpp
   core/transit_test.cpp
   core/validity_test.cpp
   core/workspace_potential_test.cpp

@@ -1,17 +1,14 @@
-// The controller formats of a timed plan: the mapping onto real arms (signs, offsets, held joints,
-// strict reading), the JSON shaped like ROS JointTrajectory, the CSV that agrees with it sample for
-// sample, the plot, and the api's door with its refusals. The trajectories are real: Planner 1 on
-// figure 2, timed by time_plan.
+// The controller formats of a timed plan: the JSON shaped like ROS JointTrajectory, the CSV that
+// agrees with it sample for sample, and the api's door with its refusals. The trajectories are
+// real: Planner 1 on figure 2, timed by time_plan.
 
-#include "support.h"
+#include "trajectory_fixtures.h"
 
 #include "dualarm/trajectory_io.h"
 
 #include "dualarm/api.h"
 #include "dualarm/plan_io.h"
-#include "dualarm/planner1.h"
 #include "dualarm/scene_io.h"
-#include "dualarm/trajectory.h"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -20,260 +17,14 @@
 #include <cstdint>
 #include <cstdlib>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
 namespace dualarm {
-namespace {
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
-using nlohmann::json;
-using test::read_repo_file;
-
-// A 4-joint arm working in the plane for each of figure 2's 2-link arms: shoulder and elbow
-// driven, wrist and lift held. Both real arms name their joints alike, so the export prefixes them.
-const char* const kMapping = R"({
-  "format": "dualarm-mapping/1",
-  "arms": [
-    {"arm": "right", "name": "scara_r", "joints": ["lift", "shoulder", "elbow", "wrist"],
-     "map": [{"planar": 0, "joint": "shoulder", "sign": -1, "offset": 0.5},
-             {"planar": 1, "joint": "elbow", "sign": 1, "offset": -0.25}],
-     "hold": {"lift": 0.1, "wrist": -0.3}},
-    {"arm": "left", "name": "scara_l", "joints": ["lift", "shoulder", "elbow", "wrist"],
-     "map": [{"planar": 1, "joint": "elbow", "sign": -1},
-             {"planar": 0, "joint": "shoulder", "sign": 1, "offset": 1.5}],
-     "hold": {"wrist": 0.7, "lift": 0.2}}
-  ]
-})";
-
-const std::string& figure2_text() {
-  static const std::string text = read_repo_file("scenes/figure-2.json");
-  return text;
-}
-
-const Scene& figure2() {
-  static const Scene scene = parse_scene(figure2_text());
-  return scene;
-}
-
-// Planner 1's plan of figure 2 (two regrasps), planned once for every test.
-const Plan& figure2_plan() {
-  static const Plan plan = [] {
-    PlanContext context(1, 60.0);
-    return plan_planner1(figure2(), {}, context);
-  }();
-  return plan;
-}
-
-const Trajectory& figure2_trajectory() {
-  static const Trajectory trajectory = time_plan(figure2(), figure2_plan());
-  return trajectory;
-}
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, from.size(), to);
-}
-
-double seconds(const json& time_from_start) {
-  return static_cast<double>(time_from_start.at("sec").get<std::int64_t>()) +
-         static_cast<double>(time_from_start.at("nanosec").get<std::int64_t>()) * 1e-9;
-}
-
-std::vector<std::string> split(const std::string& line, char separator) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, separator)) fields.push_back(field);
-  if (!line.empty() && line.back() == separator) fields.emplace_back();
-  return fields;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-std::size_t count_of(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
-
-std::size_t distinct_event_times(const Trajectory& trajectory) {
-  std::set<double> times;
-  for (const TrajectoryEvent& e : trajectory.events) times.insert(e.time);
-  return times.size();
-}
-
-// Two samples 0.01 s apart, both at the scene's start, at rest: enough to draw and write (the
-// scene's arms have 3 joints).
-Trajectory standing_still(const Scene& scene) {
-  Trajectory trajectory;
-  trajectory.scene = scene.name;
-  trajectory.duration = 0.01;
-  for (int k = 0; k < 2; ++k) {
-    TrajectorySample s;
-    s.time = k * 0.01;
-    s.config = scene.start;
-    for (std::size_t arm = 0; arm < 2; ++arm) {
-      s.velocity[arm].assign(3, 0.0);
-      s.acceleration[arm].assign(3, 0.0);
-    }
-    trajectory.samples.push_back(s);
-  }
-  return trajectory;
-}
-
-}  // namespace
-
-TEST_CASE("a mapping is read onto the scene's arms by name, its real joints in order",
-          "[trajectory_io]") {
-  const TrajectoryMapping mapping = parse_mapping(kMapping, figure2());
-  // the document lists right first; arms[0] is the scene's left
-  CHECK(mapping.arms[0].name == "scara_l");
-  CHECK(mapping.arms[1].name == "scara_r");
-  CHECK(mapping.arms[0].joints == std::vector<std::string>{"lift", "shoulder", "elbow", "wrist"});
-  REQUIRE(mapping.arms[0].mapped.size() == 2);
-  CHECK(mapping.arms[0].mapped[0].planar == 1);
-  CHECK(mapping.arms[0].mapped[0].sign == -1.0);
-  CHECK(mapping.arms[0].mapped[0].offset == 0.0);  // offset defaults to 0
-  CHECK(mapping.arms[0].mapped[1].offset == 1.5);
-  // held joints in the controller's order, whatever the document's
-  REQUIRE(mapping.arms[0].held.size() == 2);
-  CHECK(mapping.arms[0].held[0] == std::pair<std::string, double>{"lift", 0.2});
-  CHECK(mapping.arms[0].held[1] == std::pair<std::string, double>{"wrist", 0.7});
-
-  // both real arms call their joints alike: every name gets its arm's prefix
-  CHECK(trajectory_joint_names(figure2(), mapping) ==
-        std::vector<std::string>{"scara_l_lift", "scara_l_shoulder", "scara_l_elbow",
-                                 "scara_l_wrist", "scara_r_lift", "scara_r_shoulder",
-                                 "scara_r_elbow", "scara_r_wrist"});
-  // names that differ are kept as they are
-  std::string distinct = kMapping;
-  for (const char* joint : {"lift", "shoulder", "elbow", "wrist"}) {
-    distinct =
-        replaced(distinct, std::string("\"") + joint + "\"", std::string("\"r_") + joint + "\"");
-  }
-  distinct = replaced(distinct, R"("joint": "shoulder")", R"("joint": "r_shoulder")");
-  distinct = replaced(distinct, R"("joint": "elbow")", R"("joint": "r_elbow")");
-  distinct =
-      replaced(distinct, R"({"lift": 0.1, "wrist": -0.3})", R"({"r_lift": 0.1, "r_wrist": -0.3})");
-  const TrajectoryMapping plain = parse_mapping(distinct, figure2());
-  CHECK(trajectory_joint_names(figure2(), plain) ==
-        std::vector<std::string>{"lift", "shoulder", "elbow", "wrist", "r_lift", "r_shoulder",
-                                 "r_elbow", "r_wrist"});
-  CHECK(trajectory_joint_names(figure2(), std::nullopt) ==
-        std::vector<std::string>{"left_joint1", "left_joint2", "right_joint1", "right_joint2"});
-}
-
-TEST_CASE("the documented PUMA mapping gives figure 1's arms six joints each", "[trajectory_io]") {
-  const Scene scene = parse_scene(read_repo_file("scenes/figure-1.json"));
-  const TrajectoryMapping mapping =
-      parse_mapping(read_repo_file("docs/examples/puma-mapping.json"), scene);
-  const std::vector<std::string> names = trajectory_joint_names(scene, mapping);
-  REQUIRE(names.size() == 12);
-  CHECK(names[0] == "puma_left_joint_1");
-  CHECK(names[11] == "puma_right_joint_6");
-  // joints 2, 3 and 5 carry the plane's three joints; the waist and the rolls are held
-  for (std::size_t arm = 0; arm < 2; ++arm) {
-    REQUIRE(mapping.arms[arm].mapped.size() == 3);
-    CHECK(mapping.arms[arm].mapped[0].joint == "joint_2");
-    CHECK(mapping.arms[arm].mapped[1].joint == "joint_3");
-    CHECK(mapping.arms[arm].mapped[2].joint == "joint_5");
-    REQUIRE(mapping.arms[arm].held.size() == 3);
-    CHECK(mapping.arms[arm].held[0].first == "joint_1");
-  }
-  CHECK(mapping.arms[1].held[0].second == kPi);
-}
-
-TEST_CASE("two scene arms of one name get their numbers in the export, and map in order",
-          "[trajectory_io]") {
-  const Scene twins =
-      parse_scene(replaced(figure2_text(), R"("name": "right")", R"("name": "left")"));
-  CHECK(trajectory_joint_names(twins, std::nullopt) ==
-        std::vector<std::string>{"left1_joint1", "left1_joint2", "left2_joint1", "left2_joint2"});
-  // the document's first entry is arm 0, its second arm 1
-  const TrajectoryMapping mapping =
-      parse_mapping(replaced(kMapping, R"("arm": "right")", R"("arm": "left")"), twins);
-  CHECK(mapping.arms[0].name == "scara_r");
-  CHECK(mapping.arms[1].name == "scara_l");
-}
-
-TEST_CASE("a mapping that breaks a rule is refused with the path and the rule", "[trajectory_io]") {
-  struct Case {
-    std::string from;
-    std::string to;
-    std::string message;
-  };
-  const Case c = GENERATE(values<Case>({
-      {R"("sign": -1, "offset": 0.5)", R"("sign": 0.5, "offset": 0.5)",
-       "mapping.arms[0].map[0].sign: must be 1 or -1 (got 0.5)"},
-      {R"("planar": 1, "joint": "elbow", "sign": 1)", R"("planar": 0, "joint": "elbow", "sign": 1)",
-       "mapping.arms[0].map[1].planar: planar joint 0 is mapped twice"},
-      {R"("planar": 1, "joint": "elbow", "sign": 1)", R"("planar": 0, "joint": "elbow", "sign": 1)",
-       "mapping.arms[0].map: planar joint 1 of arm \"right\" is not mapped"},
-      {R"("planar": 1, "joint": "elbow", "sign": 1)", R"("planar": 2, "joint": "elbow", "sign": 1)",
-       "mapping.arms[0].map[1].planar: must be 0 or 1 (got 2)"},
-      {R"("offset": 0.5)", R"("offset": 0.5, "gain": 2)",
-       "mapping.arms[0].map[0].gain: unknown key"},
-      {R"("offset": 0.5)", R"("offset": "half")",
-       "mapping.arms[0].map[0].offset: must be a number"},
-      {R"("arm": "right")", R"("arm": "middle")", "mapping.arms[0].arm: names no arm of the scene"},
-      {R"("arm": "right")", R"("arm": "left")",
-       "mapping.arms[1].arm: arm \"left\" is mapped twice"},
-      {R"("name": "scara_r")", R"("name": "scara_l")",
-       "mapping.arms[1].name: must differ from the other real arm's name"},
-      {R"("hold": {"lift": 0.1, "wrist": -0.3})", R"("hold": {"lift": 0.1})",
-       "mapping.arms[0].joints: joint \"wrist\" is neither driven by map nor held"},
-      {R"("hold": {"lift": 0.1, "wrist": -0.3})",
-       R"("hold": {"lift": 0.1, "wrist": -0.3, "elbow": 0})",
-       "mapping.arms[0].hold.elbow: joint \"elbow\" is both driven by map and held"},
-      {R"("hold": {"lift": 0.1, "wrist": -0.3})",
-       R"("hold": {"lift": 0.1, "wrist": -0.3, "j7": 0})",
-       "mapping.arms[0].hold.j7: names no joint of \"scara_r\""},
-      {R"("joints": ["lift", "shoulder", "elbow", "wrist"],
-     "map": [{"planar": 0)",
-       R"("joints": ["lift", "shoulder", "elbow", "elbow", "wrist"],
-     "map": [{"planar": 0)",
-       "mapping.arms[0].joints[3]: names joint \"elbow\" twice"},
-      {R"("planar": 0, "joint": "shoulder", "sign": -1)",
-       R"("planar": 0, "joint": "hip", "sign": -1)",
-       "mapping.arms[0].map[0].joint: names no joint of \"scara_r\""},
-      {R"("planar": 0, "joint": "shoulder", "sign": -1)",
-       R"("planar": 0, "joint": "elbow", "sign": -1)",
-       "mapping.arms[0].map[1].joint: joint \"elbow\" is driven twice"},
-      {R"("format": "dualarm-mapping/1")", R"("format": "dualarm-mapping/2")",
-       "mapping.format: must be \"dualarm-mapping/1\""},
-      {R"("format": "dualarm-mapping/1")", R"("format": "dualarm-mapping/1", "robots": 2)",
-       "mapping.robots: unknown key"},
-      {R"("arm": "right")", R"("arm": "right", "speed": 1)", "mapping.arms[0].speed: unknown key"},
-      {R"("format")", R"(]"format")", "mapping: "},
-  }));
-  const std::string text = replaced(kMapping, c.from, c.to);
-  INFO(text);
-  try {
-    parse_mapping(text, figure2());
-    FAIL("the mapping was accepted");
-  } catch (const InputError& error) {
-    CHECK_THAT(error.what(), Contains(c.message));
-    for (const InputIssue& issue : error.issues()) CHECK_THAT(issue.path, StartsWith("mapping"));
-  }
-}
-
-TEST_CASE("a mapping needs exactly one entry per scene arm", "[trajectory_io]") {
-  const std::string one = R"({"format": "dualarm-mapping/1", "arms": [
-    {"arm": "left", "name": "a", "joints": ["x", "y"],
-     "map": [{"planar": 0, "joint": "x", "sign": 1}, {"planar": 1, "joint": "y", "sign": 1}]}]})";
-  CHECK_THROWS_WITH(parse_mapping(one, figure2()), Contains("mapping.arms: must have exactly 2"));
-  CHECK_THROWS_WITH(parse_mapping(R"({"format": "dualarm-mapping/1"})", figure2()),
-                    Contains("mapping.arms: required key is missing"));
-}
+using namespace trajectory_test;
 
 TEST_CASE("the JSON trajectory is shaped like a ROS JointTrajectory, on one clock",
           "[trajectory_io]") {
@@ -444,45 +195,6 @@ TEST_CASE("the CSV and the JSON agree sample for sample, with and without a mapp
     CHECK(fields[q.size() + 1] == (doc.at("grips")[k][0].get<bool>() ? "1" : "0"));
     CHECK(fields[q.size() + 2] == (doc.at("grips")[k][1].get<bool>() ? "1" : "0"));
   }
-}
-
-TEST_CASE("the plot has one panel per joint, its limits dashed and a line per event time",
-          "[trajectory_io]") {
-  const Scene& scene = figure2();
-  const Trajectory& trajectory = figure2_trajectory();
-  const std::string svg = render_trajectory_svg(scene, trajectory);
-  CHECK_THAT(svg, StartsWith("<?xml"));
-  CHECK_THAT(svg, Contains("</svg>\n"));
-  CHECK(count_of(svg, "<g class=\"joint\"") == 4);
-  CHECK_THAT(svg, Contains(">left joint 1 (no stop)<"));
-  CHECK_THAT(svg, Contains(">right joint 2 (no stop)<"));
-  CHECK(count_of(svg, "<polyline class=\"position\"") == 4);
-  CHECK(count_of(svg, "<polyline class=\"velocity\"") == 4);
-  // figure 2's joints have no stops: only +-max_velocity is dashed
-  CHECK(count_of(svg, "data-limit=\"max_velocity\"") == 4);
-  CHECK(count_of(svg, "data-limit=\"-max_velocity\"") == 4);
-  CHECK(count_of(svg, "data-limit=\"lo\"") == 0);
-  const std::size_t times = distinct_event_times(trajectory);
-  REQUIRE(times >= 2);
-  CHECK(count_of(svg, "<g class=\"event-label\"") == times);
-  CHECK(count_of(svg, "<line class=\"event\"") == times * 2 * 4);
-  CHECK_THAT(svg, Contains(">grasp: left 0, right 1<"));
-  CHECK_THAT(svg, Contains(">release: "));
-  CHECK_THAT(svg, Contains(">time (s)<"));
-  // the same trajectory draws the same bytes
-  CHECK(render_trajectory_svg(scene, trajectory) == svg);
-}
-
-TEST_CASE("the plot dashes a limited joint's stops", "[trajectory_io]") {
-  // figure 1's arms have stops on all three joints; a hand-made trajectory of two samples suffices
-  const Scene scene = parse_scene(read_repo_file("scenes/figure-1.json"));
-  const Trajectory trajectory = standing_still(scene);
-  const std::string svg = render_trajectory_svg(scene, trajectory);
-  CHECK(count_of(svg, "<g class=\"joint\"") == 6);
-  CHECK(count_of(svg, "data-limit=\"lo\"") == 6);
-  CHECK(count_of(svg, "data-limit=\"hi\"") == 6);
-  CHECK_THAT(svg, !Contains("(no stop)"));
-  CHECK(count_of(svg, "<g class=\"event-label\"") == 0);
 }
 
 TEST_CASE("names with commas, quotes and markup are quoted in the CSV and escaped in the plot",
