@@ -19,6 +19,8 @@
 
 namespace dualarm::trajectory_test {
 
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
 using nlohmann::json;
 using test::read_repo_file;
 

@@ -22,8 +22,6 @@
 
 namespace dualarm {
 
-using Catch::Matchers::Contains;
-using Catch::Matchers::StartsWith;
 using namespace trajectory_test;
 
 TEST_CASE("the JSON trajectory is shaped like a ROS JointTrajectory, on one clock",

@@ -10,17 +10,11 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include <cmath>
-#include <cstdint>
-#include <cstdlib>
-#include <set>
 #include <string>
 #include <vector>
 
 namespace dualarm {
 
-using Catch::Matchers::Contains;
-using Catch::Matchers::StartsWith;
 using namespace trajectory_test;
 
 TEST_CASE("a mapping is read onto the scene's arms by name, its real joints in order",

@@ -8,19 +8,11 @@
 #include "dualarm/scene_io.h"
 
 #include <catch2/catch.hpp>
-#include <nlohmann/json.hpp>
 
-#include <cmath>
-#include <cstdint>
-#include <cstdlib>
-#include <set>
 #include <string>
-#include <vector>
 
 namespace dualarm {
 
-using Catch::Matchers::Contains;
-using Catch::Matchers::StartsWith;
 using namespace trajectory_test;
 
 TEST_CASE("the plot has one panel per joint, its limits dashed and a line per event time",
