@@ -24,6 +24,7 @@ set(DUALARM_TEST_SOURCES
   core/trajectory_test.cpp
   core/trajectory_io_test.cpp
   core/trajectory_mapping_test.cpp
+  core/trajectory_path_test.cpp
   core/trajectory_plot_test.cpp
   core/transit_test.cpp
   core/validity_test.cpp
