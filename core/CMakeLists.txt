@@ -17,6 +17,7 @@ add_library(dualarm_core STATIC
   src/plan.cpp
   src/plan_context.cpp
   src/plan_io.cpp
+  src/plan_options.cpp
   src/planner1.cpp
   src/planner2.cpp
   src/planner3.cpp

@@ -63,7 +63,10 @@ Plan plan_result(std::string_view scene_text, std::string_view options_text,
     issues.insert(issues.end(), error.issues().begin(), error.issues().end());
   }
   if (!issues.empty()) throw InputError(std::move(issues));
-  if (adjust) adjust(options);
+  if (adjust) {
+    adjust(options);
+    check_plan_options(options);
+  }
   return run_planner(*scene, options, std::move(progress), std::move(cancel));
 }
 

@@ -21,6 +21,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace dualarm::api {
 
@@ -99,17 +100,36 @@ struct PlanOptions {
   Planner3Settings planner3{};        // planner 3's (closed-chain grid, escapes, transits, ...)
 };
 
+// The options come from one table (plan_options.cpp): each is one row with its name, planners,
+// type, range, label and doc; the defaults are the settings structs'.
+
 /// Reads an options document; empty text gives the defaults. Throws InputError with paths that
 /// start with "options" ("options.grid[2]: must be from 8 to 720 (got 4)"); unknown keys are
 /// errors, since a misspelt setting would otherwise be silently ignored.
 PlanOptions read_plan_options(std::string_view options_text);
 
-/// The options document read and written back with every key, in the order of docs/api.md, as
-/// compact JSON: {"planner":1,"grid":[128,128,120],...}. The document's own values are kept as it
-/// wrote them, and a key it leaves out gets the default of its planner (a key several planners
-/// share, such as arbitration, has the default of the document's planner), so that reading the
-/// result gives the planner the same settings bit for bit. Throws like read_plan_options.
+/// Refuses options out of range as read_plan_options does, for options built or changed in C++
+/// (the CLI's flags, a caller of plan_planner1/2/3, whose settings must be in range): throws
+/// InputError with one issue per setting of the chosen planner that is out of range, in the
+/// document's units ("options.walk_probability: must be from 0 to 1 (got 1.5)").
+void check_plan_options(const PlanOptions& options);
+
+/// The options document read and written back with every key, in the table's order (that of
+/// docs/api.md), as compact JSON: {"planner":1,"grid":[128,128,120],...}. The document's own
+/// values are kept as it wrote them, and a key it leaves out gets the default of its planner (a
+/// key several planners share, such as arbitration, has the default of the document's planner),
+/// so that reading the result gives the planner the same settings bit for bit. Throws like
+/// read_plan_options.
 std::string normalized_plan_options(std::string_view options_text);
+
+/// The table, as a JSON array of one object per option, in its order: {"name", "planners": [3],
+/// "type": "planner" | "grid" | "seed" | "boolean" | "integer" | "number" | "choice", "min",
+/// "max" (when bounded), "min_exclusive" (numbers), "choices" (choices and the planner), "unit"
+/// (when it has one), "defaults": {"3": 0.8} (each planner's), "label", "doc"}.
+std::string plan_option_schema();
+
+/// The options' keys, in the table's order.
+std::vector<std::string_view> plan_option_keys();
 
 /// A share link (docs/link-format.md): `base + "#scene=" + payload`, carrying the scene and the
 /// options text exactly as given, the same bytes as web/link.js's encodeLink. The texts are not
