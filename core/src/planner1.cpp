@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -136,14 +137,10 @@ std::optional<std::string> bad_grid(const Planner1Settings& s) {
          " cells; planner 1 needs at least 1x1x3 and at most 2e8 (200000000) cells";
 }
 
-std::optional<std::string> bad_settings(const Planner1Settings& s) {
-  if (!(s.closeness_cells > 0.0) || !(s.closeness_max_turn_rad > 0.0) ||
-      !(s.transit_step_rad > 0.0) || !(s.arm_clearance_m >= 0.0) || s.max_bar_expansions < 1) {
-    return std::string(
-        "planner 1 needs closeness_cells, closeness_max_turn_rad and transit_step_rad > 0, "
-        "arm_clearance_m >= 0 and max_bar_expansions >= 1");
-  }
-  return std::nullopt;
+// The plan options among the settings are the caller's to keep in range
+// (api::check_plan_options); the rest are asserted here.
+void assert_settings([[maybe_unused]] const Planner1Settings& s) {
+  assert(s.max_bar_expansions >= 1 && s.transit_max_expansions >= 1);
 }
 
 // What the grasp-type tests need of the arms, computed once per run.
@@ -1149,7 +1146,7 @@ Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanCon
 
   if (const auto why = broken_assumption(scene)) return run.finish(PlanStatus::InvalidScene, *why);
   if (const auto why = bad_grid(settings)) return run.finish(PlanStatus::InvalidScene, *why);
-  if (const auto why = bad_settings(settings)) return run.finish(PlanStatus::Failed, *why);
+  assert_settings(settings);
   if (!context.keep_going(0.0, "grid")) return run.stopped("grid");
 
   // A bar that ends where it starts needs no grasp: one transit takes the arms to their goal.

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -56,14 +57,10 @@ std::optional<std::string> broken_assumption(const Scene& scene) {
   return std::nullopt;
 }
 
-std::optional<std::string> bad_settings(const Planner2Settings& s) {
-  if (s.max_jump_points < 1) return std::string("max_jump_points must be at least 1");
-  if (!(s.transit_step_rad > 0.0 && s.transit_step_rad <= kPi / 4.0)) {
-    return std::string("transit_step_rad must be in (0, pi/4]");
-  }
-  if (s.transit_max_expansions < 1) return std::string("transit_max_expansions must be >= 1");
-  if (s.max_transfer_expansions < 1) return std::string("max_transfer_expansions must be >= 1");
-  return std::nullopt;
+// The plan options among the settings are the caller's to keep in range
+// (api::check_plan_options); the rest are asserted here.
+void assert_settings([[maybe_unused]] const Planner2Settings& s) {
+  assert(s.max_transfer_expansions >= 1 && s.cgrasp.max_cells >= 1);
 }
 
 using detail::same_arm;
@@ -890,7 +887,7 @@ Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanCon
   Plan& plan = run.plan();
 
   if (const auto why = broken_assumption(scene)) return run.finish(PlanStatus::InvalidScene, *why);
-  if (const auto why = bad_settings(settings)) return run.finish(PlanStatus::Failed, *why);
+  assert_settings(settings);
   if (!context.keep_going(0.0, "cgrasp grid")) return run.stopped("C_grasp grid construction");
 
   const Validity validity(scene, {}, kPlannerProof);

@@ -50,28 +50,8 @@ constexpr std::uint16_t kOpenSteps = 0xFFFE;
 // module's 1 GB; figure-1's grid has 1.45 M.
 constexpr std::int64_t kMaxCobjPoints = std::int64_t{1} << 25;
 
-std::optional<std::string> bad_settings(const Planner3Settings& s) {
-  if (!(s.walk_probability >= 0.0 && s.walk_probability <= 1.0)) {
-    return std::string("walk_probability must be in [0, 1]");
-  }
-  if (s.escape_attempts < 1) return std::string("escape_attempts must be at least 1");
-  if (s.walk_max_steps < 1) return std::string("walk_max_steps must be at least 1");
-  if (s.max_minima < 1) return std::string("max_minima must be at least 1");
-  if (!(s.transit_step_rad > 0.0 && s.transit_step_rad <= kPi / 4.0)) {
-    return std::string("transit_step_rad must be in (0, pi/4]");
-  }
-  if (s.transit_walk_max_steps < 1) return std::string("transit_walk_max_steps must be >= 1");
-  if (s.transit_max_motions < 1) return std::string("transit_max_motions must be >= 1");
-  if (s.transit_goals_tried < 1) return std::string("transit_goals_tried must be >= 1");
-  if (s.smoothing_trials < 0) return std::string("smoothing_trials must be >= 0");
-  if (s.potential_grid < 8 || s.potential_grid > 1024) {
-    return std::string("potential_grid must be in [8, 1024]");
-  }
-  if (!(s.arbitration_epsilon >= 0.0 && s.arbitration_epsilon <= 1.0)) {
-    return std::string("arbitration_epsilon must be in [0, 1]");
-  }
-  return std::nullopt;
-}
+// Planner 3's settings are plan options, the caller's to keep in range (api::check_plan_options);
+// the chain's translation step is make_chain3_grid's to refuse.
 
 using detail::unwrapped_near;
 
@@ -1527,7 +1507,6 @@ Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanCon
   if (grid.status == PlanStatus::InvalidScene) {
     return run.finish(PlanStatus::InvalidScene, "planner 3: " + grid.message);
   }
-  if (const auto why = bad_settings(settings)) return run.finish(PlanStatus::Failed, *why);
   const Validity validity(scene, {}, kPlannerProof);
   const TransitSettings arms_only =
       detail::transit_settings(settings.transit_step_rad, 200'000, true);

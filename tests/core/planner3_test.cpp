@@ -5,6 +5,7 @@
 
 #include "support.h"
 
+#include "dualarm/api.h"
 #include "dualarm/planner3.h"
 
 #include "dualarm/check.h"
@@ -177,12 +178,14 @@ TEST_CASE("planner 3 refuses scenes outside the paper's assumptions", "[planner3
   CHECK(plan.segments.empty());
 }
 
-TEST_CASE("planner 3 refuses settings out of range, naming them", "[planner3]") {
-  Planner3Settings s;
-  s.walk_probability = 1.5;
-  const Plan plan = run(load("scenes/figure-5.json"), 1, s);
-  CHECK(plan.status == PlanStatus::Failed);
-  CHECK_THAT(plan.message, Catch::Contains("walk_probability"));
+TEST_CASE("planner 3's settings out of range are refused before planning, naming them",
+          "[planner3]") {
+  api::PlanOptions options;
+  options.planner = 3;
+  options.planner3.walk_probability = 1.5;
+  CHECK_THROWS_AS(api::check_plan_options(options), InputError);
+  CHECK_THROWS_WITH(api::check_plan_options(options),
+                    "options.walk_probability: must be from 0 to 1 (got 1.5)");
 }
 
 TEST_CASE("planner 3 fails with its reason when the local minima allowed are spent", "[planner3]") {

@@ -48,6 +48,8 @@ struct Planner1Settings {
 
 /// Plans the scene; the result is checked by the path checker and is `solved` only if accepted.
 /// Scenes outside the planner's assumptions get `invalid_scene` with the reason.
+/// Precondition: the settings that are plan options are within their ranges (docs/api.md);
+/// api::check_plan_options refuses others, naming each.
 Plan plan_planner1(const Scene& scene, const Planner1Settings& settings, PlanContext& context);
 
 }  // namespace dualarm

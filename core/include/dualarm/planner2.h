@@ -34,6 +34,8 @@ struct Planner2Settings {
 
 /// Plans the scene; the result is checked by the path checker and is `solved` only if accepted.
 /// Scenes outside the planner's assumptions get `invalid_scene` with the reason.
+/// Precondition: the settings that are plan options are within their ranges (docs/api.md);
+/// api::check_plan_options refuses others, naming each.
 Plan plan_planner2(const Scene& scene, const Planner2Settings& settings, PlanContext& context);
 
 }  // namespace dualarm

@@ -89,8 +89,10 @@ struct Planner3Settings {
 };
 
 /// Plans the scene; the result is checked by the path checker and is `solved` only if accepted.
-/// Scenes outside the planner's assumptions get `invalid_scene` with the reason. The seed of the
-/// context drives every random choice (the same seed, the same plan, natively and in wasm).
+/// Scenes outside the planner's assumptions get `invalid_scene` with the reason.
+/// Precondition: the settings that are plan options are within their ranges (docs/api.md);
+/// api::check_plan_options refuses others, naming each. The seed of the context drives every
+/// random choice (the same seed, the same plan, natively and in wasm).
 ///
 /// Stats besides time_ms and regrasps: minima, escapes_tried, escapes_won, random_walks,
 /// transits_one_arm, transits_two_arm (found and kept on the path), transit_attempts,
