@@ -40,6 +40,7 @@ constexpr int kExitOk = 0;
 constexpr int kExitRejected = 1;     // the scene or plan was read and judged invalid
 constexpr int kExitUnusable = 2;     // usage error, unreadable file, input that cannot be read
 constexpr int kExitWriteFailed = 3;  // an output could not be written (full disk, closed stdout)
+constexpr int kExitInternal = 4;     // the core broke its own invariant (InternalError)
 
 // A verb: its subcommand, and what to do once the command line has been parsed.
 struct Verb {
@@ -93,6 +94,9 @@ int guarded(const std::function<int()>& run) {
     return kExitWriteFailed;
   } catch (const InputError& error) {
     std::cerr << error.what() << '\n';
+  } catch (const InternalError& error) {
+    std::cerr << error.what() << '\n';
+    return kExitInternal;
   } catch (const std::exception& error) {
     std::cerr << "dualarm: " << error.what() << '\n';
   }
@@ -404,8 +408,10 @@ Verb add_plan(CLI::App& app) {
       "Options: a link's settings, or --options FILE instead when given; the flags override\n"
       "either, key by key.\n"
       "Exit 0 solved, 1 not solved (failed, timeout, cancelled, invalid_scene), 2 unusable input\n"
-      "(unreadable file, invalid scene or options, a broken link, unwritable output) or bad\n"
-      "usage (nothing is written), 3 the plan could not be written whole (an old file stays).");
+      "(unreadable file, invalid scene, options out of range, a broken link, unwritable output)\n"
+      "or bad usage, refused before planning (nothing is written), 3 the plan could not be\n"
+      "written whole (an old file stays), 4 internal error: the planner broke its own invariant,\n"
+      "such as a plan its checker rejects (a bug to report; nothing is written).");
   return {command, [options, planner, grid, time_limit, seed] {
             check_output(options->output);
             const LinkTexts input = read_scene_argument(options->scene);
@@ -837,7 +843,8 @@ int run_command(int argc, char** argv) {
   app.footer(
       "Run 'dualarm VERB --help' for the options of a verb.\n"
       "Exit 0 done, 1 judged invalid or not solved, 2 bad usage or unusable input (nothing is\n"
-      "written), 3 an output could not be written (a full disk, a closed stdout).");
+      "written), 3 an output could not be written (a full disk, a closed stdout), 4 internal\n"
+      "error (a bug of dualarm: the message says which invariant broke).");
 
   // one line per verb
   std::vector<Verb> verbs;

@@ -13,9 +13,11 @@ set(DUALARM_TEST_SOURCES
   core/large_buffer_test.cpp
   core/link_test.cpp
   core/plan_io_test.cpp
+  core/plan_options_test.cpp
   core/planner1_test.cpp
   core/planner2_test.cpp
   core/planner3_test.cpp
+  core/planner_run_test.cpp
   core/render_svg_test.cpp
   core/scene_io_test.cpp
   core/scene_gen_test.cpp
@@ -34,6 +36,8 @@ target_precompile_headers(dualarm_tests PRIVATE <catch2/catch.hpp> <nlohmann/jso
 set_source_files_properties(core/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_link_libraries(dualarm_tests PRIVATE dualarm_core dualarm_warnings)
 target_compile_definitions(dualarm_tests PRIVATE DUALARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# the core's internal modules (core/src/*.h) are tested too, as planner_run_test.cpp does
+target_include_directories(dualarm_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 
 if(NOT EMSCRIPTEN)
   find_package(Catch2 2.13 REQUIRED)

@@ -78,6 +78,10 @@ val read_plan_options(const std::string& options) {
   return guarded([&] { return dualarm::api::normalized_plan_options(options); });
 }
 
+val plan_option_schema() {
+  return guarded([] { return dualarm::api::plan_option_schema(); });
+}
+
 val export_trajectory(const std::string& scene, const std::string& plan,
                       const std::string& options) {
   return guarded([&] { return dualarm::api::export_trajectory(scene, plan, options); });
@@ -113,6 +117,7 @@ EMSCRIPTEN_BINDINGS(dualarm) {
   emscripten::function("planDigest", &plan_digest);
   emscripten::function("encodeLink", &encode_link);
   emscripten::function("readPlanOptions", &read_plan_options);
+  emscripten::function("planOptionSchema", &plan_option_schema);
   emscripten::function("exportTrajectory", &export_trajectory);
   emscripten::function("trajectorySvg", &trajectory_svg);
   emscripten::function("trajectoryFiles", &trajectory_files);

@@ -100,7 +100,7 @@ addOnPostRun(() => {
   };
 
   const names = ['validateScene', 'describeScene', 'checkPlan', 'renderSvg', 'planDigest',
-    'encodeLink', 'readPlanOptions', 'version', 'buildInfo'];
+    'encodeLink', 'readPlanOptions', 'planOptionSchema', 'version', 'buildInfo'];
   for (const name of names) {
     const binding = Module[name];
     Module[name] = (...args) => returned(enter(name, () => binding(...args.map(cut))));

@@ -2,6 +2,7 @@
 
 #include "dualarm/check.h"
 #include "dualarm/geometry.h"
+#include "dualarm/internal_error.h"
 #include "dualarm/kinematics.h"
 
 #include <algorithm>
@@ -147,10 +148,12 @@ Plan PlanRun::certify() {
   plan_.stats["check_samples"] = static_cast<double>(report.samples);
   if (report.stopped) return stopped("check");
   if (report.valid) return finish(PlanStatus::Solved, "");
-  std::string m = "the checker rejected the plan: ";
+  // a planner's own plan that its checker rejects is the core's fault, not a missing path
+  std::string m = plan_.planner;
+  m += " built a plan that the path checker rejects: ";
   m += report.violations.empty() ? std::string("no reason given")
                                  : report.violations.front().message;
-  return finish(PlanStatus::Failed, m);
+  throw InternalError(m);
 }
 
 }  // namespace dualarm::detail

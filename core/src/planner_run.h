@@ -64,7 +64,7 @@ class PlanRun {
   ArmsOnly transit_arms_only(const Validity& validity, const TransitSettings& transit);
 
   /// Counts the regrasps, then runs the checker (stopped by the context like the rest): solved
-  /// when it accepts the plan, else failed with its first violation.
+  /// when it accepts the plan; throws InternalError naming its first violation when it does not.
   Plan certify();
 
  private:

@@ -661,6 +661,31 @@ TEST_CASE("plan refuses a bad scene and bad options together, each path naming i
                     "options.planner: unknown planner 4 (available: 1, 2, 3)");
 }
 
+TEST_CASE("plan's three tiers: no path is a status, input out of range is refused before planning",
+          "[api]") {
+  // no path: a plan with status failed, never an exception
+  const std::string wall = test::read_repo_file("scenes/p1-wall.json");
+  const json failed = json::parse(api::plan(wall, R"({"grid": [24, 20, 16]})"));
+  CHECK(failed["status"] == "failed");
+  // refused: the reader's message, and the planner never starts (no progress call)
+  int calls = 0;
+  const auto count = [&calls](double, std::string_view) { return ++calls > 0; };
+  CHECK_THROWS_WITH(api::plan(wall, R"({"walk_probability": 1.5})", count),
+                    "options.walk_probability: must be from 0 to 1 (got 1.5)");
+  // the same for settings changed in C++ after reading, as the CLI's flags are
+  const auto out_of_range = [](api::PlanOptions& o) {
+    o.planner = 3;
+    o.planner3.escape_attempts = 0;
+    o.planner3.transit_step_rad = 0.0;
+  };
+  CHECK_THROWS_WITH(api::plan_result(wall, "", out_of_range, count),
+                    "options.transit_step_deg: must be from 0.5 to 30 (got 0.0)\n"
+                    "options.escape_attempts: must be from 1 to 1000 (got 0)");
+  CHECK(calls == 0);
+  // internal: an InternalError, apart from both (planner_run_test.cpp makes one)
+  CHECK_THAT(InternalError("x").what(), StartsWith("internal error: "));
+}
+
 TEST_CASE("plan reports progress that never goes back, and cancels when told to", "[api]") {
   const std::string scene_text = test::read_repo_file("scenes/p1-half-turn.json");
   const std::string options = R"({"grid": [32, 32, 40], "progress_interval_s": 0})";

@@ -1,9 +1,11 @@
 #pragma once
 /// The one door of the core: JSON text in, JSON text out. The CLI and the wasm module both call
-/// these, so the two cannot disagree. Bad input throws InputError (the message names path and
-/// rule).
+/// these, so the two cannot disagree. Three tiers of outcome: a plan's status (`failed` when no
+/// path was found), InputError for input refused before any planning (the message names path and
+/// rule), and InternalError when the core breaks its own invariant (internal_error.h).
 
 #include "dualarm/check.h"
+#include "dualarm/internal_error.h"
 #include "dualarm/link.h"
 #include "dualarm/plan.h"
 #include "dualarm/plan_context.h"
