@@ -256,6 +256,20 @@ out_has '^Usage: dualarm plan \[OPTIONS\] SCENE'
 for option in --planner --grid --time-limit --seed --no-regrasps --options --output --json; do
   out_has "$option"
 done
+out_has '4 internal error'
+
+# The three tiers: no path is exit 1 and a plan; a setting out of range is exit 2 before any
+# planning, nothing written; an internal error (a plan the planner's own checker rejects) exits 4.
+run "plan a scene with no path at its grid" 1 plan "$WALL" --grid 24x20x16 -o "$TMP/tier-failed.json"
+err_has '^failed in '
+if grep -q '"status": "failed"' "$TMP/tier-failed.json"; then pass; else fail "no failed plan"; fi
+echo '{"planner": 3, "walk_probability": 1.5}' >"$TMP/walk-1.5.json"
+run "plan refuses a setting out of range before planning" 2 plan "$ROOT/scenes/figure-5.json" \
+  --options "$TMP/walk-1.5.json" -o "$TMP/tier-refused.json"
+err_has '^options\.walk_probability: must be from 0 to 1 \(got 1\.5\)$'
+if [[ ! -e "$TMP/tier-refused.json" ]]; then pass; else fail "a plan was written on exit 2"; fi
+run "the help names the internal error's exit code" 0 --help
+out_has '4 internal$'
 run "plan a small scene to a file" 0 plan "$FREE" "${COARSE[@]}" -o "$TMP/free-plan.json"
 err_has "$SUMMARY_SOLVED"
 out_empty
