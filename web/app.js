@@ -4,17 +4,19 @@
 // document, its history and the page's state, and wires the controls.
 
 import { drawPicture, fitView } from './draw.js';
+import { scenePicture } from './picture.js';
 import { Editor } from './editor.js';
 import { roundTo } from './geometry.js';
 import { History } from './history.js';
-import { flipElbow, graspPoint } from './kinematics.js';
-import { ScenePanel, typedNumber } from './panel.js';
+import { keyboardHandler } from './keyboard.js';
+import { flipElbow } from './kinematics.js';
+import { ScenePanel } from './panel.js';
 import { Player } from './player.js';
 import { PlannerWorker } from './planner.js';
-import { planFigures } from './stats.js';
+import { SettingsForm } from './settings_form.js';
+import { outcomeText, showPlanStats, showTrajectory, timedPlan } from './plan_view.js';
 import { collidingBodies, drawable, newErrors, newScene, sceneToText } from './scene.js';
-import { bodiesAt, configAt, heldGrasps, planTimeline } from './timeline.js';
-import { trajectorySummary, trajectoryTimeline } from './trajectory.js';
+import { configAt } from './timeline.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -44,16 +46,6 @@ const ui = {
   scenePanel: $('scene-panel'),
   planner: $('planner-select'),
   plannerNote: $('planner-note'),
-  grid: $('grid-input'),
-  timeLimit: $('time-limit-input'),
-  seed: $('seed-input'),
-  cgraspCells: $('cgrasp-cells-input'),
-  cgraspDegrees: $('cgrasp-step-degrees'),
-  maxJumpPoints: $('max-jump-points-input'),
-  closenessIncrements: $('closeness-increments-input'),
-  successorOrder: $('successor-order-select'),
-  escapeAttempts: $('escape-attempts-input'),
-  walkProbability: $('walk-probability-input'),
   planStats: $('plan-stats'),
   extraOptions: $('extra-options'),
   plan: $('plan-button'),
@@ -84,21 +76,6 @@ const ui = {
   linkOutput: $('link-output'),
 };
 
-// The settings the page shows. Time limit and seed apply to every planner; the others to one
-// planner each, and only the selected planner's are sent and written into links. The values are
-// the core's defaults (read from it at start), these only until then.
-const defaultFields = Object.freeze({
-  planner: 1, grid: Object.freeze([128, 128, 120]), time_limit_s: 60, seed: 1,
-  cgrasp_cells_per_turn: 120, max_jump_points: 30, closeness_increments: 3,
-  successor_order: 'goal_then_size', escape_attempts: 16, walk_probability: 0.8,
-});
-const sharedKeys = ['planner', 'time_limit_s', 'seed'];
-const plannerKeys = Object.freeze({
-  1: ['grid'],
-  2: ['cgrasp_cells_per_turn', 'max_jump_points', 'closeness_increments', 'successor_order'],
-  3: ['escape_attempts', 'walk_probability'],
-});
-const fieldKeys = Object.keys(defaultFields);
 // The planners' names in the planner list.
 const plannerNames = Object.freeze({
   1: 'arms above the bar (paper §4)',
@@ -120,8 +97,6 @@ const state = {
   history: new History(),
   selected: -1,       // selected obstacle
   config: 'start',    // which configuration the handles move
-  fields: structuredClone(defaultFields),  // every setting's last valid value, of every planner
-  extraOptions: {},   // other plan options a link carried, kept and passed on
   plan: null,         // {text, doc, sceneText, timeline, trajectory}: the last plan (see showPlan)
   planView: false,    // the canvas shows the plan rather than start and goal
   progressEvents: 0,
@@ -129,6 +104,8 @@ const state = {
 };
 
 const planner = new PlannerWorker(new URL('./worker.js', import.meta.url));
+// The plan settings, built from the core's table of options once the module is loaded.
+let form = null;
 
 // ---- small helpers ----
 
@@ -321,68 +298,20 @@ function leavePlanView() {
 
 // ---- drawing ----
 
-function poseOf(scene, config, look) {
-  const bodies = bodiesAt(scene, config);
-  return {
-    ...look,
-    arms: bodies.arms,
-    bar: bodies.bar,
-    grasps: scene.object.grasp.map((g) => graspPoint(g, config.object)),
-  };
-}
-
-function redOf(which) {
-  const links = [new Set(), new Set()];
-  let bar = false;
-  for (const body of state.red) {
-    if (body.config !== which) continue;
-    if (body.kind === 'link') links[body.arm].add(body.link);
-    if (body.kind === 'bar') bar = true;
-  }
-  return { links, bar };
-}
-
 function picture() {
-  const { scene } = state;
-  if (!scene) return null;
   const plan = currentPlan();
-  if (state.planView && plan?.timeline) {
-    const t = player.time;
-    const config = configAt(plan.timeline, t);
-    const poses = [{ ...poseOf(scene, scene.goal, { alpha: 0.25, dashed: true }), arms: [] }];
-    if (config) {
-      poses.push({ ...poseOf(scene, config, { alpha: 1, dashed: false }), tag: '' });
-    }
-    const held = config ? heldGrasps(plan.timeline, config.segment).map(({ arm, grasp }) => ({
-      arm, at: graspPoint(scene.object.grasp[grasp], config.object),
-    })) : [];
-    const trace = ui.showTrace.checked ? plan.timeline.trace.filter((m) => m.time <= t).map((m) => m.bar) : [];
-    return { scene, poses, red: null, selected: state.selected, handles: [], trace, held };
-  }
-  const red = { obstacles: new Set(), wall: false };
-  for (const body of state.red) {
-    if (body.kind === 'obstacle') red.obstacles.add(body.index);
-    if (body.kind === 'wall') red.wall = true;
-  }
-  // The configuration being edited is drawn on top and in full; the other one faded.
-  const order = state.config === 'start' ? ['goal', 'start'] : ['start', 'goal'];
-  const poses = order.map((which) => ({
-    ...poseOf(scene, scene[which], { alpha: which === state.config ? 1 : 0.35, dashed: which === 'goal' }),
-    tag: which,
-    red: redOf(which),
-  }));
   const preview = editor.preview();
-  return {
-    scene,
-    poses,
-    red,
+  return scenePicture({
+    scene: state.scene,
+    red: state.red,
+    config: state.config,
     selected: state.selected,
+    timeline: state.planView ? plan?.timeline ?? null : null,
+    time: player.time,
+    trace: ui.showTrace.checked,
     handles: editor.handles(),
-    preview: preview?.points ?? null,
-    previewClosed: preview?.closed ?? false,
-    trace: [],
-    held: [],
-  };
+    preview,
+  });
 }
 
 /** The view of the canvas as it is laid out now (a resize may not have been drawn yet). */
@@ -437,7 +366,7 @@ function updateControls() {
   ui.downloadTrajectoryJson.disabled = !plan?.trajectory?.json;
   ui.downloadTrajectoryCsv.disabled = !plan?.trajectory?.csv;
   ui.downloadTrajectorySvg.disabled = !plan?.trajectory?.svg;
-  showTrajectory(plan);
+  showTrajectory(ui, plan);
   if (state.plan && !plan) ui.planNote.textContent = 'The scene has changed since the last plan; plan again to watch it.';
   else ui.planNote.textContent = '';
   const shownTimeline = plan?.timeline ?? null;
@@ -456,136 +385,13 @@ function toolChanged(tool) {
 
 // ---- plan settings ----
 
-function readPlanOptions(text) {
-  if (typeof state.api.readPlanOptions !== 'function') {
-    throw new Error('this build of the wasm module cannot read plan options (no readPlanOptions)');
-  }
-  return JSON.parse(state.api.readPlanOptions(text));
-}
-
-/** The planners the module accepts, by asking it about each number. */
-function availablePlanners() {
-  if (typeof state.api.readPlanOptions !== 'function') return [1];
-  const accepted = [];
-  for (let n = 1; n <= 9; ++n) {
-    try {
-      state.api.readPlanOptions(JSON.stringify({ planner: n }));
-      accepted.push(n);
-    } catch {
-      // not in this build
-    }
-  }
-  return accepted.length ? accepted : [1];
-}
-
-/** The settings that apply to the fields' planner: what is sent, linked and returned by the hook. */
-function settingsOf(fields) {
-  const keys = [...sharedKeys, ...(plannerKeys[fields.planner] ?? [])];
-  return Object.fromEntries(keys.map((key) => [key, structuredClone(fields[key])]));
-}
-
-/** The plan options the fields give: the link's other options, then the settings shown. */
-function optionsOf(fields) {
-  return { ...state.extraOptions, ...settingsOf(fields) };
-}
-
-/** The fields' values from the core's reading of an options document (its defaults for the rest). */
-function fieldsFrom(normalized) {
-  return Object.fromEntries(fieldKeys.map((key) =>
-    [key, structuredClone(normalized[key] ?? defaultFields[key])]));
-}
-
 function plannerLabel(n) {
   return plannerNames[n] ? `${n} — ${plannerNames[n]}` : String(n);
 }
 
-/** "3° a cell": the C_grasp step that a count of cells per turn gives. */
-function cgraspDegrees(cells) {
-  return Number.isInteger(cells) && cells > 0 ? `${roundTo(360 / cells, 3)}° a cell` : '';
-}
-
-// Each settings field: the key it sets, how its text is read and how a value is written into it.
-function settingFields() {
-  const number = { parse: typedNumber, show: String };
-  return [
-    { input: ui.planner, key: 'planner', parse: Number, show: String },
-    { input: ui.grid, key: 'grid', parse: parseGrid, show: (v) => v.join('x') },
-    { input: ui.timeLimit, key: 'time_limit_s', ...number },
-    { input: ui.seed, key: 'seed', parse: parseSeed, show: String },
-    { input: ui.cgraspCells, key: 'cgrasp_cells_per_turn', ...number },
-    { input: ui.maxJumpPoints, key: 'max_jump_points', ...number },
-    { input: ui.closenessIncrements, key: 'closeness_increments', ...number },
-    { input: ui.successorOrder, key: 'successor_order', parse: String, show: String },
-    { input: ui.escapeAttempts, key: 'escape_attempts', ...number },
-    { input: ui.walkProbability, key: 'walk_probability', ...number },
-  ];
-}
-
-/** Shows the selected planner's own settings and hides the other planners'. */
-function showPlannerFields() {
-  const planner = String(state.fields.planner);
-  for (const element of document.querySelectorAll('[data-planner]')) {
-    element.hidden = element.dataset.planner !== planner;
-  }
-}
-
-function showSettings() {
-  for (const { input, key, show } of settingFields()) {
-    input.value = show(state.fields[key]);
-    fieldMessage(input, '');
-  }
-  ui.cgraspDegrees.textContent = cgraspDegrees(state.fields.cgrasp_cells_per_turn);
-  showPlannerFields();
-  const extra = Object.keys(state.extraOptions);
-  ui.extraOptions.hidden = extra.length === 0;
-  ui.extraOptions.textContent = extra.length ? `Also from the link: ${JSON.stringify(state.extraOptions)}` : '';
-}
-
-function fieldMessage(input, text) {
-  const message = input.parentElement.querySelector('.field-error');
-  input.classList.toggle('invalid', text !== '');
-  if (text) input.setAttribute('aria-invalid', 'true');
-  else input.removeAttribute('aria-invalid');
-  if (message) message.textContent = text;
-}
-
-/** The grid as typed: "NXxNYxNTHETA" (the CLI's --grid); the core judges the numbers. */
-function parseGrid(text) {
-  const m = /^\s*(\d+)\s*[xX×]\s*(\d+)\s*[xX×]\s*(\d+)\s*$/.exec(text);
-  if (!m) throw new Error(`grid: must be NXxNYxNTHETA, such as 128x128x120 (got '${text}')`);
-  return [Number(m[1]), Number(m[2]), Number(m[3])];
-}
-
-function parseSeed(text) {
-  const t = text.trim();
-  if (/^\d+$/.test(t) && !Number.isSafeInteger(Number(t))) {
-    throw new Error(`seed: the page takes seeds up to 2^53 - 1 = ${Number.MAX_SAFE_INTEGER} (got ${t})`);
-  }
-  return typedNumber(t);
-}
-
-/**
- * A settings field changed: the core reads the options the page would send with it; a refused
- * value keeps the last valid one (a refused planner goes back to it in the list).
- */
-function settingChanged(input) {
-  const field = settingFields().find((f) => f.input === input);
-  let candidate;
-  try {
-    candidate = { ...state.fields, [field.key]: field.parse(input.value) };
-    readPlanOptions(JSON.stringify(optionsOf(candidate)));
-  } catch (error) {
-    fieldMessage(input, `${error.message}; keeping the last valid value`);
-    if (input.tagName === 'SELECT') input.value = field.show(state.fields[field.key]);
-    return;
-  }
-  state.fields = candidate;
-  fieldMessage(input, '');
-  if (field.key === 'planner') {
-    ui.plannerNote.textContent = '';
-    showPlannerFields();
-  }
-  if (field.key === 'cgrasp_cells_per_turn') ui.cgraspDegrees.textContent = cgraspDegrees(candidate[field.key]);
+/** After a value is accepted: a new planner clears the note on why a scene changed it. */
+function settingChanged(row) {
+  if (row.type === 'planner') ui.plannerNote.textContent = '';
 }
 
 /**
@@ -614,53 +420,13 @@ const layoutWords = Object.freeze({
  * whose planner (or the user's) stays.
  */
 function suggestPlanner() {
-  const current = state.fields.planner;
+  const current = form.planner;
   const wanted = plannerForLayout(state.scene);
   if (!Object.hasOwn(layoutWords, current) || wanted === null || wanted === current) return;
   if (!ui.planner.querySelector(`option[value="${wanted}"]`)) return;
-  const candidate = { ...state.fields, planner: wanted };
-  try {
-    readPlanOptions(JSON.stringify(optionsOf(candidate)));
-  } catch {
-    return;
-  }
-  state.fields = candidate;
-  ui.planner.value = String(wanted);
-  fieldMessage(ui.planner, '');
-  showPlannerFields();
+  if (form.trySet(form.plannerKey, wanted)) return;
   ui.plannerNote.textContent =
     `Planner ${wanted} selected: ${state.scene.name || 'this scene'} has ${layoutWords[wanted]}, Planner ${current} does not plan it.`;
-}
-
-// ---- the trajectory ----
-
-const trajectoryPrompt = 'A solved plan\'s timed trajectory appears here.';
-const planClock = 'The animation runs on the plan\'s own clock instead: each step at its slowest ' +
-  'joint\'s top speed, accelerations left out.';
-
-/**
- * The player's timeline of a solved plan: its trajectory's (the JSON of the worker's trajectoryFiles)
- * when there is one, else planTimeline's max-velocity clock, with the reason in `error`.
- * Returns {timeline, trajectory: {json, csv, svg, ms, plotUrl} or null, error}.
- */
-function timedPlan(scene, doc, exported) {
-  const fallback = () => planTimeline(scene, doc);
-  if (!exported) return { timeline: fallback(), trajectory: null, error: 'the worker computed no trajectory' };
-  if (exported.error !== null || exported.json === null) {
-    return { timeline: fallback(), trajectory: null, error: exported.error ?? 'no trajectory' };
-  }
-  let timeline;
-  try {
-    const parsed = parseJson(exported.json);
-    if (!parsed) throw new Error('the core returned a trajectory that is not JSON');
-    timeline = trajectoryTimeline(scene, parsed);
-  } catch (error) {
-    return { timeline: fallback(), trajectory: null, error: error.message };
-  }
-  // The plot: an <img> of a Blob URL, so that nothing of the SVG runs or reaches the page's DOM.
-  const plotUrl = exported.svg !== null
-    ? URL.createObjectURL(new Blob([exported.svg], { type: 'image/svg+xml' })) : null;
-  return { timeline, trajectory: { ...exported, plotUrl }, error: null };
 }
 
 function dropPlan() {
@@ -669,69 +435,14 @@ function dropPlan() {
   state.plan = null;
 }
 
-/** The plot's <img>, made only while there is a plot to show (the page holds no image otherwise). */
-function showPlot(url) {
-  let image = document.getElementById('trajectory-plot-image');
-  if (url && !image) {
-    image = document.createElement('img');
-    image.id = 'trajectory-plot-image';
-    image.alt = 'Each joint\'s position and velocity over time, its limits dashed, the grip events marked';
-    ui.trajectoryPlot.prepend(image);
-  }
-  if (url && image.getAttribute('src') !== url) image.src = url;
-  if (!url) image?.remove();
-  ui.trajectoryPlot.hidden = !url;
-}
-
-/** The trajectory panel for the current plan: duration and rate, the plot, or what went wrong. */
-function showTrajectory(plan) {
-  const { trajectory = null, trajectoryError = null, timeline = null } = plan ?? {};
-  showPlot(trajectory?.plotUrl ?? null);
-  let summary = '';
-  let message = trajectoryPrompt;
-  let kind = 'muted';
-  if (plan && trajectory) {
-    summary = trajectorySummary(timeline);
-    message = '';
-  } else if (plan && timeline) {
-    message = `No trajectory: ${trajectoryError}. ${planClock}`;
-    kind = 'error';
-  } else if (plan) {
-    message = plan.doc?.status === 'solved' ? '' : 'No trajectory: the plan is not solved.';
-  }
-  ui.trajectorySummary.textContent = summary;
-  ui.trajectoryMessage.textContent = message;
-  ui.trajectoryMessage.className = kind;
-}
-
 // ---- planning ----
 
 let elapsedTimer = 0;
 
-/** The plan's figures under the outcome (Planner 2's graph, Planner 3's search), or nothing. */
-function showPlanStats(plan) {
-  const { caption, rows } = planFigures(plan);
-  ui.planStats.caption.textContent = caption;
-  ui.planStats.tBodies[0].replaceChildren(...rows.map(([label, value]) => {
-    const tr = element('tr');
-    const th = element('th', label);
-    th.scope = 'row';
-    tr.append(th, element('td', value));
-    return tr;
-  }));
-  ui.planStats.hidden = rows.length === 0;
-}
-
-function outcomeText(plan) {
-  const seconds = (Number(plan.stats?.time_ms) || 0) / 1000;
-  const regrasps = Number(plan.stats?.regrasps) || 0;
-  return `${plan.status} in ${seconds.toFixed(2)} s, ${regrasps} regrasp${regrasps === 1 ? '' : 's'}`;
-}
-
 async function runPlan() {
-  if (planner.running || !state.text) return;
+  if (planner.running || !state.text || !form) return;
   const sceneText = state.text;
-  const options = { ...optionsOf(state.fields), progress_interval_s: progressIntervalS };
+  const options = { ...form.options(), progress_interval_s: progressIntervalS };
   state.progressEvents = 0;
   // A new run replaces the last plan, whatever it ends with.
   dropPlan();
@@ -741,7 +452,7 @@ async function runPlan() {
   ui.phase.textContent = 'starting';
   ui.outcome.textContent = '';
   ui.outcomeMessage.textContent = '';
-  showPlanStats(null);
+  showPlanStats(ui, null);
   const started = performance.now();
   const showElapsed = () => { ui.elapsed.textContent = `${((performance.now() - started) / 1000).toFixed(1)} s`; };
   showElapsed();
@@ -771,7 +482,7 @@ async function runPlan() {
       const { timeline, trajectory, error: trajectoryError } = timed;
       state.plan = { text: result.planText, doc, sceneText, timeline, trajectory, trajectoryError };
       ui.outcome.textContent = outcomeText(doc);
-      showPlanStats(doc);
+      showPlanStats(ui, doc);
       ui.outcomeMessage.textContent = doc.status === 'solved' ? '' : String(doc.message ?? '');
       if (doc.status === 'solved') ui.progress.value = 1;
       ui.phase.textContent = doc.status === 'solved' ? 'done' : doc.status;
@@ -900,15 +611,11 @@ async function linkCodec() {
   }
 }
 
-function linkSettingsText() {
-  return JSON.stringify({ ...settingsOf(state.fields), ...state.extraOptions });
-}
-
 async function copyLink() {
   let link;
   try {
     const { encodeLink } = await linkCodec();
-    link = encodeLink(state.text, linkSettingsText(), window.location.origin + window.location.pathname);
+    link = encodeLink(state.text, form.linkSettingsText(), window.location.origin + window.location.pathname);
   } catch (error) {
     setStatus(`Cannot make a link: ${error.message}`, 'error');
     return;
@@ -924,22 +631,6 @@ async function copyLink() {
   ui.linkOutput.select();
 }
 
-/**
- * The settings of a link: the core reads them, the page keeps those it has fields for (of every
- * planner: another planner's wait in its hidden fields) and passes the rest on.
- */
-function settingsFromLink(settingsText) {
-  const normalized = readPlanOptions(settingsText);
-  const given = parseJson(settingsText) ?? {};
-  const fields = fieldsFrom({ ...normalized, ...given });
-  if (!Number.isSafeInteger(fields.seed)) {
-    throw new Error(`seed: the page takes seeds up to 2^53 - 1 = ${Number.MAX_SAFE_INTEGER}; this link's is larger`);
-  }
-  const extra = {};
-  for (const [k, v] of Object.entries(given)) if (!fieldKeys.includes(k)) extra[k] = v;
-  return { fields, extra };
-}
-
 /** Opens the scene and settings of a #scene= fragment; throws with what is wrong. */
 async function openLink(fragment) {
   const { decodeLink } = await linkCodec();
@@ -948,10 +639,8 @@ async function openLink(fragment) {
   if (!report.valid) {
     throw new Error(`the link's scene is invalid: ${report.errors.join('; ')}`);
   }
-  const { fields, extra } = settingsFromLink(settingsText);
-  state.fields = fields;
-  state.extraOptions = extra;
-  showSettings();
+  form.fromLink(settingsText);
+  form.show(ui.extraOptions);
   showSource(null, '(from a link)');
   setDocument(sceneText, 'link');
   const name = report.name || 'scene';
@@ -972,66 +661,11 @@ async function openFromFragment() {
 
 // ---- keyboard ----
 
-// Fields take their own keys; the scrub slider leaves Space and the arrows to the player.
-function typing(target) {
-  if (!(target instanceof HTMLElement) || target === ui.scrub) return false;
-  if (target.isContentEditable || target.tagName === 'TEXTAREA' || target.tagName === 'SELECT') return true;
-  return target.tagName === 'INPUT' && !['checkbox', 'button', 'file'].includes(target.type);
-}
-
-const pressable = (target) => target instanceof HTMLButtonElement ||
-  (target instanceof HTMLInputElement && ['checkbox', 'file'].includes(target.type));
-
 function toggleHelp(open = ui.helpOverlay.hidden) {
   ui.helpOverlay.hidden = !open;
   ui.help.setAttribute('aria-expanded', String(open));
   if (open) ui.helpClose.focus();
   else ui.help.focus();
-}
-
-function keydown(e) {
-  const mod = e.ctrlKey || e.metaKey;
-  const key = e.key;
-  if (!ui.helpOverlay.hidden) {
-    if (key === 'Escape' || key === '?') {
-      e.preventDefault();
-      toggleHelp(false);
-    }
-    return;
-  }
-  if (mod && key === 'Enter') {
-    e.preventDefault();
-    runPlan();
-    return;
-  }
-  if (typing(e.target)) {
-    if (key === 'Escape') e.target.blur();
-    return;
-  }
-  // A focused button or checkbox takes Space and Enter itself.
-  if (pressable(e.target) && (key === ' ' || key === 'Enter')) return;
-  const lower = key.toLowerCase();
-  let handled = true;
-  if (mod && lower === 'z' && !e.shiftKey) undo();
-  else if (mod && (lower === 'y' || (lower === 'z' && e.shiftKey))) redo();
-  else if (mod && lower === 's') saveFile();
-  else if (mod || e.altKey) handled = false;
-  else if (key === '?') toggleHelp(true);
-  else if (key === 'Escape') {
-    if (!editor.cancelTool()) selectObstacle(-1);
-  } else if (key === 'Enter') handled = editor.closePolygon();
-  else if (key === 'Backspace' && editor.dropLastVertex()) handled = true;
-  else if (key === 'Delete' || key === 'Backspace') deleteSelected();
-  else if (lower === 'r') editor.setTool(editor.tool === 'rect' ? 'select' : 'rect');
-  else if (lower === 'p') editor.setTool(editor.tool === 'polygon' ? 'select' : 'polygon');
-  else if (lower === 'g') setEditedConfig(state.config === 'start' ? 'goal' : 'start');
-  else if (key === ' ') watch(() => player.toggle());
-  else if (key === 'ArrowRight') watch(() => player.nextEvent());
-  else if (key === 'ArrowLeft') watch(() => player.previousEvent());
-  else if (key === 'Home') watch(() => player.seek(0));
-  else if (key === 'End') watch(() => player.seek(player.duration));
-  else handled = false;
-  if (handled) e.preventDefault();
 }
 
 /** A player action shows the plan on the canvas. */
@@ -1091,7 +725,7 @@ const player = new Player(ui, () => {
 
 window.dualarmPage = Object.freeze({
   sceneText: () => state.text,
-  settings: () => settingsOf(state.fields),
+  settings: () => form?.settings() ?? {},
   planText: () => state.plan?.text ?? null,
   progressEvents: () => state.progressEvents,
   worldToClient: (x, y) => {
@@ -1133,7 +767,6 @@ function wire() {
   ui.addRect.addEventListener('click', () => editor.setTool(editor.tool === 'rect' ? 'select' : 'rect'));
   ui.addPolygon.addEventListener('click', () => editor.setTool(editor.tool === 'polygon' ? 'select' : 'polygon'));
   ui.deleteObstacle.addEventListener('click', deleteSelected);
-  for (const { input } of settingFields()) input.addEventListener('change', () => settingChanged(input));
   ui.plan.addEventListener('click', runPlan);
   ui.cancel.addEventListener('click', () => planner.cancel());
   ui.showTrace.addEventListener('change', draw);
@@ -1174,7 +807,28 @@ function wire() {
     });
   }
   ui.copyLink.addEventListener('click', copyLink);
-  document.addEventListener('keydown', keydown);
+  document.addEventListener('keydown', keyboardHandler({
+    helpOpen: () => !ui.helpOverlay.hidden,
+    toggleHelp,
+    scrub: ui.scrub,
+    plan: runPlan,
+    undo,
+    redo,
+    save: saveFile,
+    escape: () => {
+      if (!editor.cancelTool()) selectObstacle(-1);
+    },
+    closePolygon: () => editor.closePolygon(),
+    dropLastVertex: () => editor.dropLastVertex(),
+    deleteSelected,
+    toggleTool: (tool) => editor.setTool(editor.tool === tool ? 'select' : tool),
+    switchConfig: () => setEditedConfig(state.config === 'start' ? 'goal' : 'start'),
+    player: (action) => watch(() => {
+      if (action === 'end') player.seek(player.duration);
+      else if (action === 'home') player.seek(0);
+      else player[action]();
+    }),
+  }));
   window.addEventListener('hashchange', () => {
     if (window.location.hash.startsWith(fragmentKey)) openFromFragment();
   });
@@ -1191,17 +845,16 @@ async function main() {
     return;
   }
   ui.version.textContent = state.api.version();
-  ui.planner.replaceChildren(...availablePlanners().map((n) => {
-    const option = element('option', plannerLabel(n));
-    option.value = String(n);
-    return option;
-  }));
   try {
-    state.fields = fieldsFrom(readPlanOptions(''));
-  } catch {
-    // an older module: the page's own copy of the defaults stays
+    form = new SettingsForm(document, state.api, {
+      choiceLabel: (row, value) => (row.type === 'planner' ? plannerLabel(value) : String(value)),
+      changed: settingChanged,
+    });
+  } catch (error) {
+    setStatus(`Cannot build the plan settings from the wasm module: ${error.message}`, 'error');
+    return;
   }
-  showSettings();
+  form.show(ui.extraOptions);
   planner.start();
 
   try {
