@@ -66,8 +66,8 @@ void decode(const Json& j, T& out) {
   }
 }
 
-// The member at the end of `path` from PlanOptions, such as &PlanOptions::planner3 then
-// &Planner3Settings::walk_probability.
+// The member at the end of `path` from PlanOptions, such as &PlanOptions::planner2 then
+// &Planner2Settings::cgrasp then &CgraspSettings::cells_per_turn.
 template <auto... Path>
 constexpr Access field() {
   return {[](const PlanOptions& o) { return encode((o.*....*Path)); },
@@ -185,6 +185,10 @@ template <auto... Path>
 constexpr Access one = field<Path...>();
 constexpr Access none{};
 
+// A row of a planner's own options, from the list its header declares the fields with.
+#define DUALARM_PLANNER3_ROW(type, name, value, range, label, doc) \
+  row(range, #name, kP3, none, none, one<&O::planner3, &P3::name>, label, doc),
+
 // Bounds past which a setting is surely a mistake; the reasons are in docs/api.md.
 const std::vector<Row>& rows() {
   static const std::vector<Row> table = {
@@ -258,50 +262,17 @@ const std::vector<Row>& rows() {
       row(choice(kSuccessorNames), "successor_order", kP2, none,
           one<&O::planner2, &P2::successor_order>, none, "successors",
           "the order in which the graph search tries a node's successors"),
-      row(number(Sign::Any, 0.0, 1.0), "walk_probability", kP3, none, none,
-          one<&O::planner3, &P3::walk_probability>, "walk probability",
-          "the chance that an escape from a minimum is a random walk rather than a transit"),
-      row(integer(1, 1'000), "escape_attempts", kP3, none, none,
-          one<&O::planner3, &P3::escape_attempts>, "escapes per minimum",
-          "escape attempts at one local minimum before backtracking"),
-      row(integer(1, 10'000), "walk_max_steps", kP3, none, none,
-          one<&O::planner3, &P3::walk_max_steps>, "walk steps",
-          "a random walk's duration is drawn from 1 to this many grid steps"),
-      row(integer(1, 10'000'000), "max_minima", kP3, none, none, one<&O::planner3, &P3::max_minima>,
-          "local minima", "local minima met before the search gives up"),
-      row(integer(1, 10'000), "transit_walk_max_steps", kP3, none, none,
-          one<&O::planner3, &P3::transit_walk_max_steps>, "transit walk steps",
-          "the duration bound of a transit's random walks"),
-      row(integer(1, 10'000'000), "transit_max_motions", kP3, none, none,
-          one<&O::planner3, &P3::transit_max_motions>, "transit motions",
-          "motions tested per transit before it fails"),
-      row(integer(1, 100), "transit_goals_tried", kP3, none, none,
-          one<&O::planner3, &P3::transit_goals_tried>, "transit goals",
-          "goal configurations a transit tries to join, nearest first"),
-      row(integer(0, 100'000), "smoothing_trials", kP3, none, none,
-          one<&O::planner3, &P3::smoothing_trials>, "smoothing trials",
-          "random shortcuts tried per subpath once the search is over"),
-      row(integer(8, 1024), "potential_grid", kP3, none, none,
-          one<&O::planner3, &P3::potential_grid>, "potential grid",
-          "cells along the workspace's longer side of the potentials' grid"),
-      row(number(Sign::NonNegative, {}, 100.0), "comfort_weight", kP3, none, none,
-          one<&O::planner3, &P3::comfort_weight>, "comfort weight",
-          "weight of the arms' joint-range term in the potential"),
-      row(number(Sign::NonNegative, {}, 100.0), "arm_potential_weight", kP3, none, none,
-          one<&O::planner3, &P3::arm_potential_weight>, "arm potential weight",
-          "weight of the arms' control points in the potential"),
-      row(kind(Kind::Boolean), "reach_votes_swap", kP3, none, none,
-          one<&O::planner3, &P3::reach_votes_swap>, "reach votes swap",
-          "moves refused for reach or joint stops count towards a swap of the grasps"),
-      row(kind(Kind::Boolean), "transit_fallback", kP3, none, none,
-          one<&O::planner3, &P3::transit_fallback>, "transit fallback",
-          "the other kind of transit is tried when the chosen one has nothing to aim at"),
+      // Planner 3's own options, declared with its settings (planner3.h)
+      // clang-format off
+      DUALARM_PLANNER3_OPTIONS(DUALARM_PLANNER3_ROW)
+      // clang-format on
       row(number(Sign::NonNegative), "progress_interval_s", kEvery, one<&O::progress_interval_s>,
           one<&O::progress_interval_s>, one<&O::progress_interval_s>, "progress interval (s)",
           "seconds between two progress calls", "s"),
   };
   return table;
 }
+#undef DUALARM_PLANNER3_ROW
 
 // The row's value at `path`, read and checked as the document writes it; nothing when refused.
 std::optional<Json> read_value(const Row& r, const Json& v, const std::string& path,

@@ -113,7 +113,8 @@ PlanOptions read_plan_options(std::string_view options_text);
 /// Refuses options out of range as read_plan_options does, for options built or changed in C++
 /// (the CLI's flags, a caller of plan_planner1/2/3, whose settings must be in range): throws
 /// InputError with one issue per setting of the chosen planner that is out of range, in the
-/// document's units ("options.walk_probability: must be from 0 to 1 (got 1.5)").
+/// document's units ("options.transit_step_deg: must be from 0.5 to 30 (got 57.29577951308232)"
+/// for a transit_step_rad of 1).
 void check_plan_options(const PlanOptions& options);
 
 /// The options document read and written back with every key, in the table's order (that of

@@ -22,15 +22,67 @@
 
 namespace dualarm {
 
+// Planner 3's own plan options, one row each: X(type, name, default, range, label, doc). The
+// settings struct declares each as a field with its default, and the options table
+// (plan_options.cpp) makes each a row, its range a Row of that file. Why the defaults:
+// - walk_probability: the paper's empirical choice between the two sorts of escape.
+// - escape_attempts, walk_max_steps: RPP's two key knobs, which the paper leaves open (background
+//   2.6-2.7); a walk's duration is drawn uniformly in [1, walk_max_steps].
+// - max_minima: a bound on work, not time, so that a seed gives the same plan on any machine.
+// - transit_walk_max_steps, transit_max_motions, transit_goals_tried: each transit is RPP in the
+//   moving arms' joint grid (one or two arms, 3 joints each), bounded so; its goals are the
+//   scanned goal configurations, nearest first.
+// - smoothing_trials: the paper smooths all subpaths after the search, by random shortcuts.
+// - potential_grid: the workspace grid of the NF1 potentials (the bar's ends with ControlPoints,
+//   the arms' control points, the transits' wavefronts), Planner 1's 128.
+// - comfort_weight: 0 is the bar's potential alone, flat along the arms' redundancy, so that down
+//   motions never use it and stop at a joint stop within a few steps; the term, the sum over
+//   limited joints of ((q - middle) / half range)^2, moves the last links away from the stops.
+// - arm_potential_weight: the arms' control points (background 2.4), NF1 of each elbow and wrist
+//   towards where the most comfortable free grasp of the goal pose has them: the down motions
+//   then lead the arms through the gaps the bar passes (0: the bar's potential alone).
+// - reach_votes_swap: the paper swaps when inter-arm collisions predominate; a down motion is also
+//   stopped by reach and joint stops, which a swap undoes and going around an obstacle does not,
+//   so true counts those with the inter-arm collisions (false: the paper's rule alone).
+// - transit_fallback: when the kind of transit the paper's rule picks has nothing to aim at (an
+//   empty goal scan, no obstacle hit to go around), true tries the other kind in the same attempt.
+#define DUALARM_PLANNER3_OPTIONS(X)                                                        \
+  X(double, walk_probability, 0.8, (number(Sign::Any, 0.0, 1.0)), "walk probability",      \
+    "the chance that an escape from a minimum is a random walk rather than a transit")     \
+  X(int, escape_attempts, 16, (integer(1, 1'000)), "escapes per minimum",                  \
+    "escape attempts at one local minimum before backtracking")                            \
+  X(int, walk_max_steps, 40, (integer(1, 10'000)), "walk steps",                           \
+    "a random walk's duration is drawn from 1 to this many grid steps")                    \
+  X(long, max_minima, 20'000, (integer(1, 10'000'000)), "local minima",                    \
+    "local minima met before the search gives up")                                         \
+  X(int, transit_walk_max_steps, 30, (integer(1, 10'000)), "transit walk steps",           \
+    "the duration bound of a transit's random walks")                                      \
+  X(long, transit_max_motions, 1'500, (integer(1, 10'000'000)), "transit motions",         \
+    "motions tested per transit before it fails")                                          \
+  X(int, transit_goals_tried, 6, (integer(1, 100)), "transit goals",                       \
+    "goal configurations a transit tries to join, nearest first")                          \
+  X(int, smoothing_trials, 120, (integer(0, 100'000)), "smoothing trials",                 \
+    "random shortcuts tried per subpath once the search is over")                          \
+  X(int, potential_grid, 128, (integer(8, 1024)), "potential grid",                        \
+    "cells along the workspace's longer side of the potentials' grid")                     \
+  X(double, comfort_weight, 0.5, (number(Sign::NonNegative, {}, 100.0)), "comfort weight", \
+    "weight of the arms' joint-range term in the potential")                               \
+  X(double, arm_potential_weight, 0.25, (number(Sign::NonNegative, {}, 100.0)),            \
+    "arm potential weight", "weight of the arms' control points in the potential")         \
+  X(bool, reach_votes_swap, true, (kind(Kind::Boolean)), "reach votes swap",               \
+    "moves refused for reach or joint stops count towards a swap of the grasps")           \
+  X(bool, transit_fallback, true, (kind(Kind::Boolean)), "transit fallback",               \
+    "the other kind of transit is tried when the chosen one has nothing to aim at")
+
+// A settings field of an options row: its type, name and default.
+#define DUALARM_SETTINGS_FIELD(type, name, value, ...) type name = value;
+
 struct Planner3Settings {
   // The closed chain's grid (paper: 3 degrees), each joint turning by up to 4 increments between
   // adjacent points, not chain3's 3: more steps are allowed where a joint swings fast (figure-1,
   // seeds 1 to 40 and 41 to 80: medians of 111 and 129 ms against 129 and 172; figure-5 105
   // against 110 ms, native, two runs at a time).
   Chain3Settings chain{.closeness_increments = 4.0};
-  // The workspace grid of the NF1 potentials (the bar's ends with ControlPoints, the arms'
-  // control points, the transits' wavefronts).
-  int potential_grid = 128;  // cells along the workspace's longer side (Planner 1's 128)
   // Sum, not Planner 1's min + epsilon max: with one end leading the bar turns across its way,
   // which two arms holding both its ends seldom follow (figure-5: 4 of 4 seeds solved in about
   // 0.1 s with the sum, none in 6 s with min + 0.1 max).
@@ -44,48 +96,12 @@ struct Planner3Settings {
   // 36 minima against 926).
   enum class BarPotentialKind { ControlPoints, CobjNf1 };
   BarPotentialKind bar_potential = BarPotentialKind::CobjNf1;
-  // Weight of the arms' joint-range term added to the bar's potential: 0 is the bar's potential
-  // alone, which is flat along the arms' redundancy, so that down motions never use it and stop at
-  // a joint stop within a few steps; the term, the sum over limited joints of ((q - middle) /
-  // half range)^2, makes them move the last links' angles away from the stops as the bar goes.
-  double comfort_weight = 0.5;
-  // Weight of the arms' control points in the potential (background 2.4: control points on the
-  // robot): NF1 of each arm's elbow and wrist towards where the most comfortable free grasp of
-  // the goal pose has them. 0 is the bar's potential alone (the paper names no control points);
-  // with it the down motions lead the arms through the gaps the bar passes, instead of leaving
-  // their redundancy to the random walks.
-  double arm_potential_weight = 0.25;
-  // The paper chooses a swap when inter-arm collisions predominate over obstacle collisions. But
-  // a down motion is also stopped by the arms' reach and joint stops, which a change of pairing
-  // undoes and going around an obstacle does not: true counts the bar moves refused at the
-  // minimum for reach or stops with the inter-arm collisions; false is the paper's rule alone
-  // (then a minimum met without any collision gets a one-arm transit with no obstacle to go
-  // around, and the attempt fails).
-  bool reach_votes_swap = true;
-  // The paper's rule picks one kind of transit per minimum. When that kind has nothing to aim at
-  // (its goal region's scan is empty, or a one-arm transit has no obstacle hit to go around), true
-  // tries the other kind at once, in the same attempt; false is the paper's rule alone, whose
-  // attempt then fails (on figure-1 most transit attempts ended so, at the two minima that need a
-  // swap or a one-arm transit the statistics did not choose).
-  bool transit_fallback = true;
-  // The paper's empirical choice between the two sorts of escape.
-  double walk_probability = 0.8;
-  // What the paper leaves open (RPP's two key knobs, background 2.6-2.7):
-  int escape_attempts = 16;  // attempts at one minimum before backtracking
-  int walk_max_steps = 40;   // a walk's duration is drawn uniformly in [1, walk_max_steps]
-  long max_minima = 20'000;  // local minima met before the search gives up (work, not time)
-  // Transits: RPP in the moving arms' joint grid (one or two arms, 3 joints each).
-  double transit_step_rad = 3.0 * kPi / 180.0;  // joint grid increment (paper: 3 degrees)
-  int transit_walk_max_steps = 30;              // duration bound of a transit's random walks
-  long transit_max_motions = 1'500;             // motions tested per transit before it fails
-  int transit_goals_tried =
-      6;  // scanned goal configurations a transit tries to join, nearest first
+  double transit_step_rad = 3.0 * kPi / 180.0;  // transits' joint grid increment (paper: 3 degrees)
   // Before a transit's RPP, straight motions to its nearest goals (TransitSettings::shortcuts),
   // and for the start's grasp the arms in turn: a few motion checks or small searches that often
   // suffice. Off, every transit is the paper's RPP.
   bool transit_shortcuts = true;
-  // Smoothing (paper: all subpaths, after the search): random shortcuts per subpath.
-  int smoothing_trials = 120;
+  DUALARM_PLANNER3_OPTIONS(DUALARM_SETTINGS_FIELD)
 };
 
 /// Plans the scene; the result is checked by the path checker and is `solved` only if accepted.
