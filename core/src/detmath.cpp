@@ -15,33 +15,50 @@ constexpr double kTwoOverPi = 6.36619772367581382433e-01;
 constexpr double kPi = 3.14159265358979311600e+00;
 constexpr double kPio2 = 1.57079632679489655800e+00;
 
-// Taylor kernels on [-pi/4, pi/4]: the first omitted term is below 1e-19.
+// 1/n! for n = 0 to 20.
+constexpr std::array<double, 21> kInverseFactorial{
+    1.0,
+    1.0,
+    1.0 / 2.0,
+    1.0 / 6.0,
+    1.0 / 24.0,
+    1.0 / 120.0,
+    1.0 / 720.0,
+    1.0 / 5040.0,
+    1.0 / 40320.0,
+    1.0 / 362880.0,
+    1.0 / 3628800.0,
+    1.0 / 39916800.0,
+    1.0 / 479001600.0,
+    1.0 / 6227020800.0,
+    1.0 / 87178291200.0,
+    1.0 / 1307674368000.0,
+    1.0 / 20922789888000.0,
+    1.0 / 355687428096000.0,
+    1.0 / 6402373705728000.0,
+    1.0 / 121645100408832000.0,
+    1.0 / 2432902008176640000.0,
+};
+
+// Taylor kernels on [-pi/4, pi/4] (the first omitted term is below 1e-19): Horner's rule over the
+// terms (-1)^(n/2) / n! for n = top, top - 2, ..., bottom, in powers of z = r^2.
+double series(std::size_t top, std::size_t bottom, double z) {
+  const auto term = [](std::size_t n) {
+    return (n / 2) % 2 == 0 ? kInverseFactorial[n] : -kInverseFactorial[n];
+  };
+  double p = term(top);
+  for (std::size_t n = top - 2; n >= bottom; n -= 2) p = p * z + term(n);
+  return p;
+}
+
 double sin_kernel(double r) {
   const double z = r * r;
-  double p = -1.0 / 121645100408832000.0;  // -1/19!
-  p = p * z + 1.0 / 355687428096000.0;     // 1/17!
-  p = p * z - 1.0 / 1307674368000.0;       // -1/15!
-  p = p * z + 1.0 / 6227020800.0;          // 1/13!
-  p = p * z - 1.0 / 39916800.0;            // -1/11!
-  p = p * z + 1.0 / 362880.0;              // 1/9!
-  p = p * z - 1.0 / 5040.0;                // -1/7!
-  p = p * z + 1.0 / 120.0;                 // 1/5!
-  p = p * z - 1.0 / 6.0;                   // -1/3!
-  return r + r * z * p;
+  return r + r * z * series(19, 3, z);
 }
 
 double cos_kernel(double r) {
   const double z = r * r;
-  double p = 1.0 / 2432902008176640000.0;  // 1/20!
-  p = p * z - 1.0 / 6402373705728000.0;    // -1/18!
-  p = p * z + 1.0 / 20922789888000.0;      // 1/16!
-  p = p * z - 1.0 / 87178291200.0;         // -1/14!
-  p = p * z + 1.0 / 479001600.0;           // 1/12!
-  p = p * z - 1.0 / 3628800.0;             // -1/10!
-  p = p * z + 1.0 / 40320.0;               // 1/8!
-  p = p * z - 1.0 / 720.0;                 // -1/6!
-  p = p * z + 1.0 / 24.0;                  // 1/4!
-  return 1.0 - 0.5 * z + z * z * p;
+  return 1.0 - 0.5 * z + z * z * series(20, 4, z);
 }
 
 // atan(i / 8), i = 0..8, correctly rounded (computed to 60 digits).

@@ -291,6 +291,24 @@ bool has_errors(const Issues& issues) {
   return !issues.errors.empty() || issues.dropped_errors > 0;
 }
 
+std::optional<Json> parse_object_document(std::string_view text,
+                                          std::initializer_list<std::string_view> known,
+                                          Issues& issues) {
+  std::optional<Json> doc = parse_document(text, issues);
+  if (!doc || !expect_object(*doc, "", issues)) return std::nullopt;
+  warn_unknown_keys(*doc, "", known, issues);
+  return doc;
+}
+
+void read_format_header(const Json& root, std::string_view format, Issues& issues) {
+  if (const Json* schema = optional_member(root, "$schema")) {
+    read_string(*schema, "$schema", issues, 0, kUnlimited);
+  }
+  if (const Json* f = required_member(root, "format", "", issues)) {
+    read_choice(*f, "format", issues, {format});
+  }
+}
+
 void close_issues(Issues& issues) {
   if (issues.dropped_errors > 0) {
     issues.errors.push_back({"", std::to_string(issues.dropped_errors) + " more errors not shown"});

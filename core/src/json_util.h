@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -26,6 +27,9 @@ using OrderedJson = nlohmann::ordered_json;
 constexpr std::size_t kMaxIssues = 100;
 
 // Errors and warnings of one document.
+// A string length without bound.
+inline constexpr std::size_t kUnlimited = std::numeric_limits<std::size_t>::max();
+
 struct Issues {
   std::vector<InputIssue> errors;
   std::vector<InputIssue> warnings;
@@ -60,6 +64,22 @@ std::string quote(std::string_view s, std::size_t max_chars = 40);
 // Checks the limits, then parses. On failure records the one issue (limits and syntax stop at once)
 // and returns nothing. Duplicate keys are recorded as errors and the parse goes on.
 std::optional<Json> parse_document(std::string_view text, Issues& issues);
+
+// `text` parsed as a document whose root is an object, its keys outside `known` warned of; nullopt
+// when it is not (the issues say why).
+std::optional<Json> parse_object_document(std::string_view text,
+                                          std::initializer_list<std::string_view> known,
+                                          Issues& issues);
+// A document's header: "$schema" (any string, optional) and "format", which must be `format`.
+void read_format_header(const Json& root, std::string_view format, Issues& issues);
+// `result` with the closed issues moved into its errors and warnings: a reader's last step.
+template <class Result>
+Result take_issues(Result& result, Issues& issues) {
+  close_issues(issues);
+  result.errors = std::move(issues.errors);
+  result.warnings = std::move(issues.warnings);
+  return std::move(result);
+}
 
 // Records "must be an object, got array" and returns false when `value` is not an object.
 bool expect_object(const Json& value, const std::string& path, Issues& issues);

@@ -17,7 +17,7 @@ using json_util::OrderedJson;
 namespace {
 
 constexpr std::string_view kFormat = "dualarm-plan/1";
-constexpr std::size_t kUnlimited = std::numeric_limits<std::size_t>::max();
+using json_util::kUnlimited;
 constexpr std::size_t kMinWaypoints = 2;
 
 // In the order of the enums, so that an index read by read_choice casts to the enum.
@@ -147,24 +147,33 @@ std::string quoted(const std::string& s) {
   return Json(s).dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace);
 }
 
+// An object's members in the tree's order, those `skip` names left out, each value written by
+// `add(key, value)`.
+template <class Skip, class Add>
+void add_object(const Json& object, Fnv1a& out, Skip skip, Add add) {
+  out.add("{");
+  bool first = true;
+  for (auto it = object.begin(); it != object.end(); ++it) {
+    if (skip(it.key())) continue;
+    if (!first) out.add(",");
+    first = false;
+    out.add(quoted(it.key()));
+    out.add(":");
+    add(it.key(), it.value());
+  }
+  out.add("}");
+}
+
 // Canonical text: sorted keys (the tree keeps them so), no spaces, %.17g for floating point so
 // that 2 and 2.0 agree, integers exactly (seeds exceed a double's 53 bits), null for what JSON
 // cannot hold (the writers do the same).
 void add_value(const Json& value, Fnv1a& out) {
   switch (value.type()) {
-    case Json::value_t::object: {
-      out.add("{");
-      bool first = true;
-      for (auto it = value.begin(); it != value.end(); ++it) {
-        if (!first) out.add(",");
-        first = false;
-        out.add(quoted(it.key()));
-        out.add(":");
-        add_value(it.value(), out);
-      }
-      out.add("}");
+    case Json::value_t::object:
+      add_object(
+          value, out, [](const std::string&) { return false; },
+          [&](const std::string&, const Json& member) { add_value(member, out); });
       return;
-    }
     case Json::value_t::array: {
       out.add("[");
       bool first = true;
@@ -213,31 +222,16 @@ bool is_timing_stat(std::string_view key) {
 
 std::string document_digest(const Json& root) {
   Fnv1a out;
-  out.add("{");
-  bool first = true;
-  for (auto it = root.begin(); it != root.end(); ++it) {
-    if (it.key() == "$schema") continue;
-    if (!first) out.add(",");
-    first = false;
-    out.add(quoted(it.key()));
-    out.add(":");
-    if (it.key() != "stats" || !it->is_object()) {
-      add_value(it.value(), out);
-      continue;
-    }
-    out.add("{");
-    bool first_stat = true;
-    for (auto stat = it->begin(); stat != it->end(); ++stat) {
-      if (is_timing_stat(stat.key())) continue;
-      if (!first_stat) out.add(",");
-      first_stat = false;
-      out.add(quoted(stat.key()));
-      out.add(":");
-      add_value(stat.value(), out);
-    }
-    out.add("}");
-  }
-  out.add("}");
+  const auto add_stat = [&](const std::string&, const Json& stat) { add_value(stat, out); };
+  add_object(
+      root, out, [](const std::string& key) { return key == "$schema"; },
+      [&](const std::string& key, const Json& member) {
+        if (key == "stats" && member.is_object()) {
+          add_object(member, out, is_timing_stat, add_stat);
+        } else {
+          add_value(member, out);
+        }
+      });
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(out.hash));
   return hex;
@@ -248,29 +242,17 @@ std::string document_digest(const Json& root) {
 PlanReadResult read_plan(std::string_view text, const Scene& scene) {
   PlanReadResult result;
   Issues issues;
-  const auto finish = [&]() {
-    json_util::close_issues(issues);
-    result.errors = std::move(issues.errors);
-    result.warnings = std::move(issues.warnings);
-    return std::move(result);
-  };
+  const auto finish = [&]() { return json_util::take_issues(result, issues); };
 
-  const std::optional<Json> doc = json_util::parse_document(text, issues);
-  if (!doc) return finish();
-  const Json& root = *doc;
-  if (!json_util::expect_object(root, "", issues)) return finish();
-  json_util::warn_unknown_keys(
-      root, "",
+  const std::optional<Json> doc = json_util::parse_object_document(
+      text,
       {"$schema", "format", "scene", "planner", "status", "message", "seed", "stats", "segments"},
       issues);
+  if (!doc) return finish();
+  const Json& root = *doc;
+  json_util::read_format_header(root, kFormat, issues);
 
   Plan plan;
-  if (const Json* schema = json_util::optional_member(root, "$schema")) {
-    json_util::read_string(*schema, "$schema", issues, 0, kUnlimited);
-  }
-  if (const Json* format = json_util::required_member(root, "format", "", issues)) {
-    json_util::read_choice(*format, "format", issues, {kFormat});
-  }
   if (const Json* name = json_util::required_member(root, "scene", "", issues)) {
     plan.scene = json_util::read_string(*name, "scene", issues, 0, kUnlimited).value_or("");
   }

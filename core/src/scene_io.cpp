@@ -23,7 +23,7 @@ constexpr std::size_t kMaxPolygonVertices = 1000;
 constexpr std::size_t kMinLinks = 2;
 constexpr std::size_t kMaxNameChars = 100;
 constexpr std::size_t kMaxDescriptionChars = 10000;
-constexpr std::size_t kUnlimited = std::numeric_limits<std::size_t>::max();
+using json_util::kUnlimited;
 constexpr double kDefaultMaxVelocity = 1.0;      // rad/s
 constexpr double kDefaultMaxAcceleration = 2.0;  // rad/s^2
 constexpr std::size_t kMiB = 1024u * 1024u;
@@ -123,18 +123,26 @@ void read_obstacles(const Json& root, Issues& issues, std::vector<Obstacle>& out
   }
 }
 
+// The array of one entry per joint (`noun`s), or null with the error recorded; null too when it has
+// more entries than any arm has joints (the links are wrong already).
+const Json::array_t* per_joint_list(const Json& value, const std::string& path, Issues& issues,
+                                    const ArmShape& shape, std::string_view noun) {
+  const Json::array_t* list = json_util::expect_array(value, path, issues);
+  if (list == nullptr) return nullptr;
+  if (shape.known && list->size() != shape.joints) {
+    json_util::add_error(issues, path,
+                         json_util::count_rule(shape.joints, shape.joints, noun) +
+                             ", one per joint (got " + std::to_string(list->size()) + ")");
+    return nullptr;
+  }
+  return list->size() > kMaxLinks ? nullptr : list;
+}
+
 // n numbers > 0, one per joint; n is unknown when the link list had a bad count.
 std::vector<double> read_joint_rates(const Json& value, const std::string& path, Issues& issues,
                                      const ArmShape& shape) {
-  const Json::array_t* list = json_util::expect_array(value, path, issues);
+  const Json::array_t* list = per_joint_list(value, path, issues, shape, "values");
   if (list == nullptr) return {};
-  if (shape.known && list->size() != shape.joints) {
-    json_util::add_error(issues, path,
-                         json_util::count_rule(shape.joints, shape.joints, "values") +
-                             ", one per joint (got " + std::to_string(list->size()) + ")");
-    return {};
-  }
-  if (list->size() > kMaxLinks) return {};  // too many for any arm; the links are wrong already
   std::vector<double> out;
   for (std::size_t j = 0; j < list->size(); ++j) {
     const std::string entry_path = json_util::index_path(path, j);
@@ -147,15 +155,8 @@ std::vector<double> read_joint_rates(const Json& value, const std::string& path,
 
 std::vector<JointLimit> read_joint_limits(const Json& value, const std::string& path,
                                           Issues& issues, const ArmShape& shape) {
-  const Json::array_t* list = json_util::expect_array(value, path, issues);
+  const Json::array_t* list = per_joint_list(value, path, issues, shape, "entries");
   if (list == nullptr) return {};
-  if (shape.known && list->size() != shape.joints) {
-    json_util::add_error(issues, path,
-                         json_util::count_rule(shape.joints, shape.joints, "entries") +
-                             ", one per joint (got " + std::to_string(list->size()) + ")");
-    return {};
-  }
-  if (list->size() > kMaxLinks) return {};
   std::vector<JointLimit> out(list->size());
   for (std::size_t j = 0; j < list->size(); ++j) {
     const Json& entry = (*list)[j];
@@ -449,29 +450,18 @@ std::optional<InputIssue> check_document_limits(std::string_view text, std::size
 SceneReadResult read_scene(std::string_view text) {
   SceneReadResult result;
   Issues issues;
-  const auto finish = [&]() {
-    json_util::close_issues(issues);
-    result.errors = std::move(issues.errors);
-    result.warnings = std::move(issues.warnings);
-    return std::move(result);
-  };
+  const auto finish = [&]() { return json_util::take_issues(result, issues); };
 
-  const std::optional<Json> doc = json_util::parse_document(text, issues);
+  const std::optional<Json> doc = json_util::parse_object_document(
+      text,
+      {"$schema", "format", "name", "description", "workspace", "arms_layer", "obstacles", "arms",
+       "object", "start", "goal"},
+      issues);
   if (!doc) return finish();
   const Json& root = *doc;
-  if (!json_util::expect_object(root, "", issues)) return finish();
-  json_util::warn_unknown_keys(root, "",
-                               {"$schema", "format", "name", "description", "workspace",
-                                "arms_layer", "obstacles", "arms", "object", "start", "goal"},
-                               issues);
+  json_util::read_format_header(root, kFormat, issues);
 
   Scene scene;
-  if (const Json* schema = json_util::optional_member(root, "$schema")) {
-    json_util::read_string(*schema, "$schema", issues, 0, kUnlimited);
-  }
-  if (const Json* format = json_util::required_member(root, "format", "", issues)) {
-    json_util::read_choice(*format, "format", issues, {kFormat});
-  }
   if (const Json* name = json_util::optional_member(root, "name")) {
     if (auto s = json_util::read_string(*name, "name", issues, 1, kMaxNameChars)) {
       scene.name = std::move(*s);
