@@ -21,6 +21,15 @@ add_library(dualarm_core STATIC
   src/planner1.cpp
   src/planner2.cpp
   src/planner3.cpp
+  src/planner3_aims.cpp
+  src/planner3_connect.cpp
+  src/planner3_descent.cpp
+  src/planner3_escapes.cpp
+  src/planner3_potential.cpp
+  src/planner3_search.cpp
+  src/planner3_smoothing.cpp
+  src/planner3_stats.cpp
+  src/planner3_transit.cpp
   src/planner_run.cpp
   src/render_svg.cpp
   src/scene.cpp
