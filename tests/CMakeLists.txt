@@ -17,6 +17,10 @@ set(DUALARM_TEST_SOURCES
   core/planner1_test.cpp
   core/planner2_test.cpp
   core/planner3_test.cpp
+  core/planner3_aims_test.cpp
+  core/planner3_potential_test.cpp
+  core/planner3_smoothing_test.cpp
+  core/planner3_stats_test.cpp
   core/render_svg_test.cpp
   core/scene_io_test.cpp
   core/scene_gen_test.cpp

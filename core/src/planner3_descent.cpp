@@ -1,5 +1,7 @@
 #include "planner3_descent.h"
 
+#include "search.h"
+
 #include <algorithm>
 #include <utility>
 
@@ -67,7 +69,7 @@ void count_reach(const Problem& p, const Step& at, Hits& hits) {
       Chain3Coords n = at.coords;
       if (axis == 0) n.ix += d;
       if (axis == 1) n.iy += d;
-      if (axis == 2) n.itheta = (n.itheta + d + p.grid.n) % p.grid.n;
+      if (axis == 2) n.itheta = detail::wrapped_index(n.itheta + d, p.grid.n);
       if (!chain3_in_grid(p.grid, n) || !(bar_potential_at(p.scene, p.grid, p.potential, n) < u)) {
         continue;
       }

@@ -4,6 +4,7 @@
 #include "dualarm/geometry.h"
 #include "dualarm/kinematics.h"
 #include "dualarm/validity.h"
+#include "search.h"
 
 #include <algorithm>
 #include <cmath>
@@ -157,8 +158,8 @@ bool build_workspace_potentials(const Scene& scene, const Planner3Settings& sett
                  grid.nx - 1),
       std::clamp(static_cast<int>(std::lround((g.y - grid.origin.y()) / grid.step_m - 0.5)), 0,
                  grid.ny - 1),
-      (static_cast<int>(std::lround(wrap_angle(g.theta) / grid.step_rad)) % grid.n + grid.n) %
-          grid.n};
+      detail::wrapped_index(static_cast<int>(std::lround(wrap_angle(g.theta) / grid.step_rad)),
+                            grid.n)};
   return true;
 }
 
