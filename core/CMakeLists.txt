@@ -36,9 +36,19 @@ add_library(dualarm_core STATIC
   src/scene_io.cpp
   src/scene_gen.cpp
   src/svg_text.cpp
+  src/text.cpp
   src/trajectory.cpp
+  src/trajectory_certify.cpp
+  src/trajectory_closure.cpp
+  src/trajectory_columns.cpp
   src/trajectory_io.cpp
+  src/trajectory_mapping.cpp
+  src/trajectory_path.cpp
+  src/trajectory_plot.cpp
+  src/trajectory_profile.cpp
+  src/trajectory_sampling.cpp
   src/transit.cpp
+  src/transit_grid.cpp
   src/validity.cpp
   src/workspace_potential.cpp
 )

@@ -26,8 +26,12 @@ set(DUALARM_TEST_SOURCES
   core/scene_gen_test.cpp
   core/scenes_test.cpp
   core/search_test.cpp
+  core/text_test.cpp
   core/trajectory_test.cpp
   core/trajectory_io_test.cpp
+  core/trajectory_mapping_test.cpp
+  core/trajectory_path_test.cpp
+  core/trajectory_plot_test.cpp
   core/transit_test.cpp
   core/validity_test.cpp
   core/workspace_potential_test.cpp

@@ -9,14 +9,13 @@
 #include "dualarm/transit.h"
 #include "dualarm/validity.h"
 
+#include "text.h"
+
 #include <cstddef>
 #include <string>
 #include <vector>
 
 namespace dualarm::detail {
-
-/// A number for a person's sentence: "1e-06", "0.25", "60".
-std::string number_text(double v);
 
 /// Transits between the first and the last transfer (the plan format's `regrasps`).
 int count_regrasps(const std::vector<PlanSegment>& segments);
