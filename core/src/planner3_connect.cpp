@@ -117,18 +117,15 @@ bool finish_route(const Problem& p, SearchState& s) {
     aim.target[i] = effector_point(p.scene.arms[i], goal.arms[i]);
     aim.wave[i] = wavefront(p, c.object, aim.target[i], nullptr);
   }
+  // the paper's strategies, then RPP (the goal configuration is the only one of its region)
+  const TransitSettings ts =
+      detail::transit_settings(p.settings.transit_step_rad, kJoinExpansions, true);
+  const std::array<TransitStrategy, 4> strategies{straight_transit, shortcut_transit, grid_transit,
+                                                  rpp_strategy(p, s.rng, progress(s), aim)};
+  TransitResult r = plan_transit(p.validity, c, goal, ts, strategies, s.context);
+  if (!r.found) return false;
   TransitPath t;
-  TransitSettings ts = detail::transit_settings(p.settings.transit_step_rad, kJoinExpansions, true);
-  const TransitResult direct = plan_transit(p.validity, c, goal, ts, s.context);
-  if (direct.found) {
-    t.waypoints = direct.waypoints;
-  } else {
-    aim.goals.push_back(goal);
-    long other = 0;
-    TransitRun run = transit_run(p, s);
-    // the goal configuration is the only one of its region
-    if (!plan_transit_rpp_to(run, aim, c, goal, t.waypoints, other)) return false;
-  }
+  t.waypoints = std::move(r.waypoints);
   s.route.goal_pose_config = c;
   s.route.goal_transit = std::move(t);
   return true;

@@ -217,6 +217,15 @@ bool plan_transit_rpp_to(TransitRun& run, TransitAim& aim, const Config& from, c
   return plan_transit_rpp(run, aim, from, out, other_arm_hits);
 }
 
+TransitStrategy rpp_strategy(const Problem& p, Random& rng, double progress, TransitAim& aim) {
+  return [&p, &rng, progress, &aim](const TransitProblem& problem, PlanContext& context,
+                                    TransitResult& result) {
+    TransitRun run{p, context, rng, progress};
+    long other = 0;
+    return plan_transit_rpp_to(run, aim, problem.from, problem.to, result.waypoints, other);
+  };
+}
+
 bool in_turn(TransitRun& run, const TransitAim& aim, const Config& from, std::vector<Config>& out) {
   const Problem& p = run.p;
   if (!p.settings.transit_shortcuts) return false;

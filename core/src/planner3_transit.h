@@ -45,6 +45,11 @@ bool plan_transit_rpp(TransitRun& run, const TransitAim& aim, const Config& from
 bool plan_transit_rpp_to(TransitRun& run, TransitAim& aim, const Config& from, const Config& to,
                          std::vector<Config>& out, long& other_arm_hits);
 
+// plan_transit_rpp_to as a strategy of the transit door: from the problem's `from` to its `to`
+// with both arms moving, drawn by the wavefronts of `aim` (towards the effectors at `to`); asked
+// after the paper's strategies, for the transit to the scene's goal.
+TransitStrategy rpp_strategy(const Problem& p, Random& rng, double progress, TransitAim& aim);
+
 // With transit_shortcuts, a transit from `from` to one of the goals of `aim` (both arms moving)
 // made of two one-arm transits, each a grid search over its arm's 3 joints: one arm goes to the
 // goal's joints, then the other, or the other way round, to the nearest goals first. Far
