@@ -14,6 +14,7 @@ set(DUALARM_TEST_SOURCES
   core/large_buffer_test.cpp
   core/link_test.cpp
   core/plan_io_test.cpp
+  core/plan_options_test.cpp
   core/planner1_test.cpp
   core/planner2_test.cpp
   core/planner3_test.cpp
@@ -21,6 +22,7 @@ set(DUALARM_TEST_SOURCES
   core/planner3_potential_test.cpp
   core/planner3_smoothing_test.cpp
   core/planner3_stats_test.cpp
+  core/planner_run_test.cpp
   core/render_svg_test.cpp
   core/scene_io_test.cpp
   core/scene_gen_test.cpp
@@ -46,6 +48,8 @@ target_link_libraries(dualarm_tests PRIVATE dualarm_core dualarm_warnings)
 # The core's internal headers (core/src), for the tests of its internal modules.
 target_include_directories(dualarm_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_compile_definitions(dualarm_tests PRIVATE DUALARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# the core's internal modules (core/src/*.h) are tested too, as planner_run_test.cpp does
+target_include_directories(dualarm_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 
 if(NOT EMSCRIPTEN)
   find_package(Catch2 2.13 REQUIRED)
