@@ -22,9 +22,10 @@ bool at_goal_pose(const Problem& p, const Chain3Coords& c) {
          c.itheta == p.potential.goal[2];
 }
 
-// One escape attempt from the minimum path.back(): a random walk (walk_probability) or a transit
-// of the kind `hits` chooses, then a down motion, lazy until it would win. True when it ends lower
-// than the minimum: `branch` then holds it and `next_hits` its down motion's collisions.
+// One escape attempt from the minimum path.back(): a random walk (with the settings' probability)
+// or a transit of the kind `hits` chooses, then a down motion, lazy until it would win. True when
+// it ends lower than the minimum: `branch` then holds it and `next_hits` its down motion's
+// collisions.
 bool try_escape(const Problem& p, SearchState& s, const Hits& hits, std::vector<Step>& branch,
                 Hits& next_hits) {
   const std::vector<Step>& path = s.route.path;
