@@ -258,8 +258,8 @@ bool direct(TransitRun& run, const TransitAim& aim, const Config& from, std::vec
   const Problem& p = run.p;
   if (!p.settings.transit_shortcuts) return false;
   // Both arms moving (a swap, or the start's grasp once in_turn has failed): straight motions
-  // alone. A swap's arms must pass each other, which a short search over their 6 joints does
-  // not find (figure-1: not once in 162 swaps over 20 seeds).
+  // alone. A swap's arms must pass each other, which a short search over their 6 joints seldom
+  // finds (docs/decisions.md).
   const bool both = aim.moving[0] && aim.moving[1];
   TransitSettings ts =
       detail::transit_settings(p.settings.transit_step_rad, both ? 0 : kDirectExpansions, true);

@@ -39,10 +39,8 @@ struct CgraspSettings {
   int cells_per_turn = 120;  // cells over a full turn of each of q1, q2, psi (paper: 3 degrees)
   // Arm 2's joints may differ by this many increments between adjacent cells. The paper says
   // about one; but a step of arm 1 swings the bar like a lever, so arm 2's joints turn by two or
-  // three increments across most of C_grasp, and one splits free space into dust (figure-4 at
-  // 3 degrees, pairing {0, 1}: 93946 components at 1; at 3, 5212, one of them 96 % of the free
-  // cells). Three still parts cells where arm 2 swings by many increments in one step (near its
-  // singular and limit configurations), the jumps the paper's closeness guards against.
+  // three increments across most of C_grasp, and one splits free space into dust; three still
+  // parts cells where arm 2 jumps by many increments, which closeness guards (docs/decisions.md).
   double closeness_increments = 3.0;
   double glue_increments = 1.0;  // sub-grids glued where arm 2's elbow is this near 0 or pi
   long max_cells = 16'000'000;   // bound on 2 * cells_per_turn^3, the work and the memory

@@ -43,11 +43,8 @@ struct Chain3Settings {
   double translation_step_m = 0.0;
   // Every joint of both arms may differ by this many angular steps between adjacent points, as in
   // Planner 2 (cgrasp.h) and for its reason: a step of the bar or of a phi swings the other joints
-  // by more than one increment over much of the grid, so the paper's "about one" would refuse
-  // half the steps (in Planner 2 it split free space into dust), while near a singular posture a
-  // joint jumps by many, which closeness must refuse.
-  // Measured natively on figure-1 (grid neighbours, both reachable): the largest joint change is
-  // at most 1 increment for 53 % of them, 2 for 94 %, 3 for 98 %.
+  // by more than one increment over much of the grid, while near a singular posture a joint jumps
+  // by many, which closeness must refuse (docs/decisions.md).
   double closeness_increments = 3.0;
   // An arm may change elbow where its elbow is this near 0 or pi (paper: one increment). The two
   // branches' elbows differ by twice that, so above half of closeness they are not close.

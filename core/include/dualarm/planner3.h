@@ -79,21 +79,15 @@ namespace dualarm {
 
 struct Planner3Settings {
   // The closed chain's grid (paper: 3 degrees), each joint turning by up to 4 increments between
-  // adjacent points, not chain3's 3: more steps are allowed where a joint swings fast (figure-1,
-  // seeds 1 to 40 and 41 to 80: medians of 111 and 129 ms against 129 and 172; figure-5 105
-  // against 110 ms, native, two runs at a time).
+  // adjacent points rather than chain3's 3, since a joint may swing fast (docs/decisions.md).
   Chain3Settings chain{.closeness_increments = 4.0};
-  // Sum, not Planner 1's min + epsilon max: with one end leading the bar turns across its way,
-  // which two arms holding both its ends seldom follow (figure-5: 4 of 4 seeds solved in about
-  // 0.1 s with the sum, none in 6 s with min + 0.1 max).
+  // Sum, not Planner 1's min + epsilon max: with one end leading, the bar turns across its way,
+  // which two arms holding both its ends seldom follow (docs/decisions.md).
   Arbitration arbitration = Arbitration::Sum;
   double arbitration_epsilon = 0.1;
-  // The bar's potential: ControlPoints is the paper's kind (background 2.4), the NF1 of each of
-  // its two ends over the workspace, arbitrated; it has minima of the bar's own, where one end
-  // draws it under an obstacle the other must go around. CobjNf1 is NF1 over the bar's own
-  // configurations on the closed chain's (x, y, theta) grid, with no minimum of the bar's own: the
-  // minima left are the arms', which the transits are for (figure-1, seeds 1 to 20: a median of
-  // 36 minima against 926).
+  // The bar's potential: ControlPoints is the paper's (background 2.4), the NF1 of each of its
+  // ends, arbitrated, with minima of the bar's own; CobjNf1 is NF1 over the bar's configurations
+  // on the closed chain's (x, y, theta) grid, whose minima are only the arms' (docs/decisions.md).
   enum class BarPotentialKind { ControlPoints, CobjNf1 };
   BarPotentialKind bar_potential = BarPotentialKind::CobjNf1;
   double transit_step_rad = 3.0 * kPi / 180.0;  // transits' joint grid increment (paper: 3 degrees)
