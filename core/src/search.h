@@ -60,19 +60,22 @@ constexpr Int wrapped_index(Int v, Int n) {
 /// time into the plan's stats as `<name>_ms` when it ends.
 class PhaseTimer {
  public:
-  PhaseTimer(PlanContext& context, const char* name)
-      : context_(context), name_(name), t0_(context.elapsed_ms()) {}
+  PhaseTimer(PlanContext& context, const char* name) : PhaseTimer(context, name, name) {}
+  /// A phase whose time goes into the stats as `<stat>_ms` ("bar search" as `bar_search_ms`).
+  PhaseTimer(PlanContext& context, const char* name, const char* stat)
+      : context_(context), name_(name), stat_(stat), t0_(context.elapsed_ms()) {}
 
   /// The context's keep_going, under this phase's name.
   bool keep_going(double fraction) { return context_.keep_going(fraction, name_); }
   /// Milliseconds since the phase began.
   double elapsed_ms() const { return context_.elapsed_ms() - t0_; }
-  /// Writes `<name>_ms` into `plan`'s stats.
-  void record(Plan& plan) const { plan.stats[std::string(name_) + "_ms"] = elapsed_ms(); }
+  /// Writes `<stat>_ms` into `plan`'s stats.
+  void record(Plan& plan) const { plan.stats[std::string(stat_) + "_ms"] = elapsed_ms(); }
 
  private:
   PlanContext& context_;
   const char* name_;
+  const char* stat_;
   double t0_;
 };
 

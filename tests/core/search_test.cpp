@@ -66,3 +66,19 @@ TEST_CASE("a phase timer records its time under its name and polls the context",
   CHECK_FALSE(stopped.keep_going(0.1));
   CHECK(context.stop_status() == dualarm::PlanStatus::Cancelled);
 }
+
+TEST_CASE("a phase timer records its time under the stat name it is given", "[search]") {
+  std::vector<std::string> phases;
+  dualarm::PlanContext context(1, 60.0, [&](double, std::string_view phase) {
+    phases.emplace_back(phase);
+    return true;
+  });
+  context.report_interval_s = 0.0;
+  PhaseTimer timer(context, "bar search", "bar_search");
+  CHECK(timer.keep_going(0.5));
+  dualarm::Plan plan;
+  timer.record(plan);
+  CHECK(plan.stats.count("bar_search_ms") == 1);
+  CHECK(plan.stats.count("bar search_ms") == 0);
+  CHECK(phases == std::vector<std::string>{"bar search"});
+}
