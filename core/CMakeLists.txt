@@ -19,6 +19,12 @@ add_library(dualarm_core STATIC
   src/plan_context.cpp
   src/plan_io.cpp
   src/planner1.cpp
+  src/planner1_assembly.cpp
+  src/planner1_bar_search.cpp
+  src/planner1_grasps.cpp
+  src/planner1_potential.cpp
+  src/planner1_regrasps.cpp
+  src/planner1_stats.cpp
   src/planner2.cpp
   src/planner3.cpp
   src/planner_run.cpp
