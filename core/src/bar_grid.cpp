@@ -2,6 +2,7 @@
 
 #include "dualarm/detmath.h"
 #include "dualarm/validity.h"
+#include "search.h"
 
 #include <algorithm>
 #include <array>
@@ -387,7 +388,7 @@ void BarGrid::cell_of(const Pose& p, int& i, int& j, int& k) const {
   double t = std::round(wrap_angle(p.theta) / dtheta);
   if (!std::isfinite(t)) t = 0.0;
   const int n = spec.ntheta;
-  k = ((static_cast<int>(t) % n) + n) % n;
+  k = detail::wrapped_index(static_cast<int>(t), n);
 }
 
 BarGrid build_bar_grid(const Scene& scene, const BarGridSpec& spec,

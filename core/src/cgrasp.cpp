@@ -2,6 +2,7 @@
 
 #include "dualarm/detmath.h"
 #include "dualarm/kinematics.h"
+#include "search.h"
 
 #include <algorithm>
 #include <cassert>
@@ -57,12 +58,10 @@ Pose bar_pose(const Bar& bar, int g, const Vec2& effector, double theta, double&
   return {effector.x() - (c * p.x() - s * p.y()), effector.y() - (s * p.x() + c * p.y()), theta};
 }
 
-int wrap_index(int v, int n) {
-  return ((v % n) + n) % n;
-}
+using detail::wrapped_index;
 
 int nearest_index(const CgraspGrid& g, double a) {
-  return wrap_index(static_cast<int>(std::lround(wrap_angle(a) / g.step)), g.n);
+  return wrapped_index(static_cast<int>(std::lround(wrap_angle(a) / g.step)), g.n);
 }
 
 bool in_glue(const CgraspGrid& g, long base) {
@@ -331,9 +330,10 @@ bool join_neighbours(CgraspGrid& g, const CgraspCells& d, std::vector<std::int32
           if (!is_free(a)) continue;
           const std::array<double, 2> qa = angles(base_a, b);
           const bool glue_a = in_glue(g, base_a);
-          const std::array<long, 3> next{(static_cast<long>(wrap_index(i + 1, n)) * n + j) * n + k,
-                                         (static_cast<long>(i) * n + wrap_index(j + 1, n)) * n + k,
-                                         (static_cast<long>(i) * n + j) * n + wrap_index(k + 1, n)};
+          const std::array<long, 3> next{
+              (static_cast<long>(wrapped_index(i + 1, n)) * n + j) * n + k,
+              (static_cast<long>(i) * n + wrapped_index(j + 1, n)) * n + k,
+              (static_cast<long>(i) * n + j) * n + wrapped_index(k + 1, n)};
           for (const long base_c : next) {
             for (int nb = 0; nb < 2; ++nb) {
               const long c = nb * base_cells + base_c;
@@ -484,7 +484,7 @@ bool cgrasp_adjacent(const CgraspGrid& grid, long a, long b) {
   for (std::size_t m = 0; m < 3; ++m) {
     if (dx[m] == dy[m]) continue;
     const bool step =
-        wrap_index(dx[m] + 1, grid.n) == dy[m] || wrap_index(dy[m] + 1, grid.n) == dx[m];
+        wrapped_index(dx[m] + 1, grid.n) == dy[m] || wrapped_index(dy[m] + 1, grid.n) == dx[m];
     if (!step) return false;
     ++moved;
   }
@@ -538,9 +538,9 @@ int cgrasp_component_of(const Scene& scene, const Validity& validity, const Cgra
     for (int di = -1; di <= 1; ++di) {
       for (int dj = -1; dj <= 1; ++dj) {
         for (int dk = -1; dk <= 1; ++dk) {
-          const std::array<int, 3> idx{wrap_index(centre[0] + di, grid.n),
-                                       wrap_index(centre[1] + dj, grid.n),
-                                       wrap_index(centre[2] + dk, grid.n)};
+          const std::array<int, 3> idx{wrapped_index(centre[0] + di, grid.n),
+                                       wrapped_index(centre[1] + dj, grid.n),
+                                       wrapped_index(centre[2] + dk, grid.n)};
           const long id = grid.index(b, idx[0], idx[1], idx[2]);
           if (grid.state(id) != CellState::Free) continue;
           const std::array<double, 2> other = grid.arm2_angles(id);

@@ -2,6 +2,7 @@
 
 #include "dualarm/detmath.h"
 #include "dualarm/kinematics.h"
+#include "search.h"
 
 #include <algorithm>
 #include <cassert>
@@ -37,16 +38,14 @@ struct PointSolve {
   std::array<ArmSolve, 2> arm{};
 };
 
-int wrap_index(int v, int n) {
-  return ((v % n) + n) % n;
-}
+using detail::wrapped_index;
 
 double grid_angle(const Chain3Grid& g, int index) {
   return wrap_angle(static_cast<double>(index) * g.step_rad);
 }
 
 int nearest_angle_index(const Chain3Grid& g, double a) {
-  return wrap_index(static_cast<int>(std::lround(wrap_angle(a) / g.step_rad)), g.n);
+  return wrapped_index(static_cast<int>(std::lround(wrap_angle(a) / g.step_rad)), g.n);
 }
 
 std::size_t branch_of(int elbow) {
@@ -293,7 +292,7 @@ bool chain3_adjacent(const Scene& scene, const Chain3Grid& grid, const Chain3Coo
     if (x[m] == y[m]) continue;
     const bool step =
         m < 2 ? std::abs(x[m] - y[m]) == 1
-              : wrap_index(x[m] + 1, grid.n) == y[m] || wrap_index(y[m] + 1, grid.n) == x[m];
+              : wrapped_index(x[m] + 1, grid.n) == y[m] || wrapped_index(y[m] + 1, grid.n) == x[m];
     if (!step) return false;
     ++moved;
   }
@@ -321,10 +320,10 @@ void chain3_neighbours(const Scene& scene, const Chain3Grid& grid, const Chain3C
       const int delta = move % 2 == 0 ? -1 : +1;
       if (axis == 0) d.ix += delta;
       if (axis == 1) d.iy += delta;
-      if (axis == 2) d.itheta = wrap_index(d.itheta + delta, grid.n);
+      if (axis == 2) d.itheta = wrapped_index(d.itheta + delta, grid.n);
       if (axis >= 3) {
         int& v = d.iphi[static_cast<std::size_t>(axis - 3)];
-        v = wrap_index(v + delta, grid.n);
+        v = wrapped_index(v + delta, grid.n);
       }
       if (d.ix < 0 || d.ix >= grid.nx || d.iy < 0 || d.iy >= grid.ny) continue;
       solve_point(scene, grid, d, there);

@@ -2,13 +2,13 @@
 
 #include "dualarm/transit.h"
 
+#include "search.h"
 #include "transit_node_table.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <queue>
 #include <utility>
 #include <vector>
 
@@ -17,17 +17,6 @@ namespace {
 
 using detail::NodeState;
 using detail::NodeTable;
-
-// Best first: lowest priority, ties to the node inserted first.
-struct Open {
-  double priority = 0.0;
-  int node = 0;
-};
-struct Later {
-  bool operator()(const Open& a, const Open& b) const {
-    return a.priority > b.priority || (a.priority == b.priority && a.node > b.node);
-  }
-};
 
 // The grid: each moving joint runs from its `from` value in steps of step_rad.
 struct Grid {
@@ -139,7 +128,8 @@ struct Search {
   const Validity& validity;
   std::size_t m;  // moving joints
   NodeTable table;
-  std::priority_queue<Open, std::vector<Open>, Later> open;
+  // best first: lowest priority, ties to the node inserted first (the lower id)
+  detail::BestFirstQueue<double, int> open;
   Config here;   // the node being expanded or reached
   Config other;  // a neighbour of it
   std::vector<int> offsets;
@@ -158,7 +148,7 @@ struct Search {
     table.insert(zero.data(), -1);
     table.set(0, NodeState::Closed, -1);
     table.set_clearance(0, validity.probe_arms(p.from).clearance);
-    open.push({0.0, 0});
+    open.push(0.0, 0, 0);
   }
 
   static std::vector<char> wrapping(const Grid& grid) {
@@ -262,7 +252,7 @@ struct Search {
           table.set(static_cast<std::size_t>(n), NodeState::Pending, u);
         }
         const double term = distance_term(g, node_value(g, offsets[j], step));
-        open.push({(total - terms[j] + term) / step, n});
+        open.push((total - terms[j] + term) / step, static_cast<std::uint64_t>(n), n);
       }
     }
   }
@@ -279,8 +269,7 @@ bool grid_transit(const TransitProblem& problem, PlanContext& context, TransitRe
   bool found = false;
   while (!s.open.empty() && expanded < max_expansions) {
     if (!context.keep_going(static_cast<double>(expanded) / budget, "transit")) break;
-    const int u = s.open.top().node;
-    s.open.pop();
+    const int u = s.open.pop().item;
     set_node(s.grid, s.table.offsets(static_cast<std::size_t>(u)), s.here);
     if (u != 0 && !s.reach(u)) continue;
     ++expanded;
