@@ -26,6 +26,12 @@ add_library(dualarm_core STATIC
   src/planner1_regrasps.cpp
   src/planner1_stats.cpp
   src/planner2.cpp
+  src/planner2_assembly.cpp
+  src/planner2_graph.cpp
+  src/planner2_jump_points.cpp
+  src/planner2_search.cpp
+  src/planner2_stats.cpp
+  src/planner2_transfer.cpp
   src/planner3.cpp
   src/planner_run.cpp
   src/render_svg.cpp
