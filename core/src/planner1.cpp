@@ -1,6 +1,7 @@
 #include "dualarm/planner1.h"
 
 #include "dualarm/bar_grid.h"
+#include "dualarm/transit.h"
 #include "dualarm/validity.h"
 #include "planner1_assembly.h"
 #include "planner1_bar_search.h"
@@ -18,6 +19,7 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dualarm {
@@ -251,20 +253,9 @@ Plan run_planner1(const Scene& scene, const Planner1Settings& settings, PlanCont
   // A bar that ends where it starts needs no grasp: one transit takes the arms to their goal.
   {
     const Validity validity(scene, {}, kPlannerProof);
-    switch (run.transit_arms_only(
-        validity,
-        detail::transit_settings(settings.transit_step_rad, settings.transit_max_expansions,
-                                 settings.transit_shortcuts))) {
-      case detail::PlanRun::ArmsOnly::Found:
-        return run.certify();
-      case detail::PlanRun::ArmsOnly::NotFound:
-        return run.finish(PlanStatus::Failed,
-                          "no transit path of the arms to the goal configuration");
-      case detail::PlanRun::ArmsOnly::Stopped:
-        return run.stopped("transit search");
-      case detail::PlanRun::ArmsOnly::NotApplicable:
-        break;
-    }
+    const TransitSettings transit = detail::transit_settings(
+        settings.transit_step_rad, settings.transit_max_expansions, settings.transit_shortcuts);
+    if (auto ended = run.end_arms_only(validity, transit, true)) return std::move(*ended);
   }
 
   std::array<double, 3> step{};

@@ -1,6 +1,7 @@
 #include "dualarm/planner2.h"
 
 #include "dualarm/cgrasp.h"
+#include "dualarm/transit.h"
 #include "dualarm/validity.h"
 #include "planner2_assembly.h"
 #include "planner2_graph.h"
@@ -15,6 +16,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dualarm {
@@ -137,17 +139,9 @@ Plan run_planner2(const Scene& scene, const Planner2Settings& settings, PlanCont
   const Validity validity(scene, {}, kPlannerProof);
   // A bar that ends where it starts may need no grasp: first a transit of the arms to their goal;
   // if there is none, the arms may have to carry the bar out of their way and back (the graph).
-  switch (run.transit_arms_only(
-      validity, detail::transit_settings(settings.transit_step_rad, settings.transit_max_expansions,
-                                         settings.transit_shortcuts))) {
-    case detail::PlanRun::ArmsOnly::Found:
-      return run.certify();
-    case detail::PlanRun::ArmsOnly::Stopped:
-      return run.stopped("transit search");
-    case detail::PlanRun::ArmsOnly::NotFound:
-    case detail::PlanRun::ArmsOnly::NotApplicable:
-      break;
-  }
+  const TransitSettings transit = detail::transit_settings(
+      settings.transit_step_rad, settings.transit_max_expansions, settings.transit_shortcuts);
+  if (auto ended = run.end_arms_only(validity, transit, false)) return std::move(*ended);
   Graph graph;
   if (auto ended = build_graph(scene, validity, settings, context, run, graph, stats)) {
     return std::move(*ended);

@@ -109,6 +109,24 @@ PlanRun::ArmsOnly PlanRun::transit_arms_only(const Validity& validity,
   return ArmsOnly::Found;
 }
 
+std::optional<Plan> PlanRun::end_arms_only(const Validity& validity, const TransitSettings& transit,
+                                           bool needed) {
+  switch (transit_arms_only(validity, transit)) {
+    case ArmsOnly::Found:
+      return certify();
+    case ArmsOnly::Stopped:
+      return stopped("transit search");
+    case ArmsOnly::NotFound:
+      if (needed) {
+        return finish(PlanStatus::Failed, "no transit path of the arms to the goal configuration");
+      }
+      return std::nullopt;
+    case ArmsOnly::NotApplicable:
+      break;
+  }
+  return std::nullopt;
+}
+
 Plan PlanRun::certify() {
   plan_.stats["regrasps"] = count_regrasps(plan_.segments);
   if (!context_.keep_going(0.95, "check")) return stopped("check");

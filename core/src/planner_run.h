@@ -12,6 +12,7 @@
 #include "text.h"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,11 @@ class PlanRun {
   PlanRun(const Scene& scene, const char* planner, PlanContext& context);
 
   Plan& plan() { return plan_; }
+  /// transit_arms_only, and the plan when it ends the run: certified when found, stopped by the
+  /// context, or failed when not found and `needed` (the planner cannot carry the bar out of the
+  /// way and back); nullopt when the planner goes on.
+  std::optional<Plan> end_arms_only(const Validity& validity, const TransitSettings& transit,
+                                    bool needed);
 
   /// The plan with `status` and `message`, its total time, and segments only when solved.
   Plan finish(PlanStatus status, std::string message);
