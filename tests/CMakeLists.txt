@@ -16,7 +16,13 @@ set(DUALARM_TEST_SOURCES
   core/plan_io_test.cpp
   core/plan_options_test.cpp
   core/planner1_test.cpp
+  core/planner1_bar_search_test.cpp
+  core/planner1_cell_tables_test.cpp
+  core/planner1_grasps_test.cpp
+  core/planner1_regrasps_test.cpp
+  core/planner1_stats_test.cpp
   core/planner2_test.cpp
+  core/planner2_stats_test.cpp
   core/planner3_test.cpp
   core/planner_run_test.cpp
   core/render_svg_test.cpp
