@@ -16,7 +16,7 @@
 namespace dualarm::planner2 {
 
 // Kept without heap memory (no Config): a budget of 100 000 jump points per pair keeps millions,
-// and their allocations alone, freed when a stop unwinds the search, took a second.
+// and a stop that unwinds the search would spend long freeing their allocations.
 struct JumpPoint {
   long from_cell = -1;
   int node = -1;
