@@ -24,6 +24,10 @@ set(DUALARM_TEST_SOURCES
   core/planner2_test.cpp
   core/planner2_stats_test.cpp
   core/planner3_test.cpp
+  core/planner3_aims_test.cpp
+  core/planner3_potential_test.cpp
+  core/planner3_smoothing_test.cpp
+  core/planner3_stats_test.cpp
   core/planner_run_test.cpp
   core/render_svg_test.cpp
   core/scene_io_test.cpp
