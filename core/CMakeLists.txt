@@ -20,7 +20,19 @@ add_library(dualarm_core STATIC
   src/plan_io.cpp
   src/plan_options.cpp
   src/planner1.cpp
+  src/planner1_assembly.cpp
+  src/planner1_bar_search.cpp
+  src/planner1_grasps.cpp
+  src/planner1_potential.cpp
+  src/planner1_regrasps.cpp
+  src/planner1_stats.cpp
   src/planner2.cpp
+  src/planner2_assembly.cpp
+  src/planner2_graph.cpp
+  src/planner2_jump_points.cpp
+  src/planner2_search.cpp
+  src/planner2_stats.cpp
+  src/planner2_transfer.cpp
   src/planner3.cpp
   src/planner3_aims.cpp
   src/planner3_connect.cpp
