@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <utility>
 
 namespace dualarm::json_util {
@@ -170,18 +171,32 @@ class TreeBuilder {
 
 bool write_inline(const OrderedJson& value, std::string& out, std::size_t budget);
 
-bool write_inline_children(const OrderedJson& value, std::string& out, std::size_t budget) {
+// The members of `value` (an object or an array) in their brackets, `separator` between them and
+// each key followed by `colon`; each value by `write`, whose false stops the text there.
+template <class Write>
+bool write_children(const OrderedJson& value, std::string& out, std::string_view separator,
+                    std::string_view colon, Write write) {
   const bool object = value.is_object();
   out += object ? '{' : '[';
   bool first = true;
   for (auto it = value.begin(); it != value.end(); ++it) {
-    if (!first) out += ", ";
+    if (!first) out += separator;
     first = false;
-    if (object) out += dump_scalar(OrderedJson(it.key())) + ": ";
-    if (out.size() > budget || !write_inline(it.value(), out, budget)) return false;
+    if (object) {
+      out += dump_scalar(OrderedJson(it.key()));
+      out += colon;
+    }
+    if (!write(it.value())) return false;
   }
   out += object ? '}' : ']';
-  return out.size() <= budget;
+  return true;
+}
+
+bool write_inline_children(const OrderedJson& value, std::string& out, std::size_t budget) {
+  const auto child = [&](const OrderedJson& v) {
+    return out.size() <= budget && write_inline(v, out, budget);
+  };
+  return write_children(value, out, ", ", ": ", child) && out.size() <= budget;
 }
 
 // One-line text of `value`, false as soon as it grows past `budget` characters.
@@ -198,16 +213,10 @@ void write_compact(const OrderedJson& value, std::string& out) {
     out += dump_scalar(value);
     return;
   }
-  const bool object = value.is_object();
-  out += object ? '{' : '[';
-  bool first = true;
-  for (auto it = value.begin(); it != value.end(); ++it) {
-    if (!first) out += ',';
-    first = false;
-    if (object) out += dump_scalar(OrderedJson(it.key())) + ':';
-    write_compact(it.value(), out);
-  }
-  out += object ? '}' : ']';
+  write_children(value, out, ",", ":", [&](const OrderedJson& v) {
+    write_compact(v, out);
+    return true;
+  });
 }
 
 void write_pretty(const OrderedJson& value, std::size_t indent, std::size_t column,
@@ -562,6 +571,11 @@ std::optional<std::string> read_string(const Json& value, const std::string& pat
 
 std::optional<std::size_t> read_choice(const Json& value, const std::string& path, Issues& issues,
                                        std::initializer_list<std::string_view> choices) {
+  return read_choice(value, path, issues, std::span(choices.begin(), choices.size()));
+}
+
+std::optional<std::size_t> read_choice(const Json& value, const std::string& path, Issues& issues,
+                                       std::span<const std::string_view> choices) {
   std::string rule = "must be ";
   std::size_t k = 0;
   for (const std::string_view choice : choices) {

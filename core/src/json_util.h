@@ -14,8 +14,10 @@
 #include <initializer_list>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace dualarm::json_util {
@@ -81,6 +83,13 @@ Result take_issues(Result& result, Issues& issues) {
   return std::move(result);
 }
 
+// What a reader read, or InputError with its errors: the parse_* functions' last step.
+template <class T>
+T read_or_throw(std::optional<T>& value, std::vector<InputIssue>& errors) {
+  if (!value) throw InputError(std::move(errors));
+  return std::move(*value);
+}
+
 // Records "must be an object, got array" and returns false when `value` is not an object.
 bool expect_object(const Json& value, const std::string& path, Issues& issues);
 // Warns "unknown key, ignored" for every key of `object` outside `known`.
@@ -124,6 +133,8 @@ std::optional<std::string> read_string(const Json& value, const std::string& pat
 // One of `choices`, as its index: `must be "same" or "above" (got "below")`.
 std::optional<std::size_t> read_choice(const Json& value, const std::string& path, Issues& issues,
                                        std::initializer_list<std::string_view> choices);
+std::optional<std::size_t> read_choice(const Json& value, const std::string& path, Issues& issues,
+                                       std::span<const std::string_view> choices);
 
 // "must have exactly 2 entries" or "must have 3 to 1000 vertices".
 std::string count_rule(std::size_t min, std::size_t max, std::string_view noun);

@@ -1,33 +1,16 @@
 #include "dualarm/plan.h"
 
+#include <cstddef>
+
 namespace dualarm {
 
+// The names are literals, so each view's data ends with a NUL.
 const char* to_string(SegmentKind kind) {
-  switch (kind) {
-    case SegmentKind::TwoArmTransit:
-      return "two_arm_transit";
-    case SegmentKind::OneArmTransit:
-      return "one_arm_transit";
-    case SegmentKind::Transfer:
-      return "transfer";
-  }
-  return "?";
+  return kSegmentKindNames.at(static_cast<std::size_t>(kind)).data();
 }
 
 const char* to_string(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::Solved:
-      return "solved";
-    case PlanStatus::Failed:
-      return "failed";
-    case PlanStatus::Timeout:
-      return "timeout";
-    case PlanStatus::Cancelled:
-      return "cancelled";
-    case PlanStatus::InvalidScene:
-      return "invalid_scene";
-  }
-  return "?";
+  return kPlanStatusNames.at(static_cast<std::size_t>(status)).data();
 }
 
 }  // namespace dualarm

@@ -20,12 +20,6 @@ constexpr std::string_view kFormat = "dualarm-plan/1";
 using json_util::kUnlimited;
 constexpr std::size_t kMinWaypoints = 2;
 
-// In the order of the enums, so that an index read by read_choice casts to the enum.
-const std::initializer_list<std::string_view> kStatusNames = {"solved", "failed", "timeout",
-                                                              "cancelled", "invalid_scene"};
-const std::initializer_list<std::string_view> kKindNames = {"two_arm_transit", "one_arm_transit",
-                                                            "transfer"};
-
 std::optional<std::array<int, 2>> read_pairing(const Json& value, const std::string& path,
                                                Issues& issues) {
   const Json::array_t* list = json_util::read_array(value, path, issues, 2, 2, "entries");
@@ -50,7 +44,7 @@ void read_segment(const Json& value, const std::string& path,
 
   std::optional<SegmentKind> kind;
   if (const Json* k = json_util::required_member(value, "kind", path, issues)) {
-    if (const auto index = json_util::read_choice(*k, path + ".kind", issues, kKindNames)) {
+    if (const auto index = json_util::read_choice(*k, path + ".kind", issues, kSegmentKindNames)) {
       kind = static_cast<SegmentKind>(*index);
       out.kind = *kind;
     }
@@ -261,7 +255,7 @@ PlanReadResult read_plan(std::string_view text, const Scene& scene) {
   }
   std::optional<PlanStatus> status;
   if (const Json* s = json_util::required_member(root, "status", "", issues)) {
-    if (const auto index = json_util::read_choice(*s, "status", issues, kStatusNames)) {
+    if (const auto index = json_util::read_choice(*s, "status", issues, kPlanStatusNames)) {
       status = static_cast<PlanStatus>(*index);
       plan.status = *status;
     }
@@ -308,8 +302,7 @@ PlanReadResult read_plan(std::string_view text, const Scene& scene) {
 
 Plan parse_plan(std::string_view text, const Scene& scene) {
   PlanReadResult r = read_plan(text, scene);
-  if (!r.plan) throw InputError(std::move(r.errors));
-  return std::move(*r.plan);
+  return json_util::read_or_throw(r.plan, r.errors);
 }
 
 nlohmann::json plan_to_json(const Plan& plan) {

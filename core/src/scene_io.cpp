@@ -497,8 +497,7 @@ SceneReadResult read_scene(std::string_view text) {
 
 Scene parse_scene(std::string_view text) {
   SceneReadResult r = read_scene(text);
-  if (!r.scene) throw InputError(std::move(r.errors));
-  return std::move(*r.scene);
+  return json_util::read_or_throw(r.scene, r.errors);
 }
 
 nlohmann::json scene_to_json(const Scene& scene) {

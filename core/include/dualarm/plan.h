@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace dualarm {
@@ -31,6 +32,12 @@ struct Plan {
   std::map<std::string, double> stats;  // at least time_ms and regrasps
   std::vector<PlanSegment> segments;    // only a solved plan carries segments
 };
+
+/// The plan format's names of the segment kinds and statuses, in the enums' order.
+inline constexpr std::array<std::string_view, 3> kSegmentKindNames{"two_arm_transit",
+                                                                   "one_arm_transit", "transfer"};
+inline constexpr std::array<std::string_view, 5> kPlanStatusNames{"solved", "failed", "timeout",
+                                                                  "cancelled", "invalid_scene"};
 
 const char* to_string(SegmentKind kind);   // "two_arm_transit", ...
 const char* to_string(PlanStatus status);  // "solved", ...
