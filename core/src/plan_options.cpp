@@ -1,5 +1,6 @@
-// The options of plan, one row each in kRows: name, planners, type and range, label and doc, and
-// where the value goes in PlanOptions. Reading with range checks, the checks of settings given
+// The options of plan, one row each in rows(): name, planners, type and range, label and doc, and
+// where the value goes in PlanOptions; most rows come from the lists the settings structs declare
+// their fields with (settings_field.h). Reading with range checks, the checks of settings given
 // as structs, defaults, normalising, the key list and planOptionSchema all come from the table.
 
 #include "api_detail.h"
@@ -74,13 +75,6 @@ constexpr Access field() {
           [](PlanOptions& o, const Json& j) { decode(j, (o.*....*Path)); }};
 }
 
-// A member in radians that the document writes in degrees.
-template <auto... Path>
-constexpr Access degrees() {
-  return {[](const PlanOptions& o) { return Json((o.*....*Path) * 180.0 / kPi); },
-          [](PlanOptions& o, const Json& j) { (o.*....*Path) = j.get<double>() * kPi / 180.0; }};
-}
-
 constexpr Access kGrid{[](const PlanOptions& o) {
                          const Planner1Settings& p = o.planner1;
                          return Json::array({p.grid_x, p.grid_y, p.grid_theta});
@@ -113,6 +107,7 @@ struct Row {
   bool open_low = false;
   const std::initializer_list<std::string_view>* choices = nullptr;  // Choice
   std::string_view unit{};                                           // of the value, or none
+  bool degrees = false;  // kept in radians, written in degrees
   // Where each planner keeps it (one Access for the options every planner shares).
   Access p1{};
   Access p2{};
@@ -121,6 +116,33 @@ struct Row {
   std::string_view doc{};    // one line: what it does
 
   const Access& at(int planner) const { return planner == 2 ? p2 : planner == 3 ? p3 : p1; }
+  // The value `planner` keeps, as the document writes it.
+  Json get(int planner, const PlanOptions& o) const {
+    const Json kept = at(planner).get(o);
+    return degrees ? Json(kept.get<double>() * 180.0 / kPi) : kept;
+  }
+  // Keeps a value the row has read and checked.
+  void set(int planner, PlanOptions& o, const Json& v) const {
+    at(planner).set(o, degrees ? Json(v.get<double>() * kPi / 180.0) : v);
+  }
+
+  // The row with a unit; in degrees (under `key`, its field's name ending in _rad); under a key
+  // other than its field's name.
+  constexpr Row with_unit(std::string_view u) const {
+    Row r = *this;
+    r.unit = u;
+    return r;
+  }
+  constexpr Row in_degrees(std::string_view key = {}) const {
+    Row r = (key.empty() ? *this : keyed(key)).with_unit("deg");
+    r.degrees = true;
+    return r;
+  }
+  constexpr Row keyed(std::string_view key) const {
+    Row r = *this;
+    r.name = key;
+    return r;
+  }
 };
 
 constexpr Row integer(std::int64_t lo, std::int64_t hi) {
@@ -162,17 +184,16 @@ Row choice(const std::initializer_list<std::string_view>& names) {
   return r;
 }
 
-// The row of `type` with its name, planners, where it goes, label and doc.
+// The row of `type` with its name (unless keyed), planners, where it goes, label and doc.
 Row row(Row type, std::string_view name, PlannerSet planners, Access p1, Access p2, Access p3,
-        std::string_view label, std::string_view doc, std::string_view unit = {}) {
-  type.name = name;
+        std::string_view label, std::string_view doc) {
+  if (type.name.empty()) type.name = name;
   type.planners = planners;
   type.p1 = p1;
   type.p2 = p2;
   type.p3 = p3;
   type.label = label;
   type.doc = doc;
-  type.unit = unit;
   return type;
 }
 
@@ -185,24 +206,28 @@ template <auto... Path>
 constexpr Access one = field<Path...>();
 constexpr Access none{};
 
-// A row of a planner's own options, from the list its header declares the fields with.
+// The rows of the lists the settings structs declare their fields with (settings_field.h): the
+// options every planner shares (api.h), and each planner's own.
+#define DUALARM_SHARED_ROW(type, name, value, range, label, doc) \
+  row(range, #name, kEvery, one<&O::name>, one<&O::name>, one<&O::name>, label, doc),
+#define DUALARM_PLANNER1_ROW(type, name, value, range, label, doc) \
+  row(range, #name, kP1, one<&O::planner1, &P1::name>, none, none, label, doc),
+#define DUALARM_PLANNER2_ROW(type, name, value, range, label, doc) \
+  row(range, #name, kP2, none, one<&O::planner2, &P2::name>, none, label, doc),
 #define DUALARM_PLANNER3_ROW(type, name, value, range, label, doc) \
   row(range, #name, kP3, none, none, one<&O::planner3, &P3::name>, label, doc),
 
-// Bounds past which a setting is surely a mistake; the reasons are in docs/api.md.
+// Bounds past which a setting is surely a mistake; the reasons are in docs/api.md. The rows are
+// in docs/api.md's order, the lists' among the others.
 const std::vector<Row>& rows() {
+  // a list's rows, each with its comma, then the next row, which clang-format would join
+  // clang-format off
   static const std::vector<Row> table = {
-      row(planner_number(), "planner", kEvery, one<&O::planner>, one<&O::planner>, one<&O::planner>,
-          "planner", "the planner, by its number in the paper"),
+      DUALARM_PLAN_PLANNER_OPTION(DUALARM_SHARED_ROW)
       row(kind(Kind::Grid), "grid", kP1, kGrid, none, none, "grid NX×NY×NΘ",
           "cells of the bar's grid over the workspace's width and height and over a full turn"),
-      row(number(Sign::Positive), "time_limit_s", kEvery, one<&O::time_limit_s>,
-          one<&O::time_limit_s>, one<&O::time_limit_s>, "time limit (s)",
-          "seconds before the run stops with status timeout", "s"),
-      row(kind(Kind::Seed), "seed", kEvery, one<&O::seed>, one<&O::seed>, one<&O::seed>, "seed",
-          "the seed of every random choice, written into the plan"),
-      row(kind(Kind::Boolean), "allow_regrasps", kP1, one<&O::planner1, &P1::allow_regrasps>, none,
-          none, "regrasps", "false keeps one grasp type along the whole bar path"),
+      DUALARM_PLAN_RUN_OPTIONS(DUALARM_SHARED_ROW)
+      DUALARM_PLANNER1_REGRASP_OPTIONS(DUALARM_PLANNER1_ROW)
       row(choice(kArbitrationNames), "arbitration", kP1 | kP3, one<&O::planner1, &P1::arbitration>,
           none, one<&O::planner3, &P3::arbitration>, "arbitration",
           "how the potentials of the bar's two ends combine"),
@@ -213,65 +238,38 @@ const std::vector<Row>& rows() {
       row(choice(kBarPotentialNames), "bar_potential", kP3, none, none,
           one<&O::planner3, &P3::bar_potential>, "bar potential",
           "the potential the bar's down motions follow"),
-      row(number(Sign::Positive, {}, 100.0), "closeness_cells", kP1,
-          one<&O::planner1, &P1::closeness_cells>, none, none, "closeness (cells)",
-          "how far an elbow may move in one step of a grasp type, in cells"),
-      row(number(Sign::Any, 0.5, 30.0), "transit_step_deg", kEvery,
-          degrees<&O::planner1, &P1::transit_step_rad>(),
-          degrees<&O::planner2, &P2::transit_step_rad>(),
-          degrees<&O::planner3, &P3::transit_step_rad>(), "transit step (°)",
-          "the increment of the arms' joint grid of transits", "deg"),
-      row(number(Sign::Any, {}, 1.0e3), "bar_margin_m", kP1, one<&O::planner1, &P1::bar_margin_m>,
-          none, none, "bar margin (m)",
-          "added to the bar's radius in its grid; negative: half a grid step's travel", "m"),
-      row(number(Sign::NonNegative, {}, 1.0e3), "arm_clearance_m", kP1,
-          one<&O::planner1, &P1::arm_clearance_m>, none, none, "arm clearance (m)",
-          "clearance kept between the arms at every grasp configuration", "m"),
-      row(number(Sign::Positive, {}, 180.0), "closeness_max_turn_deg", kP1,
-          degrees<&O::planner1, &P1::closeness_max_turn_rad>(), none, none, "largest turn (°)",
-          "the largest turn of a link in one step of a grasp type", "deg"),
-      row(choice(kPlacementNames), "regrasp_placement", kP1,
-          one<&O::planner1, &P1::regrasp_placement>, none, none, "regrasps at",
-          "where the fewest regrasps go along the bar path"),
-      row(integer(0, 64), "transit_retries", kP1, one<&O::planner1, &P1::transit_retries>, none,
-          none, "transit retries", "other placements of a regrasp tried when its transit fails"),
+      DUALARM_PLANNER1_CLOSENESS_OPTIONS(DUALARM_PLANNER1_ROW)
+      row(number(Sign::Any, 0.5, 30.0).in_degrees(), "transit_step_deg", kEvery,
+          one<&O::planner1, &P1::transit_step_rad>, one<&O::planner2, &P2::transit_step_rad>,
+          one<&O::planner3, &P3::transit_step_rad>, "transit step (°)",
+          "the increment of the arms' joint grid of transits"),
+      DUALARM_PLANNER1_OPTIONS(DUALARM_PLANNER1_ROW)
       row(kind(Kind::Boolean), "transit_shortcuts", kEvery,
           one<&O::planner1, &P1::transit_shortcuts>, one<&O::planner2, &P2::transit_shortcuts>,
           one<&O::planner3, &P3::transit_shortcuts>, "transit shortcuts",
           "straight motions of the arms tried before a transit's search"),
-      row(integer(8, 200), "cgrasp_cells_per_turn", kP2 | kP3, none,
+      row(integer(8, 200).with_unit("cells per turn"), "cgrasp_cells_per_turn", kP2 | kP3, none,
           one<&O::planner2, &P2::cgrasp, &CgraspSettings::cells_per_turn>,
           one<&O::planner3, &P3::chain, &Chain3Settings::cells_per_turn>,
-          "C_grasp step (cells / turn)", "cells over a full turn of each angle of the grasp grid",
-          "cells per turn"),
-      row(number(Sign::Positive, {}, 60.0), "closeness_increments", kP2 | kP3, none,
-          one<&O::planner2, &P2::cgrasp, &CgraspSettings::closeness_increments>,
+          "C_grasp step (cells / turn)", "cells over a full turn of each angle of the grasp grid"),
+      row(number(Sign::Positive, {}, 60.0).with_unit("increments"), "closeness_increments",
+          kP2 | kP3, none, one<&O::planner2, &P2::cgrasp, &CgraspSettings::closeness_increments>,
           one<&O::planner3, &P3::chain, &Chain3Settings::closeness_increments>,
-          "closeness (increments)", "how far the joints may turn between adjacent cells",
-          "increments"),
-      row(number(Sign::NonNegative, {}, 60.0), "glue_increments", kP2 | kP3, none,
-          one<&O::planner2, &P2::cgrasp, &CgraspSettings::glue_increments>,
+          "closeness (increments)", "how far the joints may turn between adjacent cells"),
+      row(number(Sign::NonNegative, {}, 60.0).with_unit("increments"), "glue_increments",
+          kP2 | kP3, none, one<&O::planner2, &P2::cgrasp, &CgraspSettings::glue_increments>,
           one<&O::planner3, &P3::chain, &Chain3Settings::glue_increments>, "glue (increments)",
-          "elbow sub-grids are glued where the links are this near aligned", "increments"),
-      row(integer(1, 100'000), "max_jump_points", kP2, none,
-          one<&O::planner2, &P2::max_jump_points>, none, "jump points per pair",
-          "the most jump points tried per pair of nodes"),
-      row(integer(1, 100'000'000), "jump_max_expansions", kP2, none,
-          one<&O::planner2, &P2::transit_max_expansions>, none, "jump expansions",
-          "the work bound of each transit search from a jump point, in nodes"),
-      row(choice(kSuccessorNames), "successor_order", kP2, none,
-          one<&O::planner2, &P2::successor_order>, none, "successors",
-          "the order in which the graph search tries a node's successors"),
-      // Planner 3's own options, declared with its settings (planner3.h)
-      // clang-format off
+          "elbow sub-grids are glued where the links are this near aligned"),
+      DUALARM_PLANNER2_OPTIONS(DUALARM_PLANNER2_ROW)
       DUALARM_PLANNER3_OPTIONS(DUALARM_PLANNER3_ROW)
-      // clang-format on
-      row(number(Sign::NonNegative), "progress_interval_s", kEvery, one<&O::progress_interval_s>,
-          one<&O::progress_interval_s>, one<&O::progress_interval_s>, "progress interval (s)",
-          "seconds between two progress calls", "s"),
+      DUALARM_PLAN_PROGRESS_OPTION(DUALARM_SHARED_ROW)
   };
+  // clang-format on
   return table;
 }
+#undef DUALARM_SHARED_ROW
+#undef DUALARM_PLANNER1_ROW
+#undef DUALARM_PLANNER2_ROW
 #undef DUALARM_PLANNER3_ROW
 
 // The row's value at `path`, read and checked as the document writes it; nothing when refused.
@@ -365,7 +363,7 @@ void read_options(const Json& root, Issues& issues, PlanOptions& out) {
     const std::optional<Json> value = read_value(r, *v, std::string(r.name), issues);
     if (!value) continue;
     for (const int p : kPlanners) {
-      if (applies(r.planners, p)) r.at(p).set(out, *value);
+      if (applies(r.planners, p)) r.set(p, out, *value);
     }
   }
 }
@@ -386,7 +384,7 @@ Json schema_row(const Row& r) {
   for (const int p : kPlanners) {
     if (!applies(r.planners, p)) continue;
     planners.push_back(p);
-    defaults[std::to_string(p)] = document_value(r, r.at(p).get(options));
+    defaults[std::to_string(p)] = document_value(r, r.get(p, options));
   }
   j["planners"] = std::move(planners);
   j["type"] = kTypes[static_cast<int>(r.kind)];
@@ -441,7 +439,7 @@ void check_plan_options(const PlanOptions& options) {
     // the planner's own settings and those of every planner; of an unknown planner, its number
     const bool number = r.kind == Kind::Planner;
     if (!number && !applies(r.planners, options.planner)) continue;
-    const Json value = document_value(r, r.at(number ? 1 : options.planner).get(options));
+    const Json value = document_value(r, r.get(number ? 1 : options.planner, options));
     read_value(r, value, std::string(r.name), issues);
   }
   if (json_util::has_errors(issues)) {
@@ -457,7 +455,7 @@ std::string normalized_plan_options(std::string_view options_text) {
   const PlanOptions defaults;
   OrderedJson out;
   for (const Row& r : rows()) {
-    const Json value = document_value(r, r.at(default_planner(r, planner)).get(defaults));
+    const Json value = document_value(r, r.get(default_planner(r, planner), defaults));
     out[std::string(r.name)] = OrderedJson::parse(value.dump());
   }
   // the document's values as it wrote them: degrees converted twice might not come back exactly

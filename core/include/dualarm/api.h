@@ -14,6 +14,7 @@
 #include "dualarm/planner3.h"
 #include "dualarm/render_svg.h"
 #include "dualarm/scene_io.h"
+#include "dualarm/settings_field.h"
 #include "dualarm/trajectory.h"
 #include "dualarm/trajectory_io.h"
 
@@ -91,15 +92,29 @@ inline constexpr int kMaxGridCells = 1024;  // per axis of the workspace
 inline constexpr int kMinThetaCells = 8;    // over a full turn
 inline constexpr int kMaxThetaCells = 720;  // over a full turn (half a degree)
 
-/// The options document of `plan`, read.
+// The plan options that every planner shares, one row each: X(type, name, default, row, label,
+// doc), as the planners' own (planner3.h); three lists for the table's order (plan_options.cpp).
+#define DUALARM_PLAN_PLANNER_OPTION(X) \
+  X(int, planner, 1, (planner_number()), "planner", "the planner, by its number in the paper")
+#define DUALARM_PLAN_RUN_OPTIONS(X)                                                        \
+  X(double, time_limit_s, 60.0, (number(Sign::Positive).with_unit("s")), "time limit (s)", \
+    "seconds before the run stops with status timeout")                                    \
+  X(std::uint64_t, seed, 1, (kind(Kind::Seed)), "seed",                                    \
+    "the seed of every random choice, written into the plan")
+#define DUALARM_PLAN_PROGRESS_OPTION(X)                                            \
+  X(double, progress_interval_s, 0.05, (number(Sign::NonNegative).with_unit("s")), \
+    "progress interval (s)", "seconds between two progress calls")
+
+/// The options document of `plan`, read. The time limit is in seconds: past it the plan comes
+/// back with status timeout; the seed is written into the plan, and randomized planners draw from
+/// it; progress calls are at least progress_interval_s seconds apart.
 struct PlanOptions {
-  int planner = 1;
-  double time_limit_s = 60.0;         // s; past it the plan comes back with status timeout
-  std::uint64_t seed = 1;             // written into the plan; randomized planners draw from it
-  double progress_interval_s = 0.05;  // s, at least this long between two progress calls
-  Planner1Settings planner1{};        // planner 1's settings (grid, arbitration, ...)
-  Planner2Settings planner2{};        // planner 2's (C_grasp grid, jump points, ...)
-  Planner3Settings planner3{};        // planner 3's (closed-chain grid, escapes, transits, ...)
+  DUALARM_PLAN_PLANNER_OPTION(DUALARM_SETTINGS_FIELD)
+  DUALARM_PLAN_RUN_OPTIONS(DUALARM_SETTINGS_FIELD)
+  DUALARM_PLAN_PROGRESS_OPTION(DUALARM_SETTINGS_FIELD)
+  Planner1Settings planner1{};  // planner 1's settings (grid, arbitration, ...)
+  Planner2Settings planner2{};  // planner 2's (C_grasp grid, jump points, ...)
+  Planner3Settings planner3{};  // planner 3's (closed-chain grid, escapes, transits, ...)
 };
 
 // The options come from one table (plan_options.cpp): each is one row with its name, planners,

@@ -6,6 +6,7 @@
 #include "dualarm/plan.h"
 #include "dualarm/plan_context.h"
 #include "dualarm/scene.h"
+#include "dualarm/settings_field.h"
 #include "dualarm/workspace_potential.h"
 
 namespace dualarm {
@@ -16,31 +17,50 @@ enum class RegraspPlacement {
   Roomiest,  // each regrasp where the arms have the most clearance, so its transit is easy
 };
 
+// Planner 1's own plan options, in three lists for the table's order (plan_options.cpp), one row
+// each: X(type, name, default, row, label, doc), as Planner 3's (planner3.h). The paper is silent
+// on all but allow_regrasps and closeness_cells; why the others:
+// - bar_margin_m: m added to the bar's radius in the C_obj grid; negative: half the largest travel
+//   of a bar point in one grid step, so that two adjacent free cells have a free straight motion
+//   between.
+// - arm_clearance_m: 0 lets the arms merely not touch, as in the paper. A step keeps a type only
+//   when the arms' clearances at its ends (and, where needed, halfway) exceed their travel, which
+//   proves the closed chain's straight motion free.
+// - closeness_max_turn_rad: the paper's closeness bounds the elbow, this bounds link 2 too, so
+//   that joints unwrap unambiguously.
+// - regrasp_placement: Roomiest keeps the paper's number of regrasps, at the places that make
+//   their transits easy.
+#define DUALARM_PLANNER1_REGRASP_OPTIONS(X)                        \
+  X(bool, allow_regrasps, true, (kind(Kind::Boolean)), "regrasps", \
+    "false keeps one grasp type along the whole bar path")
+#define DUALARM_PLANNER1_CLOSENESS_OPTIONS(X)                                               \
+  X(double, closeness_cells, 2.0, (number(Sign::Positive, {}, 100.0)), "closeness (cells)", \
+    "how far an elbow may move in one step of a grasp type, in cells")
+#define DUALARM_PLANNER1_OPTIONS(X)                                                               \
+  X(double, bar_margin_m, -1.0, (number(Sign::Any, {}, 1.0e3).with_unit("m")), "bar margin (m)",  \
+    "added to the bar's radius in its grid; negative: half a grid step's travel")                 \
+  X(double, arm_clearance_m, 0.0, (number(Sign::NonNegative, {}, 1.0e3).with_unit("m")),          \
+    "arm clearance (m)", "clearance kept between the arms at every grasp configuration")          \
+  X(double, closeness_max_turn_rad, 0.35,                                                         \
+    (number(Sign::Positive, {}, 180.0).in_degrees("closeness_max_turn_deg")), "largest turn (°)", \
+    "the largest turn of a link in one step of a grasp type")                                     \
+  X(RegraspPlacement, regrasp_placement, RegraspPlacement::Roomiest, (choice(kPlacementNames)),   \
+    "regrasps at", "where the fewest regrasps go along the bar path")                             \
+  X(int, transit_retries, 8, (integer(0, 64)), "transit retries",                                 \
+    "other placements of a regrasp tried when its transit fails")
+
 struct Planner1Settings {
   int grid_x = 128;      // cells over the workspace width (paper: 128)
   int grid_y = 128;      // cells over the workspace height (paper: 128)
   int grid_theta = 120;  // cells over a full turn (paper: 120, i.e. 3 degrees)
   Arbitration arbitration = Arbitration::MinPlusMax;
   double arbitration_epsilon = 0.1;  // weight of the trailing control point
-  double closeness_cells = 2.0;      // elbows may move this many translational increments per step
-  bool allow_regrasps = true;        // false: the whole bar path keeps one grasp type
+  DUALARM_PLANNER1_REGRASP_OPTIONS(DUALARM_SETTINGS_FIELD)
+  DUALARM_PLANNER1_CLOSENESS_OPTIONS(DUALARM_SETTINGS_FIELD)
   double transit_step_rad = 3.0 * kPi / 180.0;  // 4-D transit grid increment (paper: 3 degrees)
   long max_bar_expansions = 10'000'000;         // search bound, work done
-  // The paper is silent on what follows; each choice is explained beside it.
-  // m, added to the bar's radius in the C_obj grid; negative: half the largest travel of a bar
-  // point in one grid step, so that two adjacent free cells have a free straight motion between.
-  double bar_margin_m = -1.0;
-  // m, clearance kept between the arms at every grasp configuration (0: they merely do not touch,
-  // as in the paper). A step keeps a type only when the arms' clearances at its ends (and, where
-  // needed, halfway) exceed their travel, which proves the closed chain's straight motion free.
-  double arm_clearance_m = 0.0;
-  // rad, largest turn of either link of an arm in one step of a type: the paper's closeness
-  // bounds the elbow, this bounds link 2 too, so that joints unwrap unambiguously.
-  double closeness_max_turn_rad = 0.35;
-  long transit_max_expansions = 2'000'000;  // bound of each transit search, work done
-  // Roomiest: the paper's number of regrasps, at the places that make their transits easy.
-  RegraspPlacement regrasp_placement = RegraspPlacement::Roomiest;
-  int transit_retries = 8;  // other placements of the grasps tried when a transit is not found
+  long transit_max_expansions = 2'000'000;      // bound of each transit search, work done
+  DUALARM_PLANNER1_OPTIONS(DUALARM_SETTINGS_FIELD)
   // Straight transit motions tried before the 4-D grid search (TransitSettings::shortcuts); the
   // paper searches the grid only. Off, the planner is the paper's and slower.
   bool transit_shortcuts = true;

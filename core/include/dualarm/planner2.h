@@ -11,6 +11,7 @@
 #include "dualarm/plan.h"
 #include "dualarm/plan_context.h"
 #include "dualarm/scene.h"
+#include "dualarm/settings_field.h"
 
 namespace dualarm {
 
@@ -20,15 +21,23 @@ enum class SuccessorOrder {
   Index,         // by component number: pairing {0, 1} first, each in the order of its cells
 };
 
+// Planner 2's own plan options, one row each: X(type, name, default, row, label, doc), as Planner
+// 3's (planner3.h). transit_max_expansions bounds each transit search, work done; the paper is
+// silent. A jump point whose transit is not found within it costs the bound; the next of the 30 is
+// often easier than searching on.
+#define DUALARM_PLANNER2_OPTIONS(X)                                                               \
+  X(int, max_jump_points, 30, (integer(1, 100'000)), "jump points per pair",                      \
+    "the most jump points tried per pair of nodes")                                               \
+  X(long, transit_max_expansions, 50'000, (integer(1, 100'000'000).keyed("jump_max_expansions")), \
+    "jump expansions", "the work bound of each transit search from a jump point, in nodes")       \
+  X(SuccessorOrder, successor_order, SuccessorOrder::GoalThenSize, (choice(kSuccessorNames)),     \
+    "successors", "the order in which the graph search tries a node's successors")
+
 struct Planner2Settings {
   CgraspSettings cgrasp{};                      // the C_grasp grids (paper: 3 degrees)
-  int max_jump_points = 30;                     // transit searches per pair of nodes (paper: 30)
   double transit_step_rad = 3.0 * kPi / 180.0;  // 4-D transit grid increment (paper: 3 degrees)
-  // Bound of each transit search, work done; the paper is silent. A jump point whose transit is
-  // not found within it costs the bound; the next of the 30 is often easier than searching on.
-  long transit_max_expansions = 50'000;
   bool transit_shortcuts = true;  // straight motions before the grid (see TransitSettings)
-  SuccessorOrder successor_order = SuccessorOrder::GoalThenSize;
+  DUALARM_PLANNER2_OPTIONS(DUALARM_SETTINGS_FIELD)
   long max_transfer_expansions = 2'000'000;  // bound of each transfer search, work done
 };
 

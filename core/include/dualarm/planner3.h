@@ -18,6 +18,7 @@
 #include "dualarm/plan.h"
 #include "dualarm/plan_context.h"
 #include "dualarm/scene.h"
+#include "dualarm/settings_field.h"
 #include "dualarm/workspace_potential.h"
 
 namespace dualarm {
@@ -73,9 +74,6 @@ namespace dualarm {
     "moves refused for reach or joint stops count towards a swap of the grasps")           \
   X(bool, transit_fallback, true, (kind(Kind::Boolean)), "transit fallback",               \
     "the other kind of transit is tried when the chosen one has nothing to aim at")
-
-// A settings field of an options row: its type, name and default.
-#define DUALARM_SETTINGS_FIELD(type, name, value, ...) type name = value;
 
 struct Planner3Settings {
   // The closed chain's grid (paper: 3 degrees), each joint turning by up to 4 increments between
