@@ -1,6 +1,7 @@
 #include "dualarm/planner1.h"
 
 #include "dualarm/bar_grid.h"
+#include "dualarm/internal_error.h"
 #include "dualarm/transit.h"
 #include "dualarm/validity.h"
 #include "planner1_assembly.h"
@@ -292,9 +293,9 @@ Plan run_planner1(const Scene& scene, const Planner1Settings& settings, PlanCont
   const detail::PhaseTimer transit_phase(context, "transit");
   const Placements placed =
       assemble_placements(scene, arms, validity, path, continues, settings, context, plan.segments);
-  if (placed.no_runs) {
-    return run.finish(PlanStatus::Failed, "internal: the bar path has a step no type continues");
-  }
+  // the bar search only returns paths whose every step some grasp type continues
+  if (placed.no_runs)
+    throw InternalError("Planner 1's bar path has a step no grasp type continues");
   transit_phase.record(plan);
   stats.transit_expansions = static_cast<double>(placed.expansions);
   stats.grasp_placements = placed.tried;
