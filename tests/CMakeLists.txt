@@ -34,6 +34,7 @@ set(DUALARM_TEST_SOURCES
   core/scene_gen_test.cpp
   core/scenes_test.cpp
   core/search_test.cpp
+  core/stats_table_test.cpp
   core/text_test.cpp
   core/trajectory_test.cpp
   core/trajectory_io_test.cpp

@@ -1,12 +1,12 @@
 #include "planner1_stats.h"
 
-#include <utility>
+#include "stats_table.h"
 
 namespace dualarm::planner1 {
 namespace {
 
 // The one list of the stats' names.
-constexpr std::pair<const char*, std::optional<double> Stats::*> kCounts[] = {
+constexpr detail::StatRow<Stats, std::optional<double>> kCounts[] = {
     {"cells_expanded", &Stats::cells_expanded},
     {"bar_path_cells", &Stats::bar_path_cells},
     {"transit_expansions", &Stats::transit_expansions},
@@ -16,9 +16,7 @@ constexpr std::pair<const char*, std::optional<double> Stats::*> kCounts[] = {
 }  // namespace
 
 void Stats::write(Plan& plan) const {
-  for (const auto& [name, count] : kCounts) {
-    if (this->*count) plan.stats[name] = *(this->*count);
-  }
+  detail::write_stats(plan, *this, kCounts);
 }
 
 }  // namespace dualarm::planner1

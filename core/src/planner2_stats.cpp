@@ -1,22 +1,22 @@
 #include "planner2_stats.h"
 
+#include "stats_table.h"
+
 #include <algorithm>
 #include <cstddef>
-#include <string>
-#include <utility>
 
 namespace dualarm::planner2 {
 namespace {
 
 // The one list of the stats' names.
-constexpr std::pair<const char*, double GridCounts::*> kGridCounts[] = {
+constexpr detail::StatRow<GridCounts, double> kGridCounts[] = {
     {"components_", &GridCounts::components},
     {"free_cells_", &GridCounts::free_cells},
     {"largest_component_", &GridCounts::largest_component},
     {"collision_checks_", &GridCounts::collision_checks},
 };
 constexpr const char* kPairings[] = {"p01", "p10"};
-constexpr std::pair<const char*, long SearchCounts::*> kSearchCounts[] = {
+constexpr detail::StatRow<SearchCounts, long> kSearchCounts[] = {
     {"nodes_expanded", &SearchCounts::nodes_expanded},
     {"links", &SearchCounts::links},
     {"jump_points", &SearchCounts::jump_points},
@@ -24,7 +24,7 @@ constexpr std::pair<const char*, long SearchCounts::*> kSearchCounts[] = {
     {"transit_searches", &SearchCounts::transit_searches},
     {"transit_expansions", &SearchCounts::transit_expansions},
 };
-constexpr std::pair<const char*, std::optional<double> Stats::*> kValues[] = {
+constexpr detail::StatRow<Stats, std::optional<double>> kValues[] = {
     {"grid_ms", &Stats::grid_ms},
     {"components_ms", &Stats::components_ms},
     {"components", &Stats::components},
@@ -49,19 +49,10 @@ GridCounts grid_counts(const CgraspGrid& g) {
 
 void Stats::write(Plan& plan) const {
   for (std::size_t p = 0; p < 2; ++p) {
-    if (!grids[p]) continue;
-    for (const auto& [name, count] : kGridCounts) {
-      plan.stats[std::string(name) + kPairings[p]] = (*grids[p]).*count;
-    }
+    if (grids[p]) detail::write_stats(plan, *grids[p], kGridCounts, kPairings[p]);
   }
-  if (search) {
-    for (const auto& [name, count] : kSearchCounts) {
-      plan.stats[name] = static_cast<double>((*search).*count);
-    }
-  }
-  for (const auto& [name, value] : kValues) {
-    if (this->*value) plan.stats[name] = *(this->*value);
-  }
+  if (search) detail::write_stats(plan, *search, kSearchCounts);
+  detail::write_stats(plan, *this, kValues);
 }
 
 }  // namespace dualarm::planner2

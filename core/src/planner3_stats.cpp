@@ -1,13 +1,12 @@
 #include "planner3_stats.h"
 
-#include <string>
-#include <utility>
+#include "stats_table.h"
 
 namespace dualarm::planner3 {
 namespace {
 
 // The one list of the search's stats: name and counter.
-constexpr std::pair<const char*, long SearchStats::*> kSearchCounters[] = {
+constexpr detail::StatRow<SearchStats, long> kSearchCounters[] = {
     {"minima", &SearchStats::minima},
     {"escapes_tried", &SearchStats::escapes_tried},
     {"escapes_won", &SearchStats::escapes_won},
@@ -25,9 +24,7 @@ constexpr std::pair<const char*, long SearchStats::*> kSearchCounters[] = {
 }  // namespace
 
 void SearchStats::write(Plan& plan) const {
-  for (const auto& [name, counter] : kSearchCounters) {
-    plan.stats[name] = static_cast<double>(this->*counter);
-  }
+  detail::write_stats(plan, *this, kSearchCounters);
 }
 
 void SmoothingStats::write(Plan& plan) const {
