@@ -253,8 +253,7 @@ Plan run_planner1(const Scene& scene, const Planner1Settings& settings, PlanCont
   // A bar that ends where it starts needs no grasp: one transit takes the arms to their goal.
   {
     const Validity validity(scene, {}, kPlannerProof);
-    const TransitSettings transit = detail::transit_settings(
-        settings.transit_step_rad, settings.transit_max_expansions, settings.transit_shortcuts);
+    const TransitSettings transit = detail::transit_settings(settings);
     if (auto ended = run.end_arms_only(validity, transit, true)) return std::move(*ended);
   }
 

@@ -53,9 +53,7 @@ class Builder {
         context_(context),
         segments_(segments),
         result_(result),
-        transit_(detail::transit_settings(settings.transit_step_rad,
-                                          settings.transit_max_expansions,
-                                          settings.transit_shortcuts)),
+        transit_(detail::transit_settings(settings)),
         arms_now_(scene.start) {}
 
   // Where the arms are, joint values as reached.

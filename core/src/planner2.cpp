@@ -139,8 +139,7 @@ Plan run_planner2(const Scene& scene, const Planner2Settings& settings, PlanCont
   const Validity validity(scene, {}, kPlannerProof);
   // A bar that ends where it starts may need no grasp: first a transit of the arms to their goal;
   // if there is none, the arms may have to carry the bar out of their way and back (the graph).
-  const TransitSettings transit = detail::transit_settings(
-      settings.transit_step_rad, settings.transit_max_expansions, settings.transit_shortcuts);
+  const TransitSettings transit = detail::transit_settings(settings);
   if (auto ended = run.end_arms_only(validity, transit, false)) return std::move(*ended);
   Graph graph;
   if (auto ended = build_graph(scene, validity, settings, context, run, graph, stats)) {

@@ -22,8 +22,7 @@ GraphSearch::GraphSearch(const Scene& scene, const Validity& validity,
       context_(context),
       graph_(graph),
       random_(derive_seed(context.seed(), 2)) {
-  transit_ = detail::transit_settings(settings.transit_step_rad, settings.transit_max_expansions,
-                                      settings.transit_shortcuts);
+  transit_ = detail::transit_settings(settings);
 }
 
 ClosedChain GraphSearch::chain(int grid) const {

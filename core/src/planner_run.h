@@ -32,6 +32,11 @@ bool same_joints(const Config& a, const Config& b);
 
 /// Transit search settings from a planner's three.
 TransitSettings transit_settings(double step_rad, long max_expansions, bool shortcuts);
+/// The same from the three of a planner's settings struct.
+template <class Settings>
+TransitSettings transit_settings(const Settings& s) {
+  return transit_settings(s.transit_step_rad, s.transit_max_expansions, s.transit_shortcuts);
+}
 
 class PlanRun {
  public:
