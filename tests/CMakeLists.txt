@@ -76,7 +76,7 @@ if(NOT EMSCRIPTEN)
   add_executable(make_link_vectors data/links/make_link_vectors.cpp)
   target_link_libraries(make_link_vectors PRIVATE dualarm_core dualarm_warnings)
 
-  # Planner 3 over 10 seeds of each figure (about 2 minutes) runs beside the rest, natively only:
+  # Planner 3 over 10 seeds of each figure (a few seconds) runs beside the rest, natively only:
   # the wasm build is held to the native plans by the golden digests.
   add_test(NAME core_unit COMMAND dualarm_tests "~[seeds]")
   add_test(NAME planner3_seeds COMMAND dualarm_tests "[seeds]")
