@@ -6,7 +6,10 @@
 #include "dualarm/collision.h"
 #include "dualarm/scene.h"
 
+#include <algorithm>
 #include <array>
+#include <cassert>
+#include <cmath>
 #include <functional>
 #include <limits>
 
@@ -192,5 +195,77 @@ struct Validity {
   CollisionModel model_;
   TwoLinkArms two_link_{};
 };
+
+// The two-link fast path is defined here so that the planners' hot loops can inline it.
+namespace detail {
+
+inline double cross2(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+struct LinkSegment {
+  Vec2 a{};
+  Vec2 d{};
+  double inv_len2 = 0.0;  // 1/m^2
+};
+
+inline double point_link_sq(const Vec2& p, const LinkSegment& s) {
+  const Vec2 ap = p - s.a;
+  const double t = std::clamp(ap.dot(s.d) * s.inv_len2, 0.0, 1.0);
+  return (ap - t * s.d).squaredNorm();
+}
+
+// Squared distance of two closed segments: 0 when they cross, else the nearest end point.
+inline double links_sq(const LinkSegment& s, const LinkSegment& t) {
+  const Vec2 s1 = s.a + s.d;
+  const Vec2 t1 = t.a + t.d;
+  const double o1 = cross2(s.d, t.a - s.a);
+  const double o2 = cross2(s.d, t1 - s.a);
+  const double o3 = cross2(t.d, s.a - t.a);
+  const double o4 = cross2(t.d, s1 - t.a);
+  if (((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0)) &&
+      ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0))) {
+    return 0.0;
+  }
+  return std::min(std::min(point_link_sq(s.a, t), point_link_sq(s1, t)),
+                  std::min(point_link_sq(t.a, s), point_link_sq(t1, s)));
+}
+
+// Squared gap between the boxes of two segments: a lower bound of their squared distance.
+inline double box_gap_sq(const LinkSegment& s, const LinkSegment& t) {
+  const Vec2 s1 = s.a + s.d;
+  const Vec2 t1 = t.a + t.d;
+  const double gx = std::max({0.0, std::min(t.a.x(), t1.x()) - std::max(s.a.x(), s1.x()),
+                              std::min(s.a.x(), s1.x()) - std::max(t.a.x(), t1.x())});
+  const double gy = std::max({0.0, std::min(t.a.y(), t1.y()) - std::max(s.a.y(), s1.y()),
+                              std::min(s.a.y(), s1.y()) - std::max(t.a.y(), t1.y())});
+  return gx * gx + gy * gy;
+}
+
+}  // namespace detail
+
+inline double Validity::two_link_clearance(const std::array<Vec2, 2>& elbow,
+                                           const std::array<Vec2, 2>& effector,
+                                           const ClearanceRange& range) const {
+  assert(scene->arms[0].links.size() == 2 && scene->arms[1].links.size() == 2);
+  const TwoLinkArms& m = two_link_;
+  const std::array<detail::LinkSegment, 2> arm0{
+      detail::LinkSegment{m.base[0], elbow[0] - m.base[0], m.inv_l1sq[0]},
+      detail::LinkSegment{elbow[0], effector[0] - elbow[0], m.inv_l2sq[0]}};
+  const std::array<detail::LinkSegment, 2> arm1{
+      detail::LinkSegment{m.base[1], elbow[1] - m.base[1], m.inv_l1sq[1]},
+      detail::LinkSegment{elbow[1], effector[1] - elbow[1], m.inv_l2sq[1]}};
+  const double limit = range.cap_m + m.radii;
+  const double touch = std::max(0.0, range.floor_m + m.radii);
+  double best2 = limit * limit;
+  for (const detail::LinkSegment& s : arm0) {
+    for (const detail::LinkSegment& t : arm1) {
+      if (detail::box_gap_sq(s, t) >= best2) continue;
+      best2 = std::min(best2, detail::links_sq(s, t));
+      if (best2 <= touch * touch) return range.floor_m;
+    }
+  }
+  return std::min(std::sqrt(best2) - m.radii, range.cap_m);
+}
 
 }  // namespace dualarm
