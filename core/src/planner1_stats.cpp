@@ -1,17 +1,12 @@
 #include "planner1_stats.h"
 
-#include "stats_table.h"
-
 namespace dualarm::planner1 {
 namespace {
 
-// The one list of the stats' names.
+#define DUALARM_STATS_ROW(type, name) {#name, &Stats::name},
 constexpr detail::StatRow<Stats, std::optional<double>> kCounts[] = {
-    {"cells_expanded", &Stats::cells_expanded},
-    {"bar_path_cells", &Stats::bar_path_cells},
-    {"transit_expansions", &Stats::transit_expansions},
-    {"grasp_placements", &Stats::grasp_placements},
-};
+    DUALARM_PLANNER1_STATS(DUALARM_STATS_ROW)};
+#undef DUALARM_STATS_ROW
 
 }  // namespace
 

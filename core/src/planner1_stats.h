@@ -3,16 +3,22 @@
 // (the phases' times are their PhaseTimers'). Internal to the core.
 
 #include "dualarm/plan.h"
+#include "stats_table.h"
 
 #include <optional>
 
 namespace dualarm::planner1 {
 
+// The cells the bar search expanded, the cells of the bar path found, the transit nodes expanded
+// over all placements, and the placements of the grasps assembled.
+#define DUALARM_PLANNER1_STATS(X)              \
+  X(std::optional<double>, cells_expanded)     \
+  X(std::optional<double>, bar_path_cells)     \
+  X(std::optional<double>, transit_expansions) \
+  X(std::optional<double>, grasp_placements)
+
 struct Stats {
-  std::optional<double> cells_expanded;      // cells the bar search expanded
-  std::optional<double> bar_path_cells;      // cells of the bar path found
-  std::optional<double> transit_expansions;  // transit nodes expanded, all placements
-  std::optional<double> grasp_placements;    // placements of the grasps assembled
+  DUALARM_PLANNER1_STATS(DUALARM_STAT_FIELD)
 
   // The counts set into plan.stats under their fields' names.
   void write(Plan& plan) const;

@@ -10,6 +10,7 @@
 #include "dualarm/validity.h"
 #include "planner2_graph.h"
 #include "planner2_jump_points.h"
+#include "stats_table.h"
 
 #include <optional>
 #include <queue>
@@ -18,13 +19,18 @@
 namespace dualarm::planner2 {
 
 // What the search counts.
+// The jump points found over all pairs of nodes considered, those a transit search started from,
+// the transit searches and their expansions, the links found, the nodes expanded.
+#define DUALARM_PLANNER2_SEARCH_STATS(X) \
+  X(long, jump_points)                   \
+  X(long, jump_points_tried)             \
+  X(long, transit_searches)              \
+  X(long, transit_expansions)            \
+  X(long, links)                         \
+  X(long, nodes_expanded)
+
 struct SearchCounts {
-  long jump_points = 0;        // found, over all pairs of nodes considered
-  long jump_points_tried = 0;  // transit searches started from a jump point
-  long transit_searches = 0;
-  long transit_expansions = 0;
-  long links = 0;
-  long nodes_expanded = 0;
+  DUALARM_PLANNER2_SEARCH_STATS(DUALARM_STAT_FIELD)
 };
 
 class GraphSearch {

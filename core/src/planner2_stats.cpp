@@ -8,30 +8,20 @@
 namespace dualarm::planner2 {
 namespace {
 
-// The one list of the stats' names.
+// Each grid's names end with its pairing's suffix.
+#define DUALARM_GRID_ROW(type, name) {#name "_", &GridCounts::name},
+#define DUALARM_SEARCH_ROW(type, name) {#name, &SearchCounts::name},
+#define DUALARM_STATS_ROW(type, name) {#name, &Stats::name},
 constexpr detail::StatRow<GridCounts, double> kGridCounts[] = {
-    {"components_", &GridCounts::components},
-    {"free_cells_", &GridCounts::free_cells},
-    {"largest_component_", &GridCounts::largest_component},
-    {"collision_checks_", &GridCounts::collision_checks},
-};
+    DUALARM_PLANNER2_GRID_STATS(DUALARM_GRID_ROW)};
 constexpr const char* kPairings[] = {"p01", "p10"};
 constexpr detail::StatRow<SearchCounts, long> kSearchCounts[] = {
-    {"nodes_expanded", &SearchCounts::nodes_expanded},
-    {"links", &SearchCounts::links},
-    {"jump_points", &SearchCounts::jump_points},
-    {"jump_points_tried", &SearchCounts::jump_points_tried},
-    {"transit_searches", &SearchCounts::transit_searches},
-    {"transit_expansions", &SearchCounts::transit_expansions},
-};
+    DUALARM_PLANNER2_SEARCH_STATS(DUALARM_SEARCH_ROW)};
 constexpr detail::StatRow<Stats, std::optional<double>> kValues[] = {
-    {"grid_ms", &Stats::grid_ms},
-    {"components_ms", &Stats::components_ms},
-    {"components", &Stats::components},
-    {"nodes_reached", &Stats::nodes_reached},
-    {"transfer_expansions", &Stats::transfer_expansions},
-    {"components_used", &Stats::components_used},
-};
+    DUALARM_PLANNER2_STATS(DUALARM_STATS_ROW)};
+#undef DUALARM_GRID_ROW
+#undef DUALARM_SEARCH_ROW
+#undef DUALARM_STATS_ROW
 
 }  // namespace
 

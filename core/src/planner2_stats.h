@@ -13,23 +13,33 @@
 namespace dualarm::planner2 {
 
 // One C_grasp grid's counts, written with its pairing's suffix (`components_p01`, ...).
+// largest_component in cells.
+#define DUALARM_PLANNER2_GRID_STATS(X) \
+  X(double, components)                \
+  X(double, free_cells)                \
+  X(double, largest_component)         \
+  X(double, collision_checks)
+
 struct GridCounts {
-  double components = 0.0;
-  double free_cells = 0.0;
-  double largest_component = 0.0;  // cells
-  double collision_checks = 0.0;
+  DUALARM_PLANNER2_GRID_STATS(DUALARM_STAT_FIELD)
 };
 GridCounts grid_counts(const CgraspGrid& g);
 
+// grid_ms: both grids' builds but their grouping; components_ms: the grouping into components
+// and its listing; components: nodes of the manipulation graph; transfer_expansions: cells
+// expanded, all transfers; components_used: nodes on the plan's path.
+#define DUALARM_PLANNER2_STATS(X)               \
+  X(std::optional<double>, grid_ms)             \
+  X(std::optional<double>, components_ms)       \
+  X(std::optional<double>, components)          \
+  X(std::optional<double>, nodes_reached)       \
+  X(std::optional<double>, transfer_expansions) \
+  X(std::optional<double>, components_used)
+
 struct Stats {
   std::array<std::optional<GridCounts>, 2> grids;  // pairings {0, 1} and {1, 0}
-  std::optional<double> grid_ms;                   // ms, both grids' builds but their grouping
-  std::optional<double> components_ms;  // ms, the grouping into components and its listing
-  std::optional<double> components;     // nodes of the manipulation graph
   std::optional<SearchCounts> search;
-  std::optional<double> nodes_reached;
-  std::optional<double> transfer_expansions;  // cells expanded, all transfers
-  std::optional<double> components_used;      // nodes on the plan's path
+  DUALARM_PLANNER2_STATS(DUALARM_STAT_FIELD)
 
   // The stats set into plan.stats under their names.
   void write(Plan& plan) const;

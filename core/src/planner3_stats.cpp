@@ -1,25 +1,12 @@
 #include "planner3_stats.h"
 
-#include "stats_table.h"
-
 namespace dualarm::planner3 {
 namespace {
 
-// The one list of the search's stats: name and counter.
+#define DUALARM_SEARCH_ROW(type, name) {#name, &SearchStats::name},
 constexpr detail::StatRow<SearchStats, long> kSearchCounters[] = {
-    {"minima", &SearchStats::minima},
-    {"escapes_tried", &SearchStats::escapes_tried},
-    {"escapes_won", &SearchStats::escapes_won},
-    {"random_walks", &SearchStats::random_walks},
-    {"transit_attempts", &SearchStats::transit_attempts},
-    {"transit_failures", &SearchStats::transit_failures},
-    {"transit_no_goal", &SearchStats::transit_no_goal},
-    {"transit_no_obstacle", &SearchStats::transit_no_obstacle},
-    {"one_arm_blocked_by_other", &SearchStats::one_arm_blocked_by_other},
-    {"transit_fallbacks", &SearchStats::transit_fallbacks},
-    {"backtracks", &SearchStats::backtracks},
-    {"down_steps", &SearchStats::down_steps},
-};
+    DUALARM_PLANNER3_SEARCH_STATS(DUALARM_SEARCH_ROW)};
+#undef DUALARM_SEARCH_ROW
 
 }  // namespace
 

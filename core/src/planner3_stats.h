@@ -2,23 +2,27 @@
 // Planner 3's counters, each written into the plan's stats under its name. Internal to the core.
 
 #include "dualarm/plan.h"
+#include "stats_table.h"
 
 namespace dualarm::planner3 {
 
-// What the search counts (planner3.h lists their meanings).
+// What the search counts (planner3.h lists their meanings), each under its name.
+#define DUALARM_PLANNER3_SEARCH_STATS(X) \
+  X(long, minima)                        \
+  X(long, escapes_tried)                 \
+  X(long, escapes_won)                   \
+  X(long, random_walks)                  \
+  X(long, transit_attempts)              \
+  X(long, transit_failures)              \
+  X(long, transit_no_goal)               \
+  X(long, transit_no_obstacle)           \
+  X(long, one_arm_blocked_by_other)      \
+  X(long, transit_fallbacks)             \
+  X(long, backtracks)                    \
+  X(long, down_steps)
+
 struct SearchStats {
-  long minima = 0;
-  long escapes_tried = 0;
-  long escapes_won = 0;
-  long random_walks = 0;
-  long transit_attempts = 0;
-  long transit_failures = 0;
-  long transit_no_goal = 0;
-  long transit_no_obstacle = 0;
-  long one_arm_blocked_by_other = 0;
-  long transit_fallbacks = 0;
-  long backtracks = 0;
-  long down_steps = 0;
+  DUALARM_PLANNER3_SEARCH_STATS(DUALARM_STAT_FIELD)
 
   // Every counter into plan.stats under its field's name.
   void write(Plan& plan) const;

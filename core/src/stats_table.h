@@ -12,6 +12,10 @@
 
 namespace dualarm::detail {
 
+// A stats struct declares its fields by a list, X(type, name): DUALARM_STAT_FIELD expands it into
+// the fields, and a row macro of the struct's .cpp, {#name, &S::name}, into its table.
+#define DUALARM_STAT_FIELD(type, name) type name{};
+
 // One row: the stat's name and the field of S that holds it.
 template <class S, class T>
 using StatRow = std::pair<const char*, T S::*>;
