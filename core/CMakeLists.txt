@@ -11,6 +11,7 @@ add_library(dualarm_core STATIC
   src/collision.cpp
   src/detmath.cpp
   src/geometry.cpp
+  src/grasp_grid_options.cpp
   src/json_util.cpp
   src/kinematics.cpp
   src/large_buffer.cpp

@@ -109,9 +109,9 @@ CgraspGrid refuse(CgraspGrid g, std::string message) {
   return g;
 }
 
-// Why the scene or the settings cannot have a C_grasp grid, if they cannot.
+// Why the scene or the settings cannot have a C_grasp grid, if they cannot; else its steps.
 std::optional<std::string> unusable(const Scene& scene, std::array<int, 2> pairing,
-                                    const CgraspSettings& settings) {
+                                    const CgraspSettings& settings, GraspGridSteps& steps) {
   if (scene.arms_layer != ArmsLayer::Same) {
     return "C_grasp needs the arms in the bar's plane (arms_layer \"same\")";
   }
@@ -124,27 +124,20 @@ std::optional<std::string> unusable(const Scene& scene, std::array<int, 2> pairi
   if (!(pairing == std::array<int, 2>{0, 1} || pairing == std::array<int, 2>{1, 0})) {
     return "grasp pairing must be {0, 1} or {1, 0}";
   }
-  if (settings.cells_per_turn < 4 || settings.cells_per_turn > 4096) {
-    return "cells_per_turn must be between 4 and 4096, not " +
-           std::to_string(settings.cells_per_turn);
-  }
-  const double n3 = 2.0 * std::pow(static_cast<double>(settings.cells_per_turn), 3.0);
+  std::string why;
+  const std::optional<GraspGridSteps> s = grasp_grid_steps(settings, 4, 4096, why);
+  if (!s) return why;
+  const double n3 = 2.0 * std::pow(static_cast<double>(s->n), 3.0);
   if (!(n3 <= static_cast<double>(settings.max_cells))) {
-    return "a C_grasp grid of " + std::to_string(settings.cells_per_turn) +
-           " cells per turn has more than max_cells (" + std::to_string(settings.max_cells) +
-           ") cells";
+    return "a C_grasp grid of " + std::to_string(s->n) + " cells per turn has more than " +
+           "max_cells (" + std::to_string(settings.max_cells) + ") cells";
   }
   // 1.5 * cells must index the arm-2 table with a 32-bit long (wasm), whatever max_cells says
   if (n3 > kMaxCells) {
-    return "a C_grasp grid of " + std::to_string(settings.cells_per_turn) +
+    return "a C_grasp grid of " + std::to_string(s->n) +
            " cells per turn has more cells than can be indexed (2^30)";
   }
-  if (!(settings.closeness_increments > 0.0 && std::isfinite(settings.closeness_increments))) {
-    return std::string("closeness_increments must be a positive number");
-  }
-  if (!(settings.glue_increments >= 0.0 && std::isfinite(settings.glue_increments))) {
-    return std::string("glue_increments must be a number >= 0");
-  }
+  steps = *s;
   return std::nullopt;
 }
 
@@ -398,14 +391,14 @@ CgraspGrid build_cgrasp(const Scene& scene, const Validity& validity, std::array
                         const CgraspSettings& settings, PlanContext& context) {
   CgraspGrid g;
   g.pairing = pairing;
-  if (const auto why = unusable(scene, pairing, settings)) return refuse(g, *why);
+  GraspGridSteps steps;
+  if (const auto why = unusable(scene, pairing, settings, steps)) return refuse(g, *why);
   assert(validity.scene == &scene);
 
-  const int n = settings.cells_per_turn;
-  g.n = n;
-  g.step = kTwoPi / n;
-  g.closeness_rad = settings.closeness_increments * g.step;
-  g.glue_rad = settings.glue_increments * g.step;
+  g.n = steps.n;
+  g.step = steps.step_rad;
+  g.closeness_rad = steps.closeness_rad;
+  g.glue_rad = steps.glue_rad;
   auto storage = std::make_shared<CgraspCells>();
   CgraspCells& d = *storage;
   g.data = storage;  // read through g as it fills (psi_shift is 0)

@@ -3,12 +3,13 @@
 #include "dualarm/detmath.h"
 #include "dualarm/kinematics.h"
 #include "search.h"
+#include "text.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstddef>
-#include <sstream>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -147,12 +148,6 @@ Chain3Grid refuse(Chain3Grid g, const std::string& message) {
   return g;
 }
 
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 void set_arm(Config& c, std::size_t arm, const std::array<double, 3>& q) {
   c.arms[arm].assign(q.begin(), q.end());
 }
@@ -170,34 +165,21 @@ Chain3Grid make_chain3_grid(const Scene& scene, const Chain3Settings& settings) 
                            std::to_string(arm.joints()) + " links");
     }
   }
-  if (settings.cells_per_turn < kMinCellsPerTurn || settings.cells_per_turn > kMaxCellsPerTurn) {
-    return refuse(g, "cells_per_turn must be between " + std::to_string(kMinCellsPerTurn) +
-                         " and " + std::to_string(kMaxCellsPerTurn) + ", not " +
-                         std::to_string(settings.cells_per_turn));
-  }
-  const int n = settings.cells_per_turn;
-  const double step_rad = kTwoPi / n;
+  std::string why;
+  const std::optional<GraspGridSteps> steps =
+      grasp_grid_steps(settings, kMinCellsPerTurn, kMaxCellsPerTurn, why);
+  if (!steps) return refuse(g, why);
+  const int n = steps->n;
+  const double step_rad = steps->step_rad;
   const Vec2 size = scene.workspace.hi - scene.workspace.lo;
   const double finest = kMinStepOfDiagonal * scene.diagonal();
   const double coarsest = std::min(size.x(), size.y());
   const double t = settings.translation_step_m;
   if (!(std::isfinite(t) && (t == 0.0 || (t >= finest && t <= coarsest)))) {
-    return refuse(g, "translation_step_m must be 0 (automatic) or between " + number(finest) +
-                         " m (1e-4 of the workspace diagonal) and " + number(coarsest) +
-                         " m (the workspace's smaller side), not " + number(t));
-  }
-  const double half_turn = 0.5 * n;
-  if (!(std::isfinite(settings.closeness_increments) && settings.closeness_increments > 0.0 &&
-        settings.closeness_increments <= half_turn)) {
-    return refuse(g, "closeness_increments must be > 0 and at most half a turn (" +
-                         number(half_turn) + " increments), not " +
-                         number(settings.closeness_increments));
-  }
-  if (!(std::isfinite(settings.glue_increments) && settings.glue_increments >= 0.0 &&
-        settings.glue_increments <= 0.25 * n)) {
-    return refuse(g, "glue_increments must be >= 0 and at most a quarter turn (" +
-                         number(0.25 * n) + " increments), not " +
-                         number(settings.glue_increments));
+    return refuse(g, "translation_step_m must be 0 (automatic) or between " +
+                         detail::number_text(finest) + " m (1e-4 of the workspace diagonal) and " +
+                         detail::number_text(coarsest) + " m (the workspace's smaller side), not " +
+                         detail::number_text(t));
   }
   g.n = n;
   g.step_rad = step_rad;
@@ -212,8 +194,8 @@ Chain3Grid make_chain3_grid(const Scene& scene, const Chain3Settings& settings) 
   g.origin = scene.workspace.lo;
   g.nx = std::max(1, static_cast<int>(std::floor(size.x() / g.step_m)));
   g.ny = std::max(1, static_cast<int>(std::floor(size.y() / g.step_m)));
-  g.closeness_rad = settings.closeness_increments * step_rad;
-  g.glue_rad = settings.glue_increments * step_rad;
+  g.closeness_rad = steps->closeness_rad;
+  g.glue_rad = steps->glue_rad;
   g.status = PlanStatus::Solved;
   return g;
 }

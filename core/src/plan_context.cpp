@@ -4,9 +4,9 @@
 
 namespace dualarm {
 
-PlanContext::PlanContext(std::uint64_t seed, double time_limit_s, ProgressFn progress)
+PlanContext::PlanContext(std::uint64_t seed, double seconds_allowed, ProgressFn progress)
     : seed_(seed),
-      time_limit_s_(time_limit_s),
+      seconds_allowed_(seconds_allowed),
       progress_(std::move(progress)),
       start_(std::chrono::steady_clock::now()),
       last_report_(start_) {}
@@ -23,7 +23,7 @@ bool PlanContext::keep_going(double fraction, std::string_view phase) {
     return false;
   }
   const auto now = std::chrono::steady_clock::now();
-  if (std::chrono::duration<double>(now - start_).count() > time_limit_s_) {
+  if (std::chrono::duration<double>(now - start_).count() > seconds_allowed_) {
     stop_ = PlanStatus::Timeout;
     return false;
   }

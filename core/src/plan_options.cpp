@@ -68,7 +68,7 @@ void decode(const Json& j, T& out) {
 }
 
 // The member at the end of `path` from PlanOptions, such as &PlanOptions::planner2 then
-// &Planner2Settings::cgrasp then &CgraspSettings::cells_per_turn.
+// &Planner2Settings::cgrasp then &CgraspSettings::max_cells.
 template <auto... Path>
 constexpr Access field() {
   return {[](const PlanOptions& o) { return encode((o.*....*Path)); },
@@ -216,6 +216,17 @@ constexpr Access none{};
   row(range, #name, kP2, none, one<&O::planner2, &P2::name>, none, label, doc),
 #define DUALARM_PLANNER3_ROW(type, name, value, range, label, doc) \
   row(range, #name, kP3, none, none, one<&O::planner3, &P3::name>, label, doc),
+// and of the groups several planners hold: the arbitration, the transits, the grasp grids
+#define DUALARM_ARBITRATION_ROW(type, name, value, range, label, doc)                          \
+  row(range, #name, kP1 | kP3, one<&O::planner1, &P1::arbitration, &ArbitrationOptions::name>, \
+      none, one<&O::planner3, &P3::arbitration, &ArbitrationOptions::name>, label, doc),
+#define DUALARM_TRANSIT_ROW(type, name, value, range, label, doc)                   \
+  row(range, #name, kEvery, one<&O::planner1, &P1::transit, &TransitOptions::name>, \
+      one<&O::planner2, &P2::transit, &TransitOptions::name>,                       \
+      one<&O::planner3, &P3::transit, &TransitOptions::name>, label, doc),
+#define DUALARM_GRASP_GRID_ROW(type, name, value, range, label, doc)                          \
+  row(range, #name, kP2 | kP3, none, one<&O::planner2, &P2::cgrasp, &GraspGridOptions::name>, \
+      one<&O::planner3, &P3::chain, &GraspGridOptions::name>, label, doc),
 
 // Bounds past which a setting is surely a mistake; the reasons are in docs/api.md. The rows are
 // in docs/api.md's order, the lists' among the others.
@@ -228,38 +239,13 @@ const std::vector<Row>& rows() {
           "cells of the bar's grid over the workspace's width and height and over a full turn"),
       DUALARM_PLAN_RUN_OPTIONS(DUALARM_SHARED_ROW)
       DUALARM_PLANNER1_REGRASP_OPTIONS(DUALARM_PLANNER1_ROW)
-      row(choice(kArbitrationNames), "arbitration", kP1 | kP3, one<&O::planner1, &P1::arbitration>,
-          none, one<&O::planner3, &P3::arbitration>, "arbitration",
-          "how the potentials of the bar's two ends combine"),
-      row(number(Sign::NonNegative, {}, 1.0), "arbitration_epsilon", kP1 | kP3,
-          one<&O::planner1, &P1::arbitration_epsilon>, none,
-          one<&O::planner3, &P3::arbitration_epsilon>, "epsilon",
-          "the weight of the trailing end in min_plus_max"),
-      row(choice(kBarPotentialNames), "bar_potential", kP3, none, none,
-          one<&O::planner3, &P3::bar_potential>, "bar potential",
-          "the potential the bar's down motions follow"),
+      DUALARM_ARBITRATION_OPTIONS(DUALARM_ARBITRATION_ROW)
+      DUALARM_PLANNER3_BAR_OPTION(DUALARM_PLANNER3_ROW)
       DUALARM_PLANNER1_CLOSENESS_OPTIONS(DUALARM_PLANNER1_ROW)
-      row(number(Sign::Any, 0.5, 30.0).in_degrees(), "transit_step_deg", kEvery,
-          one<&O::planner1, &P1::transit_step_rad>, one<&O::planner2, &P2::transit_step_rad>,
-          one<&O::planner3, &P3::transit_step_rad>, "transit step (°)",
-          "the increment of the arms' joint grid of transits"),
+      DUALARM_TRANSIT_STEP_OPTION(DUALARM_TRANSIT_ROW)
       DUALARM_PLANNER1_OPTIONS(DUALARM_PLANNER1_ROW)
-      row(kind(Kind::Boolean), "transit_shortcuts", kEvery,
-          one<&O::planner1, &P1::transit_shortcuts>, one<&O::planner2, &P2::transit_shortcuts>,
-          one<&O::planner3, &P3::transit_shortcuts>, "transit shortcuts",
-          "straight motions of the arms tried before a transit's search"),
-      row(integer(8, 200).with_unit("cells per turn"), "cgrasp_cells_per_turn", kP2 | kP3, none,
-          one<&O::planner2, &P2::cgrasp, &CgraspSettings::cells_per_turn>,
-          one<&O::planner3, &P3::chain, &Chain3Settings::cells_per_turn>,
-          "C_grasp step (cells / turn)", "cells over a full turn of each angle of the grasp grid"),
-      row(number(Sign::Positive, {}, 60.0).with_unit("increments"), "closeness_increments",
-          kP2 | kP3, none, one<&O::planner2, &P2::cgrasp, &CgraspSettings::closeness_increments>,
-          one<&O::planner3, &P3::chain, &Chain3Settings::closeness_increments>,
-          "closeness (increments)", "how far the joints may turn between adjacent cells"),
-      row(number(Sign::NonNegative, {}, 60.0).with_unit("increments"), "glue_increments",
-          kP2 | kP3, none, one<&O::planner2, &P2::cgrasp, &CgraspSettings::glue_increments>,
-          one<&O::planner3, &P3::chain, &Chain3Settings::glue_increments>, "glue (increments)",
-          "elbow sub-grids are glued where the links are this near aligned"),
+      DUALARM_TRANSIT_SHORTCUTS_OPTION(DUALARM_TRANSIT_ROW)
+      DUALARM_GRASP_GRID_OPTIONS(DUALARM_GRASP_GRID_ROW)
       DUALARM_PLANNER2_OPTIONS(DUALARM_PLANNER2_ROW)
       DUALARM_PLANNER3_OPTIONS(DUALARM_PLANNER3_ROW)
       DUALARM_PLAN_PROGRESS_OPTION(DUALARM_SHARED_ROW)
@@ -271,6 +257,9 @@ const std::vector<Row>& rows() {
 #undef DUALARM_PLANNER1_ROW
 #undef DUALARM_PLANNER2_ROW
 #undef DUALARM_PLANNER3_ROW
+#undef DUALARM_ARBITRATION_ROW
+#undef DUALARM_TRANSIT_ROW
+#undef DUALARM_GRASP_GRID_ROW
 
 // The row's value at `path`, read and checked as the document writes it; nothing when refused.
 std::optional<Json> read_value(const Row& r, const Json& v, const std::string& path,

@@ -81,7 +81,7 @@ TypeMask present_types(const ArmsModel& m, GraspSet& set, TypeMask wanted);
 
 // The types among `candidates` present at a and b whose grasp configurations are close (the
 // paper: each elbow moves about one translational increment or less; here also each link turns
-// at most closeness_max_turn_rad) and whose straight joint motion a -> b is free of collision
+// at most the settings' largest turn) and whose straight joint motion a -> b is free of collision
 // between the arms (the validity's two_link_motion_clear).
 TypeMask continuing_types(const ArmsModel& m, GraspSet& a, GraspSet& b, TypeMask candidates);
 

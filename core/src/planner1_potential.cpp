@@ -20,14 +20,13 @@ bool build_bar_potential(const Scene& scene, const Planner1Settings& settings,
   out.vb = nf1(out.grid, free, goal_ends.b);
   out.unreached = static_cast<double>(settings.grid_x) * settings.grid_y + 1.0;
   out.half_length = 0.5 * scene.object.length;
-  out.rule = settings.arbitration;
-  out.epsilon = settings.arbitration_epsilon;
+  out.arbitration = settings.arbitration;
   return true;
 }
 
 double potential_at(const BarPotential& p, const Vec2& mid, double c, double s) {
   const Vec2 half{p.half_length * c, p.half_length * s};
-  return arbitrate(p.rule, p.epsilon, control_value(p, p.va, mid - half),
+  return arbitrate(p.arbitration, control_value(p, p.va, mid - half),
                    control_value(p, p.vb, mid + half));
 }
 

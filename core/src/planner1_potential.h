@@ -19,8 +19,7 @@ struct BarPotential {
   std::vector<std::int32_t> vb;
   double unreached = 0.0;  // the value standing for kUnreached: explored last, not excluded
   double half_length = 0.0;
-  Arbitration rule = Arbitration::MinPlusMax;
-  double epsilon = 0.1;
+  ArbitrationOptions arbitration{};
 };
 
 // U of the grid's resolution in x and y; false when `phase` said stop.

@@ -24,8 +24,7 @@ Plan plan_planner3(const Scene& scene, const Planner3Settings& settings, PlanCon
     return run.finish(PlanStatus::InvalidScene, "planner 3: " + grid.message);
   }
   const Validity validity(scene, {}, kPlannerProof);
-  const TransitSettings arms_only =
-      detail::transit_settings(settings.transit_step_rad, 200'000, true);
+  const TransitSettings arms_only = planner3::join_settings(settings, 200'000);
   switch (run.transit_arms_only(validity, arms_only)) {
     case detail::PlanRun::ArmsOnly::Found:
       return run.certify();

@@ -111,6 +111,10 @@ std::vector<std::size_t> nearest_goals(const Problem& p, const TransitAim& aim, 
   return out;
 }
 
+std::size_t goals_spread(const Problem& p) {
+  return 4 * static_cast<std::size_t>(p.settings.transit_goals_tried);
+}
+
 TransitAim grasp_aim(const Problem& p, const Pose& pose, std::array<int, 2> pairing,
                      const Chain3Scan& scan) {
   TransitAim aim;

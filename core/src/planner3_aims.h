@@ -60,10 +60,12 @@ bool in_goal_sector(const Problem& p, const TransitAim& aim, const Config& c);
 // it has in `c`, on the branch nearest `c`: where a transit that has arrived ends.
 bool goal_near(const Problem& p, const TransitAim& aim, const Config& c, Config& out);
 
-// The `tries` goals of `aim` nearest `c` by joint travel (transit_goals_tried when 0), nearest
-// first.
+// The `tries` goals of `aim` nearest `c` by joint travel (the settings' goals per transit when 0),
+// nearest first.
 std::vector<std::size_t> nearest_goals(const Problem& p, const TransitAim& aim, const Config& c,
                                        std::size_t tries = 0);
+// How many goals the searches that try goals in turn spread over: four times the goals per transit.
+std::size_t goals_spread(const Problem& p);
 
 // Both arms moving to a grasp of the bar at `pose` with `pairing`: their targets the grasp points,
 // the goals those the scan found.

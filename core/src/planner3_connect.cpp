@@ -58,8 +58,8 @@ bool grasp_start(const Problem& p, SearchState& s, std::array<int, 2> pr, const 
   long other = 0;
   bool found = in_turn(run, aim, start, w) || direct(run, aim, start, w) ||
                plan_transit_rpp(run, aim, start, w, other);
-  TransitSettings ts = detail::transit_settings(p.settings.transit_step_rad, kJoinExpansions, true);
-  const std::size_t spread = 4 * static_cast<std::size_t>(p.settings.transit_goals_tried);
+  TransitSettings ts = join_settings(p.settings, kJoinExpansions);
+  const std::size_t spread = goals_spread(p);
   const std::size_t stride = std::max<std::size_t>(1, aim.goals.size() / spread);
   for (std::size_t k = 0; !found && k < aim.goals.size() && !stopped(s); k += stride) {
     const TransitResult r = plan_transit(
@@ -118,8 +118,7 @@ bool finish_route(const Problem& p, SearchState& s) {
     aim.wave[i] = wavefront(p, c.object, aim.target[i], nullptr);
   }
   // the paper's strategies, then RPP (the goal configuration is the only one of its region)
-  const TransitSettings ts =
-      detail::transit_settings(p.settings.transit_step_rad, kJoinExpansions, true);
+  const TransitSettings ts = join_settings(p.settings, kJoinExpansions);
   const std::array<TransitStrategy, 4> strategies{straight_transit, shortcut_transit, grid_transit,
                                                   rpp_strategy(p, s.rng, progress(s), aim)};
   TransitResult r = plan_transit(p.validity, c, goal, ts, strategies, s.context);

@@ -47,9 +47,8 @@ double bar_potential_at(const Scene& scene, const Chain3Grid& grid, const BarPot
   double co = 0.0;
   dm::sincos(c.itheta * grid.step_rad, s, co);
   const Segment bar = bar_segment(scene.object, {x, y, c.itheta * grid.step_rad}, s, co);
-  const double u =
-      arbitrate(potential.rule, potential.epsilon, potential.value(potential.va, bar.a),
-                potential.value(potential.vb, bar.b));
+  const double u = arbitrate(potential.arbitration, potential.value(potential.va, bar.a),
+                             potential.value(potential.vb, bar.b));
   const int n = grid.n;
   int dt = std::abs(c.itheta - potential.goal[2]) % n;
   dt = std::min(dt, n - dt);
@@ -150,8 +149,7 @@ bool build_workspace_potentials(const Scene& scene, const Planner3Settings& sett
   potential.unreached = static_cast<double>(nx) * ny + 1.0;
   potential.free_points = point_free_bitmap(scene, potential.grid, 0.0, keep_going);
   if (potential.free_points.empty()) return false;
-  potential.rule = settings.arbitration;
-  potential.epsilon = settings.arbitration_epsilon;
+  potential.arbitration = settings.arbitration;
   const Pose& g = scene.goal.object;
   potential.goal = {
       std::clamp(static_cast<int>(std::lround((g.x - grid.origin.x()) / grid.step_m - 0.5)), 0,

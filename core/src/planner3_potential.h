@@ -21,12 +21,12 @@ namespace dualarm::planner3 {
 
 // cobj_nf1's value where the bar cannot go: beyond any path's steps
 constexpr std::uint16_t kUnreachedSteps = 0xFFFF;
-// The most points of the closed chain's (ix, iy, itheta) grid that bar_potential CobjNf1 takes
+// The most points of the closed chain's (ix, iy, itheta) grid that the CobjNf1 bar potential takes
 // (2 bytes each, and a byte for the bar's grid): 32 M, about 100 MB, well within the wasm
 // module's 1 GB; figure-1's grid has 1.45 M.
 constexpr std::int64_t kMaxCobjPoints = std::int64_t{1} << 25;
 
-// bar_potential CobjNf1: NF1 over the closed chain's (ix, iy, itheta) points, in steps
+// The CobjNf1 bar potential: NF1 over the closed chain's (ix, iy, itheta) points, in steps
 // (kUnreachedSteps where the bar is blocked or cut off), with a blocked border around each slice.
 struct CobjField {
   int nx = 0;
@@ -51,15 +51,14 @@ struct BarPotential {
   std::vector<std::int32_t> va;
   std::vector<std::int32_t> vb;
   double unreached = 0.0;
-  Arbitration rule = Arbitration::MinPlusMax;
-  double epsilon = 0.1;
+  ArbitrationOptions arbitration{};
   std::array<int, 3> goal{};  // the goal pose's grid indices (ix, iy, itheta)
   // NF1 of each arm's elbow and wrist towards where a free grasp of the goal pose has them
-  // (arm_potential_weight): empty when not used
+  // (when their weight is not 0): empty when not used
   std::array<std::vector<std::int32_t>, 2> elbow;
   std::array<std::vector<std::int32_t>, 2> wrist;
   std::vector<std::uint8_t> free_points;  // the grid's cells free of obstacles (radius 0)
-  // bar_potential CobjNf1, else empty
+  // of the CobjNf1 bar potential, else empty
   CobjField cobj;
 
   double value(const std::vector<std::int32_t>& v, const Vec2& at) const {

@@ -6,6 +6,7 @@
 #include "dualarm/plan.h"
 #include "dualarm/planner3.h"
 #include "dualarm/scene.h"
+#include "dualarm/transit.h"
 #include "dualarm/validity.h"
 #include "planner3_potential.h"
 
@@ -29,6 +30,12 @@ struct TransitPath {
   std::array<int, 2> pairing{0, 1};
   std::vector<Config> waypoints;
 };
+
+// A transit on Planner 3's joint grid bounded by `max_expansions`, trying straight motions first
+// whatever the transit options say: the joins and the transit to the scene's goal always do.
+inline TransitSettings join_settings(const Planner3Settings& s, long max_expansions) {
+  return transit_settings({s.transit.step_rad, true}, max_expansions);
+}
 
 // The sum of the joints' distances between a and b, rad.
 double joint_travel(const Config& a, const Config& b);

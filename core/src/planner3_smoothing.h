@@ -73,9 +73,9 @@ void smooth_transfer(const ClosedChain& m, std::vector<Config>& pts, int trials,
 bool transfer_waypoints(const ClosedChain& m, const std::vector<Config>& pts,
                         std::vector<Config>& out);
 
-// The plan's segments from the route, each subpath smoothed (smoothing_trials each, the context's
-// seed's own generator): false when a smoothed transfer could not be rebuilt. The caller asks the
-// context whether it stopped the smoothing.
+// The plan's segments from the route, each subpath smoothed (the settings' trials each, the
+// context's seed's own generator): false when a smoothed transfer could not be rebuilt. The caller
+// asks the context whether it stopped the smoothing.
 bool smoothed_segments(const Problem& p, Route& route, PlanContext& context, Plan& plan,
                        SmoothingStats& stats);
 

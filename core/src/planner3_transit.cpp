@@ -47,7 +47,7 @@ struct ArmRpp {
 
 // The moves from `c` within the stops, into rpp.cand; the moves are tried without copying `c`.
 void neighbours(ArmRpp& rpp, const Config& c) {
-  const double step = rpp.p().settings.transit_step_rad;
+  const double step = rpp.p().settings.transit.step_rad;
   rpp.cand.clear();
   for (std::size_t i = 0; i < 2; ++i) {
     if (!rpp.aim.moving[i]) continue;
@@ -141,8 +141,7 @@ void descend(ArmRpp& rpp) {
 // Joins `from` to `to` with the arms of `aim` moving, the bar fixed, appended to `out`.
 bool join(TransitRun& run, const TransitAim& aim, const Config& from, const Config& to,
           std::vector<Config>& out) {
-  TransitSettings ts =
-      detail::transit_settings(run.p.settings.transit_step_rad, kJoinExpansions, true);
+  TransitSettings ts = join_settings(run.p.settings, kJoinExpansions);
   ts.moving = aim.moving;
   const TransitResult r = plan_transit(run.p.validity, from, to, ts, run.context);
   if (!r.found) return false;
@@ -228,10 +227,9 @@ TransitStrategy rpp_strategy(const Problem& p, Random& rng, double progress, Tra
 
 bool in_turn(TransitRun& run, const TransitAim& aim, const Config& from, std::vector<Config>& out) {
   const Problem& p = run.p;
-  if (!p.settings.transit_shortcuts) return false;
-  TransitSettings ts =
-      detail::transit_settings(p.settings.transit_step_rad, kInTurnExpansions, true);
-  const std::size_t tries = 4 * static_cast<std::size_t>(p.settings.transit_goals_tried);
+  if (!p.settings.transit.shortcuts) return false;
+  TransitSettings ts = join_settings(p.settings, kInTurnExpansions);
+  const std::size_t tries = goals_spread(p);
   for (const std::size_t k : nearest_goals(p, aim, from, tries)) {
     const Config to = unwrapped_near(aim.goals[k], from, p.scene);
     for (const std::size_t first : {std::size_t{0}, std::size_t{1}}) {
@@ -256,13 +254,12 @@ bool in_turn(TransitRun& run, const TransitAim& aim, const Config& from, std::ve
 
 bool direct(TransitRun& run, const TransitAim& aim, const Config& from, std::vector<Config>& out) {
   const Problem& p = run.p;
-  if (!p.settings.transit_shortcuts) return false;
+  if (!p.settings.transit.shortcuts) return false;
   // Both arms moving (a swap, or the start's grasp once in_turn has failed): straight motions
   // alone. A swap's arms must pass each other, which a short search over their 6 joints seldom
   // finds (docs/decisions.md).
   const bool both = aim.moving[0] && aim.moving[1];
-  TransitSettings ts =
-      detail::transit_settings(p.settings.transit_step_rad, both ? 0 : kDirectExpansions, true);
+  TransitSettings ts = join_settings(p.settings, both ? 0 : kDirectExpansions);
   ts.moving = aim.moving;
   for (const std::size_t k : nearest_goals(p, aim, from)) {
     const Config to = unwrapped_near(aim.goals[k], from, p.scene);

@@ -49,14 +49,6 @@ Config unwrapped_near(Config c, const Config& ref, const Scene& scene) {
   return c;
 }
 
-TransitSettings transit_settings(double step_rad, long max_expansions, bool shortcuts) {
-  TransitSettings t;
-  t.step_rad = step_rad;
-  t.max_expansions = max_expansions;
-  t.shortcuts = shortcuts;
-  return t;
-}
-
 PlanRun::PlanRun(const Scene& scene, const char* planner, PlanContext& context)
     : scene_(scene), context_(context), t0_(context.elapsed_ms()) {
   plan_.scene = scene.name;
@@ -80,7 +72,7 @@ Plan PlanRun::stopped(const char* phase) {
     m = std::string("cancelled during the ") + phase;
   } else {
     m = "the time limit of ";  // by +=: see pose_text in text.cpp
-    m += number_text(context_.time_limit_s());
+    m += number_text(context_.seconds_allowed());
     m += " s was reached during the ";
     m += phase;
   }

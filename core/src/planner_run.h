@@ -30,12 +30,10 @@ bool same_arm(const Config& a, const Config& b, std::size_t arm);
 /// The same for both arms.
 bool same_joints(const Config& a, const Config& b);
 
-/// Transit search settings from a planner's three.
-TransitSettings transit_settings(double step_rad, long max_expansions, bool shortcuts);
-/// The same from the three of a planner's settings struct.
+/// The transit settings of a planner's settings struct: its transit options and bound.
 template <class Settings>
 TransitSettings transit_settings(const Settings& s) {
-  return transit_settings(s.transit_step_rad, s.transit_max_expansions, s.transit_shortcuts);
+  return dualarm::transit_settings(s.transit, s.transit_max_expansions);
 }
 
 class PlanRun {

@@ -90,6 +90,13 @@ bool shortcut_transit(const TransitProblem& problem, PlanContext& /*context*/,
   return false;
 }
 
+TransitSettings transit_settings(const TransitOptions& options, long max_expansions) {
+  TransitSettings t;
+  static_cast<TransitOptions&>(t) = options;
+  t.max_expansions = max_expansions;
+  return t;
+}
+
 TransitResult plan_transit(const Validity& validity, const Config& from, const Config& to,
                            const TransitSettings& settings,
                            std::span<const TransitStrategy> strategies, PlanContext& context) {

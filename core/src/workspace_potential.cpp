@@ -172,11 +172,11 @@ std::vector<std::int32_t> nf1(const WorkspaceGrid& grid, const std::vector<std::
   return value;
 }
 
-double arbitrate(Arbitration rule, double epsilon, double va, double vb) {
+double arbitrate(const ArbitrationOptions& how, double va, double vb) {
   if (va >= kUnreached || vb >= kUnreached) return std::numeric_limits<double>::infinity();
-  switch (rule) {
+  switch (how.rule) {
     case Arbitration::MinPlusMax:
-      return std::min(va, vb) + epsilon * std::max(va, vb);
+      return std::min(va, vb) + how.epsilon * std::max(va, vb);
     case Arbitration::Sum:
       return va + vb;
   }

@@ -269,7 +269,7 @@ TEST_CASE("plan options default to the paper's settings when the text is empty o
     CHECK(options.planner1.grid_y == 128);
     CHECK(options.planner1.grid_theta == 120);
     CHECK(options.planner1.allow_regrasps);
-    CHECK(options.planner1.arbitration == Arbitration::MinPlusMax);
+    CHECK(options.planner1.arbitration.rule == Arbitration::MinPlusMax);
   }
 }
 
@@ -286,17 +286,17 @@ TEST_CASE("plan options set every key they name", "[api]") {
   CHECK(options.time_limit_s == 2.5);
   CHECK(options.seed == 18446744073709551615ULL);
   CHECK_FALSE(options.planner1.allow_regrasps);
-  CHECK(options.planner1.arbitration == Arbitration::Sum);
-  CHECK(options.planner1.arbitration_epsilon == 0.25);
+  CHECK(options.planner1.arbitration.rule == Arbitration::Sum);
+  CHECK(options.planner1.arbitration.epsilon == 0.25);
   CHECK(options.planner1.closeness_cells == 3.0);
-  CHECK_THAT(options.planner1.transit_step_rad, WithinAbs(6.0 * kPi / 180.0, 1e-15));
+  CHECK_THAT(options.planner1.transit.step_rad, WithinAbs(6.0 * kPi / 180.0, 1e-15));
   CHECK(options.progress_interval_s == 0.0);
   CHECK(options.planner1.bar_margin_m == 0.01);
   CHECK(options.planner1.arm_clearance_m == 0.02);
   CHECK_THAT(options.planner1.closeness_max_turn_rad, WithinAbs(10.0 * kPi / 180.0, 1e-15));
   CHECK(options.planner1.regrasp_placement == RegraspPlacement::RunEnds);
   CHECK(options.planner1.transit_retries == 3);
-  CHECK_FALSE(options.planner1.transit_shortcuts);
+  CHECK_FALSE(options.planner1.transit.shortcuts);
 }
 
 TEST_CASE("plan options set planner 2's keys, and the transit keys both planners share", "[api]") {
@@ -311,10 +311,10 @@ TEST_CASE("plan options set planner 2's keys, and the transit keys both planners
   CHECK(options.planner2.max_jump_points == 12);
   CHECK(options.planner2.transit_max_expansions == 1000);
   CHECK(options.planner2.successor_order == SuccessorOrder::Index);
-  CHECK_THAT(options.planner2.transit_step_rad, WithinAbs(6.0 * kPi / 180.0, 1e-15));
-  CHECK_THAT(options.planner1.transit_step_rad, WithinAbs(6.0 * kPi / 180.0, 1e-15));
-  CHECK_FALSE(options.planner2.transit_shortcuts);
-  CHECK_FALSE(options.planner1.transit_shortcuts);
+  CHECK_THAT(options.planner2.transit.step_rad, WithinAbs(6.0 * kPi / 180.0, 1e-15));
+  CHECK_THAT(options.planner1.transit.step_rad, WithinAbs(6.0 * kPi / 180.0, 1e-15));
+  CHECK_FALSE(options.planner2.transit.shortcuts);
+  CHECK_FALSE(options.planner1.transit.shortcuts);
   const api::PlanOptions defaults = api::read_plan_options("");
   CHECK(defaults.planner2.cgrasp.cells_per_turn == 120);
   CHECK(defaults.planner2.max_jump_points == 30);
@@ -354,14 +354,14 @@ TEST_CASE("plan options set planner 3's keys, and the keys it shares with planne
   CHECK(p3.chain.cells_per_turn == 90);
   CHECK(p3.chain.closeness_increments == 2.5);
   CHECK(p3.chain.glue_increments == 0.5);
-  CHECK_THAT(p3.transit_step_rad, WithinAbs(6.0 * kPi / 180.0, 1e-15));
-  CHECK(p3.arbitration == Arbitration::MinPlusMax);
-  CHECK(p3.arbitration_epsilon == 0.25);
-  CHECK_FALSE(p3.transit_shortcuts);
+  CHECK_THAT(p3.transit.step_rad, WithinAbs(6.0 * kPi / 180.0, 1e-15));
+  CHECK(p3.arbitration.rule == Arbitration::MinPlusMax);
+  CHECK(p3.arbitration.epsilon == 0.25);
+  CHECK_FALSE(p3.transit.shortcuts);
   // the shared keys still reach the other planners
   CHECK(options.planner2.cgrasp.cells_per_turn == 90);
-  CHECK(options.planner1.arbitration == Arbitration::MinPlusMax);
-  CHECK_FALSE(options.planner2.transit_shortcuts);
+  CHECK(options.planner1.arbitration.rule == Arbitration::MinPlusMax);
+  CHECK_FALSE(options.planner2.transit.shortcuts);
   // the ends of each range are accepted
   const api::PlanOptions low = api::read_plan_options(R"({
     "walk_probability": 0, "escape_attempts": 1, "walk_max_steps": 1, "max_minima": 1,
@@ -386,9 +386,9 @@ TEST_CASE("planner 3's defaults are its settings' own, and the options report th
   CHECK(read.escape_attempts == own.escape_attempts);
   CHECK(read.max_minima == own.max_minima);
   CHECK(read.chain.cells_per_turn == own.chain.cells_per_turn);
-  CHECK(read.transit_step_rad == own.transit_step_rad);
-  CHECK(read.arbitration == own.arbitration);
-  CHECK(read.transit_shortcuts == own.transit_shortcuts);
+  CHECK(read.transit.step_rad == own.transit.step_rad);
+  CHECK(read.arbitration.rule == own.arbitration.rule);
+  CHECK(read.transit.shortcuts == own.transit.shortcuts);
   // planner3.h's defaults are the planner's to tune; docs/api.md's table is held to them by
   // tests/node/planner3.test.mjs
   const json reported = json::parse(api::normalized_plan_options(R"({"planner": 3})"));
@@ -407,24 +407,25 @@ TEST_CASE("planner 3's defaults are its settings' own, and the options report th
   CHECK(reported["closeness_increments"] == own.chain.closeness_increments);
   CHECK(reported["glue_increments"] == own.chain.glue_increments);
   CHECK_THAT(reported["transit_step_deg"].get<double>(),
-             WithinAbs(own.transit_step_rad * 180.0 / kPi, 1e-12));
-  CHECK(reported["arbitration"] == (own.arbitration == Arbitration::Sum ? "sum" : "min_plus_max"));
-  CHECK(reported["arbitration_epsilon"] == own.arbitration_epsilon);
-  CHECK(reported["transit_shortcuts"] == own.transit_shortcuts);
+             WithinAbs(own.transit.step_rad * 180.0 / kPi, 1e-12));
+  CHECK(reported["arbitration"] ==
+        (own.arbitration.rule == Arbitration::Sum ? "sum" : "min_plus_max"));
+  CHECK(reported["arbitration_epsilon"] == own.arbitration.epsilon);
+  CHECK(reported["transit_shortcuts"] == own.transit.shortcuts);
   // and planner 1's for a document of planner 1
   const json first = json::parse(api::normalized_plan_options(""));
   CHECK(first["arbitration"] ==
-        (Planner1Settings{}.arbitration == Arbitration::Sum ? "sum" : "min_plus_max"));
+        (Planner1Settings{}.arbitration.rule == Arbitration::Sum ? "sum" : "min_plus_max"));
   // read back, the report gives planner 3 the settings it has when the keys are left out
   const Planner3Settings again =
       api::read_plan_options(api::normalized_plan_options(R"({"planner": 3})")).planner3;
   CHECK(again.walk_probability == own.walk_probability);
   CHECK(again.transit_max_motions == own.transit_max_motions);
-  CHECK(again.arbitration == own.arbitration);
-  CHECK(again.arbitration_epsilon == own.arbitration_epsilon);
-  CHECK(again.transit_shortcuts == own.transit_shortcuts);
+  CHECK(again.arbitration.rule == own.arbitration.rule);
+  CHECK(again.arbitration.epsilon == own.arbitration.epsilon);
+  CHECK(again.transit.shortcuts == own.transit.shortcuts);
   CHECK(again.chain.glue_increments == own.chain.glue_increments);
-  CHECK(again.transit_step_rad == own.transit_step_rad);
+  CHECK(again.transit.step_rad == own.transit.step_rad);
 }
 
 TEST_CASE("bad plan options are refused with the options path and the value written", "[api]") {
@@ -676,7 +677,7 @@ TEST_CASE("plan's three tiers: no path is a status, input out of range is refuse
   const auto out_of_range = [](api::PlanOptions& o) {
     o.planner = 3;
     o.planner3.escape_attempts = 0;
-    o.planner3.transit_step_rad = 0.0;
+    o.planner3.transit.step_rad = 0.0;
   };
   CHECK_THROWS_WITH(api::plan_result(wall, "", out_of_range, count),
                     "options.transit_step_deg: must be from 0.5 to 30 (got 0.0)\n"

@@ -251,6 +251,13 @@ TEST_CASE("cgrasp refuses what it cannot grid", "[cgrasp]") {
   CgraspSettings loose = coarse();
   loose.closeness_increments = std::nan("");
   CHECK(build(scene, validity, {0, 1}, loose).status == PlanStatus::InvalidScene);
+  // the closed chain's bounds too (grasp_grid_options.h): 36 cells per turn, half a turn is 18
+  loose.closeness_increments = 18.5;
+  CHECK(build(scene, validity, {0, 1}, loose).message ==
+        "closeness_increments must be > 0 and at most half a turn (18 increments), not 18.5");
+  loose.closeness_increments = 18.0;
+  loose.glue_increments = -1.0;
+  CHECK(build(scene, validity, {0, 1}, loose).message.find("glue_increments") != std::string::npos);
 }
 
 TEST_CASE("cgrasp maps a grasp configuration to its component", "[cgrasp]") {

@@ -336,14 +336,15 @@ TEST_CASE("normalized plan options name every key and read back to the same opti
     const Planner1Settings& q = b.planner1;
     return a.planner == b.planner && a.time_limit_s == b.time_limit_s && a.seed == b.seed &&
            a.progress_interval_s == b.progress_interval_s && p.grid_x == q.grid_x &&
-           p.grid_y == q.grid_y && p.grid_theta == q.grid_theta && p.arbitration == q.arbitration &&
-           p.arbitration_epsilon == q.arbitration_epsilon &&
+           p.grid_y == q.grid_y && p.grid_theta == q.grid_theta &&
+           p.arbitration.rule == q.arbitration.rule &&
+           p.arbitration.epsilon == q.arbitration.epsilon &&
            p.closeness_cells == q.closeness_cells && p.allow_regrasps == q.allow_regrasps &&
-           p.transit_step_rad == q.transit_step_rad && p.bar_margin_m == q.bar_margin_m &&
+           p.transit.step_rad == q.transit.step_rad && p.bar_margin_m == q.bar_margin_m &&
            p.arm_clearance_m == q.arm_clearance_m &&
            p.closeness_max_turn_rad == q.closeness_max_turn_rad &&
            p.regrasp_placement == q.regrasp_placement && p.transit_retries == q.transit_retries &&
-           p.transit_shortcuts == q.transit_shortcuts;
+           p.transit.shortcuts == q.transit.shortcuts;
   };
   for (const std::string& doc :
        {std::string(""), std::string(R"({"grid": [64, 64, 60], "seed": 42, "time_limit_s": 5})"),

@@ -163,7 +163,7 @@ TEST_CASE("settings out of range in C++ are refused with the reader's messages, 
           "[plan_options]") {
   api::PlanOptions options;
   CHECK_NOTHROW(api::check_plan_options(options));
-  options.planner1.transit_step_rad = 1.0;
+  options.planner1.transit.step_rad = 1.0;
   options.planner1.grid_theta = 4;
   options.planner3.walk_probability = 2.0;  // Planner 3's: not checked for Planner 1
   CHECK_THROWS_WITH(api::check_plan_options(options),

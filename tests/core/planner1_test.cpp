@@ -153,7 +153,7 @@ TEST_CASE("planner 1 places the grasps otherwise when a transit is not found", "
   const Scene scene = test_scene("scenes/p1-half-turn");
   Planner1Settings settings;
   settings.transit_max_expansions = 0;
-  settings.transit_shortcuts = false;
+  settings.transit.shortcuts = false;
   settings.transit_retries = 0;
   const Plan once = run(scene, settings);
   CHECK(once.status == PlanStatus::Failed);
@@ -256,7 +256,7 @@ TEST_CASE("planner 1 honours a cancel in every phase, the grid and the checker i
   });
   context.report_interval_s = 0.0;
   Planner1Settings settings;
-  settings.transit_shortcuts = false;  // so that a transit searches its grid
+  settings.transit.shortcuts = false;  // so that a transit searches its grid
   const Plan plan = plan_planner1(scene, settings, context);
   CHECK(calls_in_phase == 1);
   CHECK(plan.status == PlanStatus::Cancelled);

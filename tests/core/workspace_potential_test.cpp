@@ -253,13 +253,13 @@ TEST_CASE("nf1 has no local minimum over the cells that reach the goal", "[poten
 
 TEST_CASE("arbitration leads with the nearer point or sums, and keeps unreachable unreachable",
           "[potential]") {
-  CHECK_THAT(arbitrate(Arbitration::MinPlusMax, 0.1, 3.0, 10.0), WithinAbs(4.0, 1e-12));
-  CHECK_THAT(arbitrate(Arbitration::MinPlusMax, 0.1, 10.0, 3.0), WithinAbs(4.0, 1e-12));
-  CHECK_THAT(arbitrate(Arbitration::MinPlusMax, 0.5, 2.0, 2.0), WithinAbs(3.0, 1e-12));
-  CHECK_THAT(arbitrate(Arbitration::Sum, 0.1, 3.0, 10.0), WithinAbs(13.0, 1e-12));
-  CHECK(arbitrate(Arbitration::MinPlusMax, 0.0, 0.0, 0.0) == 0.0);
+  CHECK_THAT(arbitrate({Arbitration::MinPlusMax, 0.1}, 3.0, 10.0), WithinAbs(4.0, 1e-12));
+  CHECK_THAT(arbitrate({Arbitration::MinPlusMax, 0.1}, 10.0, 3.0), WithinAbs(4.0, 1e-12));
+  CHECK_THAT(arbitrate({Arbitration::MinPlusMax, 0.5}, 2.0, 2.0), WithinAbs(3.0, 1e-12));
+  CHECK_THAT(arbitrate({Arbitration::Sum, 0.1}, 3.0, 10.0), WithinAbs(13.0, 1e-12));
+  CHECK(arbitrate({Arbitration::MinPlusMax, 0.0}, 0.0, 0.0) == 0.0);
   const Arbitration rule = GENERATE(Arbitration::MinPlusMax, Arbitration::Sum);
-  CHECK(std::isinf(arbitrate(rule, 0.1, kUnreached, 3.0)));
-  CHECK(std::isinf(arbitrate(rule, 0.1, 3.0, kUnreached)));
-  CHECK(arbitrate(rule, 0.1, 3.0, kUnreached) > 0.0);
+  CHECK(std::isinf(arbitrate({rule, 0.1}, kUnreached, 3.0)));
+  CHECK(std::isinf(arbitrate({rule, 0.1}, 3.0, kUnreached)));
+  CHECK(arbitrate({rule, 0.1}, 3.0, kUnreached) > 0.0);
 }

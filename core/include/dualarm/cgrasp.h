@@ -8,7 +8,7 @@
 /// links are almost aligned. Every cell is tested by Validity (the checker's exact collision model
 /// and joint limits). Free cells are grouped into connected components by union-find with the
 /// paper's adjacency: axis neighbours (angles wrap) in one sub-grid, or across the glue, whose
-/// arm-2 joint angles differ by at most `closeness_increments` increments.
+/// arm-2 joint angles are close (grasp_grid_options.h).
 ///
 /// What the next layer (the manipulation graph: components as nodes, links by jump points and
 /// 4-D transit searches; transfer paths by best-first search inside a component) needs from this:
@@ -20,8 +20,9 @@
 ///
 /// Settings that are the paper's choices: 3 degrees per axis (120 cells per turn), the glue at one
 /// increment. Closeness is the paper's measure (arm 2's joint angles, in increments) at 3 rather
-/// than its "about one" (see CgraspSettings). The cell bound is this project's.
+/// than its "about one" (see grasp_grid_options.h). The cell bound is this project's.
 
+#include "dualarm/grasp_grid_options.h"
 #include "dualarm/plan.h"
 #include "dualarm/plan_context.h"
 #include "dualarm/scene.h"
@@ -35,15 +36,9 @@
 
 namespace dualarm {
 
-struct CgraspSettings {
-  int cells_per_turn = 120;  // cells over a full turn of each of q1, q2, psi (paper: 3 degrees)
-  // Arm 2's joints may differ by this many increments between adjacent cells. The paper says
-  // about one; but a step of arm 1 swings the bar like a lever, so arm 2's joints turn by two or
-  // three increments across most of C_grasp, and one splits free space into dust; three still
-  // parts cells where arm 2 jumps by many increments, which closeness guards (docs/decisions.md).
-  double closeness_increments = 3.0;
-  double glue_increments = 1.0;  // sub-grids glued where arm 2's elbow is this near 0 or pi
-  long max_cells = 16'000'000;   // bound on 2 * cells_per_turn^3, the work and the memory
+// The grid options: the angles q1, q2 and psi; closeness on arm 2's joints; glue at its elbow.
+struct CgraspSettings : GraspGridOptions {
+  long max_cells = 16'000'000;  // bound on 2 n^3 cells for n per turn, the work and the memory
 };
 
 enum class CellState : std::uint8_t { Unreachable, Blocked, Free };

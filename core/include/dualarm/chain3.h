@@ -24,6 +24,7 @@
 /// redundancy parameter (the paper does not say which it used), the translational step (see
 /// Chain3Settings), closeness at 3 increments as in cgrasp.h, the scans' order.
 
+#include "dualarm/grasp_grid_options.h"
 #include "dualarm/plan.h"
 #include "dualarm/scene.h"
 #include "dualarm/validity.h"
@@ -35,20 +36,13 @@
 
 namespace dualarm {
 
-struct Chain3Settings {
-  int cells_per_turn = 120;  // grid points per turn of theta and of each phi (paper: 3 degrees)
+// The grid options: theta and each phi; closeness on every joint of both arms; glue at each
+// arm's elbow.
+struct Chain3Settings : GraspGridOptions {
   // m; 0 chooses half the grasp points' spread times the angular step, so that a step of x or y
   // moves the grasp points about as far as a step of theta does (3 m bar, 3 degrees: 0.0785 m,
   // 127 x 101 points over figure-1's 10 x 8 m).
   double translation_step_m = 0.0;
-  // Every joint of both arms may differ by this many angular steps between adjacent points, as in
-  // Planner 2 (cgrasp.h) and for its reason: a step of the bar or of a phi swings the other joints
-  // by more than one increment over much of the grid, while near a singular posture a joint jumps
-  // by many, which closeness must refuse (docs/decisions.md).
-  double closeness_increments = 3.0;
-  // An arm may change elbow where its elbow is this near 0 or pi (paper: one increment). The two
-  // branches' elbows differ by twice that, so above half of closeness they are not close.
-  double glue_increments = 1.0;
 };
 
 /// A grid point of the closed chain: bar pose indices, each arm's phi index and elbow branch, and

@@ -19,7 +19,7 @@ using CancelFn = std::function<bool()>;
 
 class PlanContext {
  public:
-  PlanContext(std::uint64_t seed = 1, double time_limit_s = 60.0, ProgressFn progress = {});
+  PlanContext(std::uint64_t seed = 1, double seconds_allowed = 60.0, ProgressFn progress = {});
 
   /// Polled in every planner loop: false once the time limit is past or the caller cancelled
   /// (`cancel` said so, or the progress call returned false). Cheap enough to call per
@@ -31,14 +31,14 @@ class PlanContext {
   double elapsed_ms() const;
 
   std::uint64_t seed() const { return seed_; }
-  double time_limit_s() const { return time_limit_s_; }
+  double seconds_allowed() const { return seconds_allowed_; }  // before a Timeout
 
   double report_interval_s = 0.05;  // s, between two progress calls
   CancelFn cancel;                  // asked at every poll when set; true stops with Cancelled
 
  private:
   std::uint64_t seed_;
-  double time_limit_s_;
+  double seconds_allowed_;
   ProgressFn progress_;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_report_;

@@ -7,6 +7,7 @@
 #include "dualarm/plan_context.h"
 #include "dualarm/scene.h"
 #include "dualarm/settings_field.h"
+#include "dualarm/transit.h"
 #include "dualarm/workspace_potential.h"
 
 namespace dualarm {
@@ -50,20 +51,17 @@ enum class RegraspPlacement {
     "other placements of a regrasp tried when its transit fails")
 
 struct Planner1Settings {
-  int grid_x = 128;      // cells over the workspace width (paper: 128)
-  int grid_y = 128;      // cells over the workspace height (paper: 128)
-  int grid_theta = 120;  // cells over a full turn (paper: 120, i.e. 3 degrees)
-  Arbitration arbitration = Arbitration::MinPlusMax;
-  double arbitration_epsilon = 0.1;  // weight of the trailing control point
+  int grid_x = 128;                  // cells over the workspace width (paper: 128)
+  int grid_y = 128;                  // cells over the workspace height (paper: 128)
+  int grid_theta = 120;              // cells over a full turn (paper: 120, i.e. 3 degrees)
+  ArbitrationOptions arbitration{};  // the paper's min + epsilon max
   DUALARM_PLANNER1_REGRASP_OPTIONS(DUALARM_SETTINGS_FIELD)
   DUALARM_PLANNER1_CLOSENESS_OPTIONS(DUALARM_SETTINGS_FIELD)
-  double transit_step_rad = 3.0 * kPi / 180.0;  // 4-D transit grid increment (paper: 3 degrees)
-  long max_bar_expansions = 10'000'000;         // search bound, work done
-  long transit_max_expansions = 2'000'000;      // bound of each transit search, work done
+  // transits on the 4-D grid of the arms; off, shortcuts leave the paper's planner, slower
+  TransitOptions transit{};
+  long max_bar_expansions = 10'000'000;     // search bound, work done
+  long transit_max_expansions = 2'000'000;  // bound of each transit search, work done
   DUALARM_PLANNER1_OPTIONS(DUALARM_SETTINGS_FIELD)
-  // Straight transit motions tried before the 4-D grid search (TransitSettings::shortcuts); the
-  // paper searches the grid only. Off, the planner is the paper's and slower.
-  bool transit_shortcuts = true;
 };
 
 /// Plans the scene; the result is checked by the path checker and is `solved` only if accepted.

@@ -12,6 +12,7 @@
 #include "dualarm/plan_context.h"
 #include "dualarm/scene.h"
 #include "dualarm/settings_field.h"
+#include "dualarm/transit.h"
 
 namespace dualarm {
 
@@ -34,9 +35,8 @@ enum class SuccessorOrder {
     "successors", "the order in which the graph search tries a node's successors")
 
 struct Planner2Settings {
-  CgraspSettings cgrasp{};                      // the C_grasp grids (paper: 3 degrees)
-  double transit_step_rad = 3.0 * kPi / 180.0;  // 4-D transit grid increment (paper: 3 degrees)
-  bool transit_shortcuts = true;  // straight motions before the grid (see TransitSettings)
+  CgraspSettings cgrasp{};   // the C_grasp grids (paper: 3 degrees)
+  TransitOptions transit{};  // transits on the 4-D grid of the arms
   DUALARM_PLANNER2_OPTIONS(DUALARM_SETTINGS_FIELD)
   long max_transfer_expansions = 2'000'000;  // bound of each transfer search, work done
 };

@@ -19,6 +19,7 @@
 #include "dualarm/plan_context.h"
 #include "dualarm/scene.h"
 #include "dualarm/settings_field.h"
+#include "dualarm/transit.h"
 #include "dualarm/workspace_potential.h"
 
 namespace dualarm {
@@ -47,6 +48,9 @@ namespace dualarm {
 //   so true counts those with the inter-arm collisions (false: the paper's rule alone).
 // - transit_fallback: when the kind of transit the paper's rule picks has nothing to aim at (an
 //   empty goal scan, no obstacle hit to go around), true tries the other kind in the same attempt.
+#define DUALARM_PLANNER3_BAR_OPTION(X)                                                        \
+  X(BarPotentialKind, bar_potential, BarPotentialKind::CobjNf1, (choice(kBarPotentialNames)), \
+    "bar potential", "the potential the bar's down motions follow")
 #define DUALARM_PLANNER3_OPTIONS(X)                                                        \
   X(double, walk_probability, 0.8, (number(Sign::Any, 0.0, 1.0)), "walk probability",      \
     "the chance that an escape from a minimum is a random walk rather than a transit")     \
@@ -78,21 +82,19 @@ namespace dualarm {
 struct Planner3Settings {
   // The closed chain's grid (paper: 3 degrees), each joint turning by up to 4 increments between
   // adjacent points rather than chain3's 3, since a joint may swing fast (docs/decisions.md).
-  Chain3Settings chain{.closeness_increments = 4.0};
+  Chain3Settings chain{{.closeness_increments = 4.0}};
   // Sum, not Planner 1's min + epsilon max: with one end leading, the bar turns across its way,
   // which two arms holding both its ends seldom follow (docs/decisions.md).
-  Arbitration arbitration = Arbitration::Sum;
-  double arbitration_epsilon = 0.1;
+  ArbitrationOptions arbitration{.rule = Arbitration::Sum};
   // The bar's potential: ControlPoints is the paper's (background 2.4), the NF1 of each of its
   // ends, arbitrated, with minima of the bar's own; CobjNf1 is NF1 over the bar's configurations
   // on the closed chain's (x, y, theta) grid, whose minima are only the arms' (docs/decisions.md).
   enum class BarPotentialKind { ControlPoints, CobjNf1 };
-  BarPotentialKind bar_potential = BarPotentialKind::CobjNf1;
-  double transit_step_rad = 3.0 * kPi / 180.0;  // transits' joint grid increment (paper: 3 degrees)
-  // Before a transit's RPP, straight motions to its nearest goals (TransitSettings::shortcuts),
-  // and for the start's grasp the arms in turn: a few motion checks or small searches that often
-  // suffice. Off, every transit is the paper's RPP.
-  bool transit_shortcuts = true;
+  DUALARM_PLANNER3_BAR_OPTION(DUALARM_SETTINGS_FIELD)
+  // The transits' joint grid; shortcuts: before a transit's RPP, straight motions to its nearest
+  // goals, and for the start's grasp the arms in turn: a few motion checks or small searches that
+  // often suffice. Off, every transit is the paper's RPP.
+  TransitOptions transit{};
   DUALARM_PLANNER3_OPTIONS(DUALARM_SETTINGS_FIELD)
 };
 

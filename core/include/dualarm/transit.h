@@ -8,6 +8,7 @@
 
 #include "dualarm/plan_context.h"
 #include "dualarm/scene.h"
+#include "dualarm/settings_field.h"
 #include "dualarm/validity.h"
 
 #include <array>
@@ -18,14 +19,31 @@
 
 namespace dualarm {
 
-struct TransitSettings {
-  double step_rad = 3.0 * kPi / 180.0;     // grid increment of every joint (paper: 3 degrees)
+// The plan options of transits, which every planner holds, one row each: X(type, name, default,
+// row, label, doc) (settings_field.h), in two lists for the options table's order. step_rad is
+// the grid increment of every joint (paper: 3 degrees). shortcuts tries, before the grid, straight
+// motions with joints either way round and the arms together or in turn (the paper: the grid
+// search alone; these cost a few motion checks and often suffice).
+#define DUALARM_TRANSIT_STEP_OPTION(X)                                                 \
+  X(double, step_rad, 3.0 * kPi / 180.0,                                               \
+    (number(Sign::Any, 0.5, 30.0).in_degrees("transit_step_deg")), "transit step (°)", \
+    "the increment of the arms' joint grid of transits")
+#define DUALARM_TRANSIT_SHORTCUTS_OPTION(X)                                                       \
+  X(bool, shortcuts, true, (kind(Kind::Boolean).keyed("transit_shortcuts")), "transit shortcuts", \
+    "straight motions of the arms tried before a transit's search")
+
+struct TransitOptions {
+  DUALARM_TRANSIT_STEP_OPTION(DUALARM_SETTINGS_FIELD)
+  DUALARM_TRANSIT_SHORTCUTS_OPTION(DUALARM_SETTINGS_FIELD)
+};
+
+struct TransitSettings : TransitOptions {
   std::array<bool, 2> moving{true, true};  // which arms move (a one-arm transit moves one)
   long max_expansions = 2'000'000;         // search bound (work done, not time, for determinism)
-  // Before the grid, straight motions with joints either way round and the arms together or in
-  // turn (the paper: the grid search alone; these cost a few motion checks and often suffice).
-  bool shortcuts = true;
 };
+
+/// The settings of a transit with `options`, both arms moving, bounded by `max_expansions`.
+TransitSettings transit_settings(const TransitOptions& options, long max_expansions);
 
 /// The waypoints begin with `from` exactly and end with the configuration reached: `to` on every
 /// limited joint and on the arm that does not move, and `to` plus whole turns on the joints

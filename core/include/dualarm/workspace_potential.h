@@ -3,6 +3,7 @@
 /// one configuration-space potential (background notes 2.2 and 2.4).
 
 #include "dualarm/scene.h"
+#include "dualarm/settings_field.h"
 
 #include <cstdint>
 #include <functional>
@@ -59,7 +60,19 @@ enum class Arbitration {
   Sum,         // sum_j V_j: simple, but the points compete and make more local minima
 };
 
+// The plan options of the arbitration, which Planners 1 and 3 hold, one row each:
+// X(type, name, default, row, label, doc) (settings_field.h).
+#define DUALARM_ARBITRATION_OPTIONS(X)                                                            \
+  X(Arbitration, rule, Arbitration::MinPlusMax, (choice(kArbitrationNames).keyed("arbitration")), \
+    "arbitration", "how the potentials of the bar's two ends combine")                            \
+  X(double, epsilon, 0.1, (number(Sign::NonNegative, {}, 1.0).keyed("arbitration_epsilon")),      \
+    "epsilon", "the weight of the trailing end in min_plus_max")
+
+struct ArbitrationOptions {
+  DUALARM_ARBITRATION_OPTIONS(DUALARM_SETTINGS_FIELD)
+};
+
 /// Combines the control points' potentials (kUnreached stays unreachable: returns +infinity).
-double arbitrate(Arbitration rule, double epsilon, double va, double vb);
+double arbitrate(const ArbitrationOptions& how, double va, double vb);
 
 }  // namespace dualarm
