@@ -80,3 +80,10 @@ endif()
 
 # nlohmann/json is the heaviest header the core parses: once per build, not once per file.
 target_precompile_headers(dualarm_core PRIVATE <nlohmann/json.hpp>)
+
+# Planner 1's bar search asks its grasp-type tests and its potential at every neighbour of every
+# cell it expands: compiled as one translation unit they inline, as they did in one file, while
+# each keeps its own file (docs/decisions.md). The other files are compiled one by one.
+set_target_properties(dualarm_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_source_files_properties(src/planner1_bar_search.cpp src/planner1_grasps.cpp
+                            src/planner1_potential.cpp PROPERTIES UNITY_GROUP planner1_search)

@@ -294,18 +294,20 @@ struct SliceBuilder {
     bool wall_unsure = mark(wall_row.data(), ax, make_span(x_lo - band, x_lo + band), kUnsure);
     wall_unsure =
         mark(wall_row.data(), ax, make_span(x_hi - band, x_hi + band), kUnsure) || wall_unsure;
+    // locals, since the stores through `st` may alias every member
+    const int nx = ax.n;
+    const std::uint8_t* wall = wall_row.data();
     for (int j = 0; j < ay.n; ++j) {
       const double y = row_y[static_cast<std::size_t>(j)];
-      std::uint8_t* row = st + static_cast<std::size_t>(j) * ax.n;
-      const std::uint8_t* in = inside.data() + static_cast<std::size_t>(j) * ax.n;
+      std::uint8_t* row = st + static_cast<std::size_t>(j) * nx;
+      const std::uint8_t* in = inside.data() + static_cast<std::size_t>(j) * nx;
       std::uint8_t extra = 0;
       if (y < y_lo - band || y > y_hi + band) {
         extra = kHit;
       } else if (y < y_lo + band || y > y_hi - band) {
         extra = kUnsure;
       }
-      for (int i = 0; i < ax.n; ++i)
-        row[i] = static_cast<std::uint8_t>(in[i] | wall_row[i] | extra);
+      for (int i = 0; i < nx; ++i) row[i] = static_cast<std::uint8_t>(in[i] | wall[i] | extra);
       unsure_row[static_cast<std::size_t>(j)] = wall_unsure || extra == kUnsure ? 1 : 0;
     }
   }
@@ -313,13 +315,19 @@ struct SliceBuilder {
   // The obstacles: per edge, the rows its grown sweep reaches, one interval each. False when
   // `poll` said stop.
   bool mark_obstacles(std::uint8_t* st, const Vec2& h, Poll& poll) {
+    // locals, since the stores through `st` may alias every member
+    const int nx = ax.n;
+    const double out_rho = rho_out;
+    const double in_rho = rho_in;
+    const double half_band = band;
+    const bool grown = grow_inner;
     for (const Obstacle& o : scene.obstacles) {
       const std::size_t n = o.polygon.size();
       for (std::size_t e = 0; e < n; ++e) {
         const Sweep sw = make_sweep(o.polygon[e], o.polygon[(e + 1) % n], h);
         int j0 = 0;
         int j1 = -1;
-        cells_in(ay, sw.y_lo - rho_out, sw.y_hi + rho_out, j0, j1);
+        cells_in(ay, sw.y_lo - out_rho, sw.y_hi + out_rho, j0, j1);
         // One row more each way: rows the rounding might have dropped are free anyway.
         j0 = std::max(j0 - 1, 0);
         j1 = std::min(j1 + 1, ay.n - 1);
@@ -328,10 +336,10 @@ struct SliceBuilder {
           const double y = row_y[static_cast<std::size_t>(j)];
           Span out;
           Span in;
-          grown_spans(sw, rho_out, rho_in, y, out, in);
+          grown_spans(sw, out_rho, in_rho, y, out, in);
           if (out.empty()) continue;
-          if (!grow_inner) in = shrunk_span(sw, band, y);
-          std::uint8_t* row = st + static_cast<std::size_t>(j) * ax.n;
+          if (!grown) in = shrunk_span(sw, half_band, y);
+          std::uint8_t* row = st + static_cast<std::size_t>(j) * nx;
           bool unsure = false;
           if (in.empty()) {
             unsure = mark(row, ax, out, kUnsure);
@@ -351,13 +359,14 @@ struct SliceBuilder {
   // midpoint inside an obstacle counts only away from every edge's band, where the scanline is
   // exact. False when `poll` said stop.
   bool settle(std::uint8_t* st, int k, double margin_m, Poll& poll) {
+    const int nx = ax.n;  // a local, since the stores through `st` may alias every member
     for (int j = 0; j < ay.n; ++j) {
-      std::uint8_t* row = st + static_cast<std::size_t>(j) * ax.n;
+      std::uint8_t* row = st + static_cast<std::size_t>(j) * nx;
       if (unsure_row[static_cast<std::size_t>(j)] == 0) {
-        for (int i = 0; i < ax.n; ++i) row[i] = row[i] == 0 ? 1 : 0;
+        for (int i = 0; i < nx; ++i) row[i] = row[i] == 0 ? 1 : 0;
         continue;
       }
-      for (int i = 0; i < ax.n; ++i) {
+      for (int i = 0; i < nx; ++i) {
         const std::uint8_t m = row[i];
         if ((m & kHit) == 0 && (m & kUnsure) != 0) {
           if (poll.stop_after(kWorkPerExactCheck)) return false;

@@ -151,13 +151,17 @@ bool BarSearcher::expand(std::int32_t id) {
   const std::int64_t cur_cell = g_.index(cur.i, cur.j, cur.k);
   current_ = cache_.get(cur_cell, [&](GraspSet& set) { cell_set(cur, set); });
   bool found = false;
+  const int nx = g_.spec.nx;
+  const int ny = g_.spec.ny;
+  const int nt = g_.spec.ntheta;
+  const std::uint8_t* free = g_.free.data();
   for (const auto& d : kSteps) {
     const int i = cur.i + d[0];
     const int j = cur.j + d[1];
-    if (i < 0 || i >= g_.spec.nx || j < 0 || j >= g_.spec.ny) continue;
-    const int k = detail::wrapped_index(cur.k + d[2], g_.spec.ntheta);
+    if (i < 0 || i >= nx || j < 0 || j >= ny) continue;
+    const int k = detail::wrapped_index(cur.k + d[2], nt);
     const std::int64_t at = g_.index(i, j, k);
-    if (g_.free[static_cast<std::size_t>(at)] == 0) continue;
+    if (free[static_cast<std::size_t>(at)] == 0) continue;
     const TypeMask seen = visited_.get(at);
     if (seen == 0xFF) continue;
     Node n{i, j, k, id, 0};

@@ -50,9 +50,16 @@ class BestFirstQueue {
   std::uint64_t pushes_ = 0;
 };
 
-/// `v` on a wrapped axis of `n` cells: in [0, n) for any v, negative ones included.
+/// `v` on a wrapped axis of `n` cells: in [0, n) for any v, negative ones included. A step off
+/// either end, the common case in the searches' inner loops, costs no division.
 template <class Int>
 constexpr Int wrapped_index(Int v, Int n) {
+  if (v >= n) {
+    v -= n;
+  } else if (v < 0) {
+    v += n;
+  }
+  if (v >= 0 && v < n) return v;
   return ((v % n) + n) % n;
 }
 

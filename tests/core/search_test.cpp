@@ -42,6 +42,11 @@ TEST_CASE("a wrapped index is in [0, n) on both sides of the axis", "[search]") 
   CHECK(wrapped_index(-1, 120) == 119);
   CHECK(wrapped_index(-241L, 120L) == 119L);
   CHECK(wrapped_index(365, 120) == 5);
+  CHECK(wrapped_index(239, 120) == 119);
+  CHECK(wrapped_index(240, 120) == 0);
+  CHECK(wrapped_index(-120, 120) == 0);
+  CHECK(wrapped_index(-121, 120) == 119);
+  for (int v = -500; v <= 500; ++v) CHECK(wrapped_index(v, 7) == ((v % 7) + 7) % 7);
 }
 
 TEST_CASE("a phase timer records its time under its name and polls the context", "[search]") {
