@@ -5,6 +5,7 @@
 #include "planner1_grasps.h"
 #include "search.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -51,19 +52,28 @@ class CellTypes {
     const std::uint64_t h = static_cast<std::uint64_t>(cell) * 0x9E3779B97F4A7C15ull;
     return static_cast<std::size_t>(h >> 20) & (slots_.size() - 1);
   }
-  // False when the context said stop during the rehash.
+  // False when the context said stop during the rehash. The new table is filled a slice at a
+  // time between polls: its first touch alone takes tens of milliseconds at millions of slots.
   bool grow() {
-    std::vector<Slot> old(slots_.size() * 2);
+    constexpr std::size_t kSlice = std::size_t{1} << 16;
+    const std::size_t bigger = slots_.size() * 2;
+    std::vector<Slot> old;
+    old.reserve(bigger);
+    while (old.size() < bigger) {
+      if (!phase_.keep_going(0.25)) return abandon();
+      old.resize(std::min(bigger, old.size() + kSlice));
+    }
     old.swap(slots_);
     size_ = 0;
     for (std::size_t i = 0; i < old.size(); ++i) {
-      if ((i & 0xFFFF) == 0xFFFF && !phase_.keep_going(0.25)) {
-        abandoned_ = true;
-        return false;
-      }
+      if ((i & (kSlice - 1)) == kSlice - 1 && !phase_.keep_going(0.25)) return abandon();
       if (old[i].cell != kEmpty) add(old[i].cell, old[i].types);
     }
     return true;
+  }
+  bool abandon() {
+    abandoned_ = true;
+    return false;
   }
   std::vector<Slot> slots_;
   std::size_t size_ = 0;
