@@ -63,6 +63,7 @@ add_library(dualarm_core STATIC
   src/trajectory_sampling.cpp
   src/transit.cpp
   src/transit_grid.cpp
+  src/transit_rrt.cpp
   src/validity.cpp
   src/workspace_potential.cpp
 )

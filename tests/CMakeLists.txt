@@ -42,6 +42,7 @@ set(DUALARM_TEST_SOURCES
   core/trajectory_path_test.cpp
   core/trajectory_plot_test.cpp
   core/transit_test.cpp
+  core/transit_rrt_test.cpp
   core/validity_test.cpp
   core/workspace_potential_test.cpp
 )

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <vector>
@@ -105,6 +106,25 @@ bool shortcut_transit(const TransitProblem& problem, PlanContext& context, Trans
 /// max_expansions are spent and when no path exists on the grid. It asks straight_transit's
 /// question only at nodes other than `from`: run it after straight_transit.
 bool grid_transit(const TransitProblem& problem, PlanContext& context, TransitResult& result);
+
+/// The sampling strategy's bounds. The paper is silent; RRT-Connect's usual choices.
+struct RrtSettings {
+  long max_samples = 20'000;    // samples drawn before it gives up: work, not time
+  double range_fraction = 0.2;  // the longest extension, of the joint space's extent (OMPL's 0.2)
+};
+
+/// Bidirectional RRT (RRT-Connect, Kuffner and LaValle) in the moving joints' space: a tree from
+/// each end, each extension a straight motion of at most the range that Validity proves free,
+/// joints with stops sampled within them and joints without stop wrapping (the path may take
+/// either way round). Each sample extends one tree towards it, then the other tree towards the
+/// new node until it is reached or blocked; the trees swap roles every sample. The path found is
+/// shortened greedily (from each waypoint, the farthest later one its straight motion reaches).
+/// The same problem, settings and seed give the same path on every platform. Polls `context` at
+/// every sample; false when the samples are spent or the context stops it.
+bool rrt_transit(const TransitProblem& problem, const RrtSettings& settings, std::uint64_t seed,
+                 PlanContext& context, TransitResult& result);
+/// rrt_transit as a strategy behind the door, drawing from `seed` at every question.
+TransitStrategy rrt_strategy(std::uint64_t seed, const RrtSettings& settings = {});
 
 /// Searches a collision-free motion of the arms from `from` to `to` with the paper's strategies in
 /// turn: straight_transit, shortcut_transit (with settings.shortcuts), grid_transit. found =
