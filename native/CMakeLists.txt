@@ -16,6 +16,11 @@ find_package(Threads REQUIRED)
 target_link_libraries(dualarm_stop_latency PRIVATE dualarm_core dualarm_warnings Threads::Threads)
 target_compile_definitions(dualarm_stop_latency PRIVATE DUALARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Transit queries alone: the paper's door against the sampling strategy (docs/benchmarks.md).
+add_executable(dualarm_transit_bench transit_bench.cpp bench_table.cpp)
+target_link_libraries(dualarm_transit_bench PRIVATE dualarm_core dualarm_warnings)
+target_compile_definitions(dualarm_transit_bench PRIVATE DUALARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The bench tables, unit-tested on their own (they are the CLI's, not the core's).
 if(DUALARM_TESTS)
   find_package(Catch2 2.13 REQUIRED)
