@@ -20,6 +20,17 @@ target_compile_definitions(dualarm_stop_latency PRIVATE DUALARM_SOURCE_DIR="${PR
 add_executable(dualarm_transit_bench transit_bench.cpp bench_table.cpp)
 target_link_libraries(dualarm_transit_bench PRIVATE dualarm_core dualarm_warnings)
 target_compile_definitions(dualarm_transit_bench PRIVATE DUALARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# With Debian's libompl-dev installed, the bench also times OMPL's RRTConnect on the same queries:
+# a peer benchmark only, never a dependency of the product.
+find_package(ompl QUIET)
+if(OMPL_FOUND)
+  target_compile_definitions(dualarm_transit_bench PRIVATE DUALARM_OMPL=1)
+  target_include_directories(dualarm_transit_bench SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  # OMPL's own library: the Boost libraries it names are its runtime's, not the bench's
+  set(dualarm_ompl_libraries ${OMPL_LIBRARIES})
+  list(FILTER dualarm_ompl_libraries INCLUDE REGEX "ompl")
+  target_link_libraries(dualarm_transit_bench PRIVATE ${dualarm_ompl_libraries})
+endif()
 
 # The bench tables, unit-tested on their own (they are the CLI's, not the core's).
 if(DUALARM_TESTS)

@@ -5,7 +5,11 @@
 // (figure-1 with its first arm's last two links made one). Each query joins two random free
 // configurations of both arms, drawn from the seed. It prints, per set and door, how many were
 // found, the median and 95th percentile of the time per query (every query, found or not) and the
-// median joint travel of the paths found. It prints figures and exits 0 whatever they are.
+// median joint travel of the paths found. The two strategies alone are timed too, without the
+// door's straight motions and shortcuts: RRT-Connect, and, when OMPL was found at build time
+// (DUALARM_OMPL, a peer benchmark only, never the product's dependency), OMPL's RRTConnect given
+// the same Validity for states and motions; their speeds are compared on the queries both solve.
+// It prints figures and exits 0 whatever they are.
 
 #include "bench_table.h"
 #include "dualarm/api.h"
@@ -29,7 +33,21 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
+
+#if DUALARM_OMPL
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/config.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <memory>
+#endif
 
 namespace dualarm::cli {
 namespace {
@@ -101,10 +119,11 @@ double joint_travel(const std::vector<Config>& path) {
   return sum;
 }
 
-struct DoorFigures {
-  int found = 0;
-  std::vector<double> ms;
-  std::vector<double> travel;  // rad, of the paths found
+// One door's answer to one query.
+struct Answer {
+  bool found = false;
+  double ms = 0.0;
+  double travel = 0.0;  // rad, of the path found
 };
 
 struct Options {
@@ -112,26 +131,168 @@ struct Options {
   std::uint64_t seed = 1;
   long grid_expansions = 200'000;
   long rrt_samples = RrtSettings{}.max_samples;
+  double ompl_seconds = 1.0;
 };
 
-void time_query(const Validity& v, const Config& a, const Config& b, const TransitSettings& ts,
-                std::span<const TransitStrategy> strategies, DoorFigures& out) {
-  PlanContext context(1, 600.0);
+template <class Solve>
+Answer timed(Solve&& solve) {
+  Answer a;
+  std::vector<Config> path;
   const Clock::time_point t0 = Clock::now();
-  const TransitResult r = plan_transit(v, a, b, ts, strategies, context);
-  out.ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-  if (!r.found) return;
-  ++out.found;
-  out.travel.push_back(joint_travel(r.waypoints));
+  a.found = solve(path);
+  a.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  if (a.found) a.travel = joint_travel(path);
+  return a;
 }
 
-std::string row(const std::string& door, const DoorFigures& f, int queries) {
-  char line[160];
-  const std::string travel =
-      f.travel.empty() ? "-" : std::to_string(spread_of(f.travel).median).substr(0, 6);
-  std::snprintf(line, sizeof line, "  %-10s %3d / %-3d %12.3f %12.3f %12s\n", door.c_str(), f.found,
-                queries, spread_of(f.ms).median, percentile_of(f.ms, 95.0), travel.c_str());
+Answer door(const Validity& v, const Config& a, const Config& b, const TransitSettings& ts,
+            std::span<const TransitStrategy> strategies) {
+  return timed([&](std::vector<Config>& path) {
+    PlanContext context(1, 600.0);
+    TransitResult r = plan_transit(v, a, b, ts, strategies, context);
+    path = std::move(r.waypoints);
+    return r.found;
+  });
+}
+
+#if DUALARM_OMPL
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+// The moving joints as an OMPL state, one subspace each: SO2 without stops, an interval with.
+Config config_of(const TransitProblem& p, const ob::State* state) {
+  Config c = p.from;
+  const auto* s = state->as<ob::CompoundState>();
+  for (std::size_t j = 0; j < p.joints.size(); ++j) {
+    const TransitJoint& g = p.joints[j];
+    const auto k = static_cast<unsigned>(j);
+    c.arms[g.arm][g.index] = g.limited ? s->as<ob::RealVectorStateSpace::StateType>(k)->values[0]
+                                       : s->as<ob::SO2StateSpace::StateType>(k)->value;
+  }
+  return c;
+}
+
+// Motions as OMPL interpolates them (SO2 the short way), proven by the same Validity.
+class ValidityMotions : public ob::MotionValidator {
+ public:
+  ValidityMotions(const ob::SpaceInformationPtr& si, const TransitProblem& p)
+      : ob::MotionValidator(si), p_(p) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const Config a = config_of(p_, s1);
+    Config b = config_of(p_, s2);
+    for (const TransitJoint& g : p_.joints) {
+      double& q = b.arms[g.arm][g.index];
+      if (!g.limited) q = a.arms[g.arm][g.index] + wrap_angle(q - a.arms[g.arm][g.index]);
+    }
+    return p_.validity.is_motion_free(a, b);
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last_valid) const override {
+    if (checkMotion(s1, s2)) return true;
+    if (last_valid.first != nullptr) si_->copyState(last_valid.first, s1);
+    last_valid.second = 0.0;
+    return false;
+  }
+
+ private:
+  const TransitProblem& p_;
+};
+
+Answer ompl_rrt_connect(const TransitProblem& p, double seconds) {
+  auto space = std::make_shared<ob::CompoundStateSpace>();
+  for (const TransitJoint& g : p.joints) {
+    if (g.limited) {
+      auto r = std::make_shared<ob::RealVectorStateSpace>(1);
+      r->setBounds(g.lo, g.hi);
+      space->addSubspace(r, 1.0);
+    } else {
+      space->addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
+    }
+  }
+  og::SimpleSetup setup(space);
+  const ob::SpaceInformationPtr si = setup.getSpaceInformation();
+  setup.setStateValidityChecker(
+      [&p](const ob::State* s) { return p.validity.is_free(config_of(p, s)); });
+  si->setMotionValidator(std::make_shared<ValidityMotions>(si, p));
+  ob::ScopedState<> start(space);
+  ob::ScopedState<> goal(space);
+  for (std::size_t j = 0; j < p.joints.size(); ++j) {
+    const TransitJoint& g = p.joints[j];
+    start[static_cast<unsigned>(j)] = g.limited ? g.from : wrap_angle(g.from);
+    goal[static_cast<unsigned>(j)] = g.limited ? g.to : wrap_angle(g.to);
+  }
+  setup.setStartAndGoalStates(start, goal);
+  setup.setPlanner(std::make_shared<og::RRTConnect>(si));
+  setup.setup();
+  return timed([&](std::vector<Config>& path) {
+    const bool found = setup.solve(seconds) == ob::PlannerStatus::EXACT_SOLUTION;
+    if (!found) return false;
+    for (const ob::State* s : setup.getSolutionPath().getStates()) {
+      Config c = config_of(p, s);
+      if (!path.empty()) {  // unwrapped, so that the travel is the motion's
+        for (const TransitJoint& g : p.joints) {
+          if (g.limited) continue;
+          const double before = path.back().arms[g.arm][g.index];
+          c.arms[g.arm][g.index] = before + wrap_angle(c.arms[g.arm][g.index] - before);
+        }
+      }
+      path.push_back(std::move(c));
+    }
+    return true;
+  });
+}
+#endif
+
+struct Door {
+  std::string name;
+  std::vector<Answer> answers;
+};
+
+std::string row(const Door& d) {
+  std::vector<double> ms;
+  std::vector<double> travel;
+  int found = 0;
+  for (const Answer& a : d.answers) {
+    ms.push_back(a.ms);
+    if (!a.found) continue;
+    ++found;
+    travel.push_back(a.travel);
+  }
+  char line[200];
+  const std::string t =
+      travel.empty() ? "-" : std::to_string(spread_of(travel).median).substr(0, 6);
+  std::snprintf(line, sizeof line, "  %-11s %3d / %-3zu %12.3f %12.3f %11s\n", d.name.c_str(),
+                found, d.answers.size(), spread_of(ms).median, percentile_of(ms, 95.0), t.c_str());
   return line;
+}
+
+// The medians of two doors over the queries both solved, and their ratio.
+std::string versus(const Door& a, const Door& b) {
+  std::vector<double> ma;
+  std::vector<double> mb;
+  for (std::size_t q = 0; q < a.answers.size(); ++q) {
+    if (!a.answers[q].found || !b.answers[q].found) continue;
+    ma.push_back(a.answers[q].ms);
+    mb.push_back(b.answers[q].ms);
+  }
+  if (ma.empty()) return "  " + a.name + " against " + b.name + ": no query solved by both\n";
+  char line[240];
+  std::snprintf(line, sizeof line,
+                "  on the %zu queries both solved: %s %.3f ms, %s %.3f ms median; %s / %s %.2f\n",
+                ma.size(), a.name.c_str(), spread_of(ma).median, b.name.c_str(),
+                spread_of(mb).median, b.name.c_str(), a.name.c_str(),
+                spread_of(mb).median / std::max(spread_of(ma).median, 1e-9));
+  return line;
+}
+
+Answer rrt_alone(const TransitProblem& problem, const RrtSettings& rrt, std::uint64_t seed) {
+  return timed([&](std::vector<Config>& path) {
+    PlanContext context(1, 600.0);
+    TransitResult r;
+    const bool found = rrt_transit(problem, rrt, seed, context, r);
+    path = std::move(r.waypoints);
+    return found;
+  });
 }
 
 void bench_set(const QuerySet& set, const Options& o) {
@@ -141,28 +302,34 @@ void bench_set(const QuerySet& set, const Options& o) {
   ts.max_expansions = o.grid_expansions;
   RrtSettings rrt;
   rrt.max_samples = o.rrt_samples;
+  const std::uint64_t rrt_seed = derive_seed(o.seed, 2);
   const std::array<TransitStrategy, 3> paper{straight_transit, shortcut_transit, grid_transit};
   const std::array<TransitStrategy, 3> sampling{straight_transit, shortcut_transit,
-                                                rrt_strategy(derive_seed(o.seed, 2), rrt)};
-  DoorFigures grid;
-  DoorFigures rrt_figures;
-  int asked = 0;
+                                                rrt_strategy(rrt_seed, rrt)};
+  std::vector<Door> doors{{"grid", {}}, {"rrt", {}}, {"rrt alone", {}}};
+#if DUALARM_OMPL
+  doors.push_back({"ompl alone", {}});
+#endif
   for (int q = 0; q < o.queries; ++q) {
     Config a;
     Config b;
     if (!random_free(v, set.scene, rng, a) || !random_free(v, set.scene, rng, b)) break;
-    ++asked;
-    time_query(v, a, b, ts, paper, grid);
-    time_query(v, a, b, ts, sampling, rrt_figures);
+    doors[0].answers.push_back(door(v, a, b, ts, paper));
+    doors[1].answers.push_back(door(v, a, b, ts, sampling));
+    const TransitProblem problem = transit_problem(v, a, b, ts);
+    doors[2].answers.push_back(rrt_alone(problem, rrt, rrt_seed));
+#if DUALARM_OMPL
+    doors[3].answers.push_back(ompl_rrt_connect(problem, o.ompl_seconds));
+#endif
   }
-  std::cout << set.name << ": " << asked << " queries\n"
-            << "  door        found    median ms       p95 ms  travel rad\n"
-            << row("grid", grid, asked) << row("rrt", rrt_figures, asked);
-  if (asked > 0) {
-    const double ratio =
-        spread_of(grid.ms).median / std::max(spread_of(rrt_figures.ms).median, 1e-9);
-    std::printf("  median time, grid / rrt: %.2f\n\n", ratio);
-  }
+  std::cout << set.name << ": " << doors[0].answers.size() << " queries\n"
+            << "  door           found    median ms       p95 ms  travel rad\n";
+  for (const Door& d : doors) std::cout << row(d);
+  std::cout << versus(doors[1], doors[0]);
+#if DUALARM_OMPL
+  std::cout << versus(doors[2], doors[3]);
+#endif
+  std::cout << '\n';
 }
 
 int run(int argc, char** argv) {
@@ -178,16 +345,27 @@ int run(int argc, char** argv) {
       o.grid_expansions = std::max(1L, std::atol(argv[++a]));
     } else if (arg == "--rrt-samples" && has_value) {
       o.rrt_samples = std::max(1L, std::atol(argv[++a]));
+    } else if (arg == "--ompl-seconds" && has_value) {
+      o.ompl_seconds = std::max(0.001, std::atof(argv[++a]));
     } else {
       std::cerr << "usage: dualarm_transit_bench [--queries N] [--seed S] [--grid-expansions N]\n"
                    "                             [--rrt-samples N]\n"
                    "  --queries N          random free pairs per set (default 30)\n"
                    "  --seed S             the queries' and RRT's seed (default 1)\n"
                    "  --grid-expansions N  the grid search's bound per query (default 200000)\n"
-                   "  --rrt-samples N      RRT-Connect's bound per query (default 20000)\n";
+                   "  --rrt-samples N      RRT-Connect's bound per query (default 20000)\n"
+                   "  --ompl-seconds T     OMPL's time limit per query, when built with it "
+                   "(default 1)\n";
       return 2;
     }
   }
+#if DUALARM_OMPL
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(derive_seed(o.seed, 3)));
+  std::cout << "with OMPL " << OMPL_MAJOR_VERSION << '.' << OMPL_MINOR_VERSION << '.'
+            << OMPL_PATCH_VERSION << "'s RRTConnect (seeded, " << o.ompl_seconds
+            << " s per query)\n";
+#endif
   std::cout << "dualarm transit bench: " << o.queries << " queries per set, seed " << o.seed
             << ", grid bound " << o.grid_expansions << " expansions, rrt bound " << o.rrt_samples
             << " samples\n"
