@@ -64,6 +64,7 @@ class Rrt {
   std::vector<Config> joined(const Tree& from_tree, const Tree& to_tree, std::size_t a,
                              std::size_t b) const;
   bool shortcut(std::vector<Config>& path) const;
+  void shorten(std::vector<Config>& path, PlanContext& context);
   Config config_of(const std::vector<double>& v) const;
 
   const TransitProblem& problem_;
@@ -213,6 +214,54 @@ bool Rrt::shortcut(std::vector<Config>& path) const {
   return true;
 }
 
+// The configuration at fraction f of the straight motion a -> b.
+Config between(const Config& a, const Config& b, double f) {
+  Config c = a;
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t k = 0; k < c.arms[i].size(); ++k) {
+      c.arms[i][k] = a.arms[i][k] + f * (b.arms[i][k] - a.arms[i][k]);
+    }
+  }
+  return c;
+}
+
+double travel(const Config& a, const Config& b) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t k = 0; k < a.arms[i].size(); ++k) sum += std::abs(b.arms[i][k] - a.arms[i][k]);
+  }
+  return sum;
+}
+
+// Random partial shortcuts: two points drawn on two motions of the path are joined straight when
+// that is shorter in joint travel and its three motions are proven free.
+void Rrt::shorten(std::vector<Config>& path, PlanContext& context) {
+  const Validity& v = problem_.validity;
+  for (int t = 0; t < settings_.shortcut_trials && path.size() > 2; ++t) {
+    if (!context.keep_going(1.0, "transit")) return;
+    const auto m = path.size() - 1;  // motions
+    auto s1 = static_cast<std::size_t>(rng_.below(m));
+    auto s2 = static_cast<std::size_t>(rng_.below(m));
+    if (s1 == s2) continue;
+    if (s1 > s2) std::swap(s1, s2);
+    const double f1 = rng_.unit();
+    const double f2 = rng_.unit();
+    Config c1 = between(path[s1], path[s1 + 1], f1);
+    Config c2 = between(path[s2], path[s2 + 1], f2);
+    double before = travel(c1, path[s1 + 1]) + travel(path[s2], c2);
+    for (std::size_t w = s1 + 1; w < s2; ++w) before += travel(path[w], path[w + 1]);
+    if (travel(c1, c2) >= before) continue;
+    if (!v.is_motion_free(c1, c2) || !v.is_motion_free(path[s1], c1) ||
+        !v.is_motion_free(c2, path[s2 + 1])) {
+      continue;
+    }
+    path.erase(path.begin() + static_cast<std::ptrdiff_t>(s1) + 1,
+               path.begin() + static_cast<std::ptrdiff_t>(s2) + 1);
+    const auto at = path.begin() + static_cast<std::ptrdiff_t>(s1) + 1;
+    path.insert(at, {std::move(c1), std::move(c2)});
+  }
+}
+
 bool Rrt::solve(PlanContext& context, TransitResult& result) {
   std::vector<double> x;
   Tree* ta = &start_;
@@ -240,6 +289,7 @@ bool Rrt::solve(PlanContext& context, TransitResult& result) {
   const std::size_t b = (from_start ? goal_ : start_).size() - 1;
   std::vector<Config> path = from_start ? joined(start_, goal_, a, b) : joined(start_, goal_, b, a);
   if (!shortcut(path)) return false;
+  shorten(path, context);
   result.waypoints = std::move(path);
   return true;
 }

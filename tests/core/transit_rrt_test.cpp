@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -27,6 +28,19 @@ TransitResult rrt(const Validity& v, const Config& from, const Config& to, std::
   r.found = rrt_transit(problem, rrt_settings, seed, context, r);
   CHECK(context.stop_status() == PlanStatus::Solved);
   return r;
+}
+
+// The sum over the motions of every joint's travel, rad.
+double path_travel(const std::vector<Config>& w) {
+  double sum = 0.0;
+  for (std::size_t k = 1; k < w.size(); ++k) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      for (std::size_t j = 0; j < w[k].arms[i].size(); ++j) {
+        sum += std::abs(w[k].arms[i][j] - w[k - 1].arms[i][j]);
+      }
+    }
+  }
+  return sum;
 }
 
 }  // namespace
@@ -70,6 +84,28 @@ TEST_CASE("RRT-Connect gives the same path for the same seed", "[transit_rrt]") 
   for (std::size_t w = 0; w < a.waypoints.size(); ++w) {
     CHECK(a.waypoints[w].arms == b.waypoints[w].arms);
   }
+}
+
+TEST_CASE("RRT-Connect's partial shortcuts shorten its path and keep it certified",
+          "[transit_rrt]") {
+  const Scene scene = parse_scene(kCrossing);
+  const Validity v(scene);
+  RrtSettings greedy_only;
+  greedy_only.shortcut_trials = 0;
+  double longer = 0.0;
+  double shorter = 0.0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const TransitResult a = rrt(v, scene.start, scene.goal, seed, greedy_only);
+    const TransitResult b = rrt(v, scene.start, scene.goal, seed);
+    require_path(scene, a, scene.start, scene.goal);
+    require_path(scene, b, scene.start, scene.goal);
+    const double ta = path_travel(a.waypoints);
+    const double tb = path_travel(b.waypoints);
+    CHECK(tb <= ta + 1e-12);  // the same tree: each accepted shortcut is shorter
+    longer += ta;
+    shorter += tb;
+  }
+  CHECK(shorter < longer);
 }
 
 TEST_CASE("RRT-Connect moves only the arms the problem moves", "[transit_rrt]") {

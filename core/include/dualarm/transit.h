@@ -111,6 +111,7 @@ bool grid_transit(const TransitProblem& problem, PlanContext& context, TransitRe
 struct RrtSettings {
   long max_samples = 20'000;    // samples drawn before it gives up: work, not time
   double range_fraction = 0.2;  // the longest extension, of the joint space's extent (OMPL's 0.2)
+  int shortcut_trials = 100;    // random partial shortcuts of the path found
 };
 
 /// Bidirectional RRT (RRT-Connect, Kuffner and LaValle) in the moving joints' space: a tree from
@@ -118,7 +119,9 @@ struct RrtSettings {
 /// joints with stops sampled within them and joints without stop wrapping (the path may take
 /// either way round). Each sample extends one tree towards it, then the other tree towards the
 /// new node until it is reached or blocked; the trees swap roles every sample. The path found is
-/// shortened greedily (from each waypoint, the farthest later one its straight motion reaches).
+/// shortened greedily (from each waypoint, the farthest later one its straight motion reaches),
+/// then by random partial shortcuts (two points on two of its motions joined straight when that
+/// is shorter in joint travel).
 /// The same problem, settings and seed give the same path on every platform. Polls `context` at
 /// every sample; false when the samples are spent or the context stops it.
 bool rrt_transit(const TransitProblem& problem, const RrtSettings& settings, std::uint64_t seed,
