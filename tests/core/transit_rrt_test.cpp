@@ -3,6 +3,7 @@
 
 #include "dualarm/transit.h"
 
+#include "dualarm/plan_io.h"
 #include "dualarm/random.h"
 #include "transit_support.h"
 
@@ -106,6 +107,27 @@ TEST_CASE("RRT-Connect's partial shortcuts shorten its path and keep it certifie
     shorter += tb;
   }
   CHECK(shorter < longer);
+}
+
+TEST_CASE("RRT-Connect gives the same path natively and in wasm", "[transit_rrt]") {
+  // Golden: a change to the draws, the trees, the shortcuts or the arithmetic shows here, in both
+  // builds.
+  const auto digest = [](const char* text, std::uint64_t seed) {
+    const Scene scene = parse_scene(text);
+    const Validity v(scene);
+    const TransitResult r = rrt(v, scene.start, scene.goal, seed);
+    REQUIRE(r.found);
+    Plan plan;
+    plan.status = PlanStatus::Solved;
+    PlanSegment seg;
+    seg.kind = SegmentKind::TwoArmTransit;
+    seg.waypoints = r.waypoints;
+    plan.segments = {seg};
+    return plan_digest(plan);
+  };
+  CHECK(digest(kCrossing, 11) == "d24e3ee5d10465cc");
+  CHECK(digest(kLimited, 7) == "d539a5c693c06b9c");
+  CHECK(digest(kWrap, 3) == "dc5836b892768de0");
 }
 
 TEST_CASE("RRT-Connect moves only the arms the problem moves", "[transit_rrt]") {
