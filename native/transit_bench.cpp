@@ -6,7 +6,8 @@
 // configurations of both arms, drawn from the seed. It prints, per set and door, how many were
 // found, the median and 95th percentile of the time per query (every query, found or not) and the
 // median joint travel of the paths found. The two strategies alone are timed too, without the
-// door's straight motions and shortcuts: RRT-Connect, and, when OMPL was found at build time
+// door's straight motions and shortcuts: RRT-Connect (with its greedy shortcuts but not its
+// partial ones, as OMPL's path is not simplified either), and, when OMPL was found at build time
 // (DUALARM_OMPL, a peer benchmark only, never the product's dependency), OMPL's RRTConnect given
 // the same Validity for states and motions; their speeds are compared on the queries both solve.
 // It prints figures and exits 0 whatever they are.
@@ -317,7 +318,9 @@ void bench_set(const QuerySet& set, const Options& o) {
     doors[0].answers.push_back(door(v, a, b, ts, paper));
     doors[1].answers.push_back(door(v, a, b, ts, sampling));
     const TransitProblem problem = transit_problem(v, a, b, ts);
-    doors[2].answers.push_back(rrt_alone(problem, rrt, rrt_seed));
+    RrtSettings raw = rrt;
+    raw.shortcut_trials = 0;
+    doors[2].answers.push_back(rrt_alone(problem, raw, rrt_seed));
 #if DUALARM_OMPL
     doors[3].answers.push_back(ompl_rrt_connect(problem, o.ompl_seconds));
 #endif

@@ -16,16 +16,22 @@
 namespace dualarm {
 namespace {
 
-// One tree: the moving joints of each node, flat, and each node's parent (-1 at the root).
+// One tree: the moving joints of each node, flat, as the path takes them and within (-pi, pi] on
+// the joints without stop (for the nearest-node scan), and each node's parent (-1 at the root).
 struct Tree {
   std::size_t dims = 0;
   std::vector<double> q;
+  std::vector<double> wrapped;
   std::vector<std::int32_t> parent;
 
   std::size_t size() const { return parent.size(); }
   const double* at(std::size_t k) const { return q.data() + k * dims; }
-  void add(const double* v, std::int32_t p) {
+  const double* wrapped_at(std::size_t k) const { return wrapped.data() + k * dims; }
+  void add(const double* v, std::int32_t p, const std::vector<TransitJoint>& joints) {
     q.insert(q.end(), v, v + dims);
+    for (std::size_t j = 0; j < dims; ++j) {
+      wrapped.push_back(joints[j].limited ? v[j] : wrap_angle(v[j]));
+    }
     parent.push_back(p);
   }
   // The nodes from the root to node k, each a copy of its joints.
@@ -40,6 +46,13 @@ struct Tree {
 };
 
 enum class Grow { Trapped, Advanced, Reached };
+
+// A difference of two angles within (-pi, pi], within (-pi, pi] again.
+inline double folded(double e) {
+  if (e > kPi) return e - kTwoPi;
+  if (e < -kPi) return e + kTwoPi;
+  return e;
+}
 
 // One answer of the strategy: the problem's moving joints, the two trees and the draws.
 class Rrt {
@@ -75,6 +88,7 @@ class Rrt {
   Tree start_;
   Tree goal_;
   std::vector<double> scratch_;
+  std::vector<double> target_wrapped_;
   Config a_;
   Config b_;
 };
@@ -100,8 +114,8 @@ Rrt::Rrt(const TransitProblem& problem, const RrtSettings& settings, std::uint64
   range_ = settings.range_fraction * std::sqrt(extent2);
   start_.dims = m;
   goal_.dims = m;
-  start_.add(from.data(), -1);
-  goal_.add(to.data(), -1);
+  start_.add(from.data(), -1, joints_);
+  goal_.add(to.data(), -1, joints_);
 }
 
 double Rrt::distance2(const double* a, const double* b) const {
@@ -113,11 +127,19 @@ double Rrt::distance2(const double* a, const double* b) const {
   return sum;
 }
 
+// Over the wrapped values: v within (-pi, pi] on the joints without stop, so that a difference
+// there is within two turns and folds by one comparison (a limited joint's does not fold).
 std::size_t Rrt::nearest(const Tree& t, const double* v) const {
+  const std::size_t m = joints_.size();
   std::size_t best = 0;
   double best_d = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < t.size(); ++k) {
-    const double d = distance2(t.at(k), v);
+    const double* w = t.wrapped_at(k);
+    double d = 0.0;
+    for (std::size_t j = 0; j < m; ++j) {
+      const double e = joints_[j].limited ? v[j] - w[j] : folded(v[j] - w[j]);
+      d += e * e;
+    }
     if (d < best_d) {
       best_d = d;
       best = k;
@@ -161,10 +183,15 @@ bool Rrt::motion_free(const double* a, const double* b) {
 }
 
 Grow Rrt::extend(Tree& t, const double* target) {
-  const std::size_t near = nearest(t, target);
+  std::vector<double>& w = target_wrapped_;
+  w.assign(target, target + joints_.size());
+  for (std::size_t j = 0; j < w.size(); ++j) {
+    if (!joints_[j].limited) w[j] = wrap_angle(w[j]);
+  }
+  const std::size_t near = nearest(t, w.data());
   const bool reached = steer(t.at(near), target, scratch_);
   if (!motion_free(t.at(near), scratch_.data())) return Grow::Trapped;
-  t.add(scratch_.data(), static_cast<std::int32_t>(near));
+  t.add(scratch_.data(), static_cast<std::int32_t>(near), joints_);
   return reached ? Grow::Reached : Grow::Advanced;
 }
 
