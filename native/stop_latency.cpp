@@ -8,6 +8,7 @@
 // machine stretches them, so they judge nothing.
 
 #include "bench_table.h"
+#include "bundled_scene.h"
 #include "dualarm/api.h"
 #include "dualarm/planner1.h"
 #include "dualarm/planner2.h"
@@ -52,15 +53,6 @@ struct Case {
   Planner3Settings p3{};
   double cap_s = 1.0;  // s, the reference run's time limit: deadlines fall before it
 };
-
-Scene bundled(const std::string& relative) {
-  const std::string path = std::string(DUALARM_SOURCE_DIR) + "/" + relative;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scene(text.str());
-}
 
 Plan run_case(const Case& c, PlanContext& context) {
   switch (c.planner) {
@@ -235,28 +227,28 @@ std::vector<Case> cases(bool quick) {
   };
   const ClutterSettings clutter{};  // 1000 obstacles of 1000 vertices
   for (const char* figure : {"figure-2", "figure-3", "p1-wall"}) {
-    add(figure, 1, bundled(std::string("scenes/") + figure + ".json"), 2.0);
+    add(figure, 1, bundled_scene(std::string("scenes/") + figure + ".json"), 2.0);
   }
   Case* fine =
-      add("figure-2 at 512x512x720", 1, bundled("scenes/figure-2.json"), quick ? 1.0 : 3.0);
+      add("figure-2 at 512x512x720", 1, bundled_scene("scenes/figure-2.json"), quick ? 1.0 : 3.0);
   fine->p1.grid_x = 512;
   fine->p1.grid_y = 512;
   fine->p1.grid_theta = 720;
-  add("figure-2 + 1000x1000 clutter", 1, add_clutter(bundled("scenes/figure-2.json"), clutter),
-      quick ? 1.0 : 3.0);
+  add("figure-2 + 1000x1000 clutter", 1,
+      add_clutter(bundled_scene("scenes/figure-2.json"), clutter), quick ? 1.0 : 3.0);
 
-  add("figure-4", 2, bundled("scenes/figure-4.json"), 2.0);
+  add("figure-4", 2, bundled_scene("scenes/figure-4.json"), 2.0);
   Case* jumps = add("p2-no-swap, 100000 jump points", 2,
-                    bundled("tests/data/scenes/p2-no-swap.json"), quick ? 1.0 : 3.0);
+                    bundled_scene("tests/data/scenes/p2-no-swap.json"), quick ? 1.0 : 3.0);
   jumps->p2.max_jump_points = 100000;
-  add("figure-4 + 1000x1000 clutter", 2, add_clutter(bundled("scenes/figure-4.json"), clutter),
-      quick ? 1.0 : 3.0);
+  add("figure-4 + 1000x1000 clutter", 2,
+      add_clutter(bundled_scene("scenes/figure-4.json"), clutter), quick ? 1.0 : 3.0);
 
   for (const char* figure : {"figure-1", "figure-5"}) {
-    add(figure, 3, bundled(std::string("scenes/") + figure + ".json"), 2.0);
+    add(figure, 3, bundled_scene(std::string("scenes/") + figure + ".json"), 2.0);
   }
-  add("figure-1 + 1000x1000 clutter", 3, add_clutter(bundled("scenes/figure-1.json"), clutter),
-      quick ? 1.0 : 3.0);
+  add("figure-1 + 1000x1000 clutter", 3,
+      add_clutter(bundled_scene("scenes/figure-1.json"), clutter), quick ? 1.0 : 3.0);
   return all;
 }
 

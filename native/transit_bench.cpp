@@ -13,6 +13,7 @@
 // It prints figures and exits 0 whatever they are.
 
 #include "bench_table.h"
+#include "bundled_scene.h"
 #include "dualarm/api.h"
 #include "dualarm/random.h"
 #include "dualarm/scene_io.h"
@@ -60,18 +61,9 @@ struct QuerySet {
   Scene scene;
 };
 
-Scene bundled(const std::string& relative) {
-  const std::string path = std::string(DUALARM_SOURCE_DIR) + "/" + relative;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scene(text.str());
-}
-
 // figure-1 with one 2-link arm: its first arm's last two links made one, of their length.
 Scene mixed() {
-  Scene s = bundled("scenes/figure-1.json");
+  Scene s = bundled_scene("scenes/figure-1.json");
   Arm& arm = s.arms[0];
   arm.links = {arm.links[0], arm.links[1] + arm.links[2]};
   arm.limits.resize(2);
@@ -84,9 +76,9 @@ Scene mixed() {
 }
 
 std::vector<QuerySet> query_sets() {
-  return {{"2-link, in the plane (figure-4)", bundled("scenes/figure-4.json")},
-          {"2-link, above (figure-2)", bundled("scenes/figure-2.json")},
-          {"3-link (figure-1)", bundled("scenes/figure-1.json")},
+  return {{"2-link, in the plane (figure-4)", bundled_scene("scenes/figure-4.json")},
+          {"2-link, above (figure-2)", bundled_scene("scenes/figure-2.json")},
+          {"3-link (figure-1)", bundled_scene("scenes/figure-1.json")},
           {"2-link and 3-link (figure-1)", mixed()}};
 }
 
