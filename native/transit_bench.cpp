@@ -177,7 +177,8 @@ class ValidityMotions : public ob::MotionValidator {
       double& q = b.arms[g.arm][g.index];
       if (!g.limited) q = a.arms[g.arm][g.index] + wrap_angle(q - a.arms[g.arm][g.index]);
     }
-    return p_.validity.is_motion_free(a, b);
+    // OMPL's contract, as RRT-Connect's own: s1 is valid already
+    return p_.validity.is_free(b) && p_.validity.is_interior_free(a, b);
   }
   bool checkMotion(const ob::State* s1, const ob::State* s2,
                    std::pair<ob::State*, double>& last_valid) const override {

@@ -179,7 +179,8 @@ bool Rrt::motion_free(const double* a, const double* b) {
     a_.arms[joints_[j].arm][joints_[j].index] = a[j];
     b_.arms[joints_[j].arm][joints_[j].index] = b[j];
   }
-  return problem_.validity.is_motion_free(a_, b_);
+  // `a` is a node of a tree, free already: its end is not tested again
+  return problem_.validity.is_free(b_) && problem_.validity.is_interior_free(a_, b_);
 }
 
 Grow Rrt::extend(Tree& t, const double* target) {
@@ -327,6 +328,9 @@ bool rrt_transit(const TransitProblem& problem, const RrtSettings& settings, std
                  PlanContext& context, TransitResult& result) {
   assert(settings.range_fraction > 0.0);
   if (problem.joints.empty()) return false;
+  // the trees grow from free nodes only (the door asks a strategy with both ends free)
+  if (!problem.validity.is_free(problem.from) || !problem.validity.is_free(problem.to))
+    return false;
   Rrt rrt(problem, settings, seed);
   return rrt.solve(context, result);
 }

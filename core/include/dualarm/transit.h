@@ -123,7 +123,7 @@ struct RrtSettings {
 /// then by random partial shortcuts (two points on two of its motions joined straight when that
 /// is shorter in joint travel).
 /// The same problem, settings and seed give the same path on every platform. Polls `context` at
-/// every sample; false when the samples are spent or the context stops it.
+/// every sample; false when the samples are spent, the context stops it or an end is not free.
 bool rrt_transit(const TransitProblem& problem, const RrtSettings& settings, std::uint64_t seed,
                  PlanContext& context, TransitResult& result);
 /// rrt_transit as a strategy behind the door, drawing from `seed` at every question.
