@@ -15,6 +15,7 @@
 #include "bench_table.h"
 #include "bundled_scene.h"
 #include "dualarm/api.h"
+#include "dualarm/kinematics.h"
 #include "dualarm/random.h"
 #include "dualarm/scene_io.h"
 #include "dualarm/transit.h"
@@ -100,18 +101,6 @@ bool random_free(const Validity& v, const Scene& scene, Random& rng, Config& out
   return false;
 }
 
-double joint_travel(const std::vector<Config>& path) {
-  double sum = 0.0;
-  for (std::size_t w = 1; w < path.size(); ++w) {
-    for (std::size_t i = 0; i < 2; ++i) {
-      for (std::size_t k = 0; k < path[w].arms[i].size(); ++k) {
-        sum += std::abs(path[w].arms[i][k] - path[w - 1].arms[i][k]);
-      }
-    }
-  }
-  return sum;
-}
-
 // One door's answer to one query.
 struct Answer {
   bool found = false;
@@ -134,7 +123,7 @@ Answer timed(Solve&& solve) {
   const Clock::time_point t0 = Clock::now();
   a.found = solve(path);
   a.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-  if (a.found) a.travel = joint_travel(path);
+  if (a.found) a.travel = path_travel(path);
   return a;
 }
 

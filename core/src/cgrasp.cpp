@@ -129,8 +129,9 @@ std::optional<std::string> unusable(const Scene& scene, std::array<int, 2> pairi
   if (!s) return why;
   const double n3 = 2.0 * std::pow(static_cast<double>(s->n), 3.0);
   if (!(n3 <= static_cast<double>(settings.max_cells))) {
-    return "a C_grasp grid of " + std::to_string(s->n) + " cells per turn has more than " +
-           "max_cells (" + std::to_string(settings.max_cells) + ") cells";
+    return "a C_grasp grid of " + std::to_string(s->n) +
+           " cells per turn has more than max_cells (" + std::to_string(settings.max_cells) +
+           ") cells";
   }
   // 1.5 * cells must index the arm-2 table with a 32-bit long (wasm), whatever max_cells says
   if (n3 > kMaxCells) {

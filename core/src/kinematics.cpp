@@ -210,6 +210,20 @@ std::vector<GraspConfig> grasp_configurations(const Scene& scene, const Pose& po
   return out;
 }
 
+double joint_travel(const Config& a, const Config& b) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t j = 0; j < a.arms[i].size(); ++j) d += std::abs(a.arms[i][j] - b.arms[i][j]);
+  }
+  return d;
+}
+
+double path_travel(std::span<const Config> path) {
+  double d = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) d += joint_travel(path[k - 1], path[k]);
+  return d;
+}
+
 double nearest_equivalent(double a, double reference) {
   return a + std::round((reference - a) / kTwoPi) * kTwoPi;
 }

@@ -3,6 +3,7 @@
 // the potentials and the validity seam, constant during the search. Internal to the core.
 
 #include "dualarm/chain3.h"
+#include "dualarm/kinematics.h"
 #include "dualarm/plan.h"
 #include "dualarm/planner3.h"
 #include "dualarm/scene.h"
@@ -36,8 +37,5 @@ struct TransitPath {
 inline TransitSettings join_settings(const Planner3Settings& s, long max_expansions) {
   return transit_settings({s.transit.step_rad, true}, max_expansions);
 }
-
-// The sum of the joints' distances between a and b, rad.
-double joint_travel(const Config& a, const Config& b);
 
 }  // namespace dualarm::planner3

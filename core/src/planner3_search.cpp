@@ -75,14 +75,6 @@ void Hits::add(const CollisionResult& r) {
   }
 }
 
-double joint_travel(const Config& a, const Config& b) {
-  double d = 0.0;
-  for (std::size_t i = 0; i < 2; ++i) {
-    for (std::size_t j = 0; j < a.arms[i].size(); ++j) d += std::abs(a.arms[i][j] - b.arms[i][j]);
-  }
-  return d;
-}
-
 bool stopped(const SearchState& s) {
   return s.context.stop_status() != PlanStatus::Solved;
 }

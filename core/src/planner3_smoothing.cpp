@@ -12,9 +12,9 @@ struct SegmentBuilder {
   Random rng;
 
   void add_transit(TransitPath t) {
-    stats.before += travel(t.waypoints);
+    stats.before += path_travel(t.waypoints);
     smooth_transit(p.validity, t.waypoints, p.settings.smoothing_trials, rng, context);
-    stats.after += travel(t.waypoints);
+    stats.after += path_travel(t.waypoints);
     PlanSegment seg;
     seg.kind = t.kind;
     seg.arm = t.kind == SegmentKind::OneArmTransit ? t.arm : -1;
@@ -27,9 +27,9 @@ struct SegmentBuilder {
   bool add_transfer(std::vector<Config> pts, std::array<int, 2> pairing) {
     if (pts.size() < 2) return true;
     const ClosedChain m{p.scene, p.validity, pairing};
-    stats.before += travel(pts);
+    stats.before += path_travel(pts);
     smooth_transfer(m, pts, p.settings.smoothing_trials, rng, context);
-    stats.after += travel(pts);
+    stats.after += path_travel(pts);
     PlanSegment seg;
     seg.kind = SegmentKind::Transfer;
     seg.pairing = pairing;
@@ -40,12 +40,6 @@ struct SegmentBuilder {
 };
 
 }  // namespace
-
-double travel(const std::vector<Config>& w) {
-  double d = 0.0;
-  for (std::size_t k = 1; k < w.size(); ++k) d += joint_travel(w[k - 1], w[k]);
-  return d;
-}
 
 void smooth_transit(const Validity& validity, std::vector<Config>& w, int trials, Random& rng,
                     PlanContext& context) {

@@ -18,9 +18,6 @@
 
 namespace dualarm::planner3 {
 
-// The sum of joint_travel over a path's motions, rad.
-double travel(const std::vector<Config>& w);
-
 // The shortcuts (i, j) refused since the path last changed. A shortcut's test depends only on its
 // two ends, so a pair drawn again is refused without testing it again: the same plan, without
 // testing, say, a three-point path's one shortcut once per trial.

@@ -253,14 +253,6 @@ Config between(const Config& a, const Config& b, double f) {
   return c;
 }
 
-double travel(const Config& a, const Config& b) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < 2; ++i) {
-    for (std::size_t k = 0; k < a.arms[i].size(); ++k) sum += std::abs(b.arms[i][k] - a.arms[i][k]);
-  }
-  return sum;
-}
-
 // Random partial shortcuts: two points drawn on two motions of the path are joined straight when
 // that is shorter in joint travel and its three motions are proven free.
 void Rrt::shorten(std::vector<Config>& path, PlanContext& context) {
@@ -276,9 +268,9 @@ void Rrt::shorten(std::vector<Config>& path, PlanContext& context) {
     const double f2 = rng_.unit();
     Config c1 = between(path[s1], path[s1 + 1], f1);
     Config c2 = between(path[s2], path[s2 + 1], f2);
-    double before = travel(c1, path[s1 + 1]) + travel(path[s2], c2);
-    for (std::size_t w = s1 + 1; w < s2; ++w) before += travel(path[w], path[w + 1]);
-    if (travel(c1, c2) >= before) continue;
+    double before = joint_travel(c1, path[s1 + 1]) + joint_travel(path[s2], c2);
+    for (std::size_t w = s1 + 1; w < s2; ++w) before += joint_travel(path[w], path[w + 1]);
+    if (joint_travel(c1, c2) >= before) continue;
     if (!v.is_motion_free(c1, c2) || !v.is_motion_free(path[s1], c1) ||
         !v.is_motion_free(c2, path[s2 + 1])) {
       continue;

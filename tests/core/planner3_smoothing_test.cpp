@@ -28,7 +28,7 @@ std::vector<Config> ramp(int n) {
 TEST_CASE("travel sums the joints' distances over a path", "[planner3][smoothing]") {
   std::vector<Config> w = ramp(4);
   w[3].arms[0][0] = 1.0;  // 0, 1, 2, 1
-  CHECK_THAT(travel(w), Catch::Matchers::WithinAbs(3.0, 1e-12));
+  CHECK_THAT(path_travel(w), Catch::Matchers::WithinAbs(3.0, 1e-12));
 }
 
 TEST_CASE("smoothing with every shortcut free leaves the path's two ends",

@@ -3,6 +3,7 @@
 
 #include "dualarm/transit.h"
 
+#include "dualarm/kinematics.h"
 #include "dualarm/plan_io.h"
 #include "dualarm/random.h"
 #include "transit_support.h"
@@ -29,19 +30,6 @@ TransitResult rrt(const Validity& v, const Config& from, const Config& to, std::
   r.found = rrt_transit(problem, rrt_settings, seed, context, r);
   CHECK(context.stop_status() == PlanStatus::Solved);
   return r;
-}
-
-// The sum over the motions of every joint's travel, rad.
-double path_travel(const std::vector<Config>& w) {
-  double sum = 0.0;
-  for (std::size_t k = 1; k < w.size(); ++k) {
-    for (std::size_t i = 0; i < 2; ++i) {
-      for (std::size_t j = 0; j < w[k].arms[i].size(); ++j) {
-        sum += std::abs(w[k].arms[i][j] - w[k - 1].arms[i][j]);
-      }
-    }
-  }
-  return sum;
 }
 
 }  // namespace

@@ -119,6 +119,11 @@ std::vector<GraspConfig> grasp_configurations(const Scene& scene, const Pose& po
 /// The value equal to `a` modulo 2 pi that is nearest to `reference`.
 double nearest_equivalent(double a, double reference);
 
+/// The sum over both arms' joints of |b - a|, rad: how far the straight motion a -> b turns them.
+double joint_travel(const Config& a, const Config& b);
+/// The sum of joint_travel over a path's motions, rad.
+double path_travel(std::span<const Config> path);
+
 /// A joint value as the planners' grids hold it: for a limited joint, the value equal modulo 2 pi
 /// nearest the middle of its range (a range [0, pi] holds pi, not -pi); others unchanged.
 double held_joint_angle(const Arm& arm, std::size_t joint, double q);
